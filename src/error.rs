@@ -1,0 +1,86 @@
+//! The crate's one error type.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong in `jam`, each variant naming what is wrong.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// An input array has the wrong number of elements or the wrong nesting.
+    #[error("{what}: expected shape {expected:?}, found {found}")]
+    Shape {
+        what: String,
+        expected: Vec<usize>,
+        found: String,
+    },
+    /// An input value is NaN or infinite.
+    #[error("{what}: non-finite value {value} at index {index:?}")]
+    NonFinite {
+        what: String,
+        index: Vec<usize>,
+        value: f32,
+    },
+    /// A categorical value (agent type, lane type, ...) is outside its table.
+    #[error("{what}: value {value} at index {index:?} is outside 0..{limit}")]
+    Category {
+        what: String,
+        index: Vec<usize>,
+        value: f32,
+        limit: usize,
+    },
+    /// Any other semantically invalid input (a padding target agent, an empty batch, ...).
+    #[error("invalid input: {0}")]
+    Invalid(String),
+    /// A weight is missing from the weight file.
+    #[error("weight `{name}` is missing from the weight file")]
+    MissingWeight { name: String },
+    /// A weight has the wrong shape.
+    #[error("weight `{name}`: expected shape {expected:?}, found {found:?}")]
+    WeightShape {
+        name: String,
+        expected: Vec<usize>,
+        found: Vec<usize>,
+    },
+    /// The weights do not describe a consistent JAM configuration.
+    #[error("inconsistent weights: {0}")]
+    Config(String),
+    /// A file could not be parsed (weights, npz, JSON, TFRecord, ...).
+    #[error("{path}: {message}")]
+    Format { path: PathBuf, message: String },
+    /// The network produced a NaN or infinite value (never returned to the caller as data).
+    #[error("the network produced a non-finite value in `{0}`")]
+    NonFiniteOutput(String),
+    /// I/O error with the file it concerns.
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// An error from candle.
+    #[error(transparent)]
+    Candle(#[from] candle_core::Error),
+    /// A JSON error.
+    #[error(transparent)]
+    Json(#[from] serde_json::Error),
+}
+
+/// `Result` with [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+impl Error {
+    /// An [`Error::Format`] for `path`.
+    pub fn format(path: impl Into<PathBuf>, message: impl std::fmt::Display) -> Self {
+        Error::Format {
+            path: path.into(),
+            message: message.to_string(),
+        }
+    }
+
+    /// An [`Error::Io`] for `path`.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+        Error::Io {
+            path: path.into(),
+            source,
+        }
+    }
+}

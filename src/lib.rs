@@ -1,0 +1,28 @@
+//! # jam
+//!
+//! Inference for JAM ("Keypoint-Guided Joint Prediction after Classification-Aware Marginal
+//! Proposal for Multi-Agent Interaction", IROS 2025) in pure Rust on candle, from weights
+//! trained with the reference PyTorch code.
+//!
+//! ```no_run
+//! use jam::{Predictor, Scene};
+//! let predictor = Predictor::from_safetensors("weights/jam_paper_f16.safetensors", &candle_core::Device::Cpu)?;
+//! let scene = Scene::from_json("examples/intersection.json")?;
+//! let modes = predictor.predict(&scene)?;
+//! println!("most likely joint mode: p = {:.3}", modes.modes[0].probability);
+//! # Ok::<(), jam::Error>(())
+//! ```
+
+pub mod error;
+pub mod model;
+pub mod modes;
+pub mod predictor;
+pub mod scene;
+
+pub use error::{Error, Result};
+pub use model::JamConfig;
+pub use modes::{
+    AgentTrajectory, JointMode, JointModes, MarginalProposal, RawOutputs, TrajectoryPoint,
+};
+pub use predictor::Predictor;
+pub use scene::{Pose, Scene, SceneArrays, SceneMeta};

@@ -1,0 +1,238 @@
+//! The prediction: scene-level joint modes, marginal proposals and the raw tensors.
+//!
+//! Frames: the **scene frame** is agent 0's frame at the current step (origin at agent 0, +x
+//! along its heading), the frame of every [`crate::Scene`] array. The **global frame** is the
+//! frame the scene pose ([`crate::scene::Pose`]) is given in (for WOMD: the scenario's
+//! world frame); global outputs exist only when the scene has a pose.
+
+use crate::scene::{FUTURE, HISTORY, Pose, STATE_DIM, Scene};
+use serde::{Deserialize, Serialize};
+
+/// Time between two predicted steps (s).
+pub const STEP_SECONDS: f32 = 0.1;
+
+/// One predicted state.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TrajectoryPoint {
+    /// Mean position x (m).
+    pub x: f32,
+    /// Mean position y (m).
+    pub y: f32,
+    /// Standard deviation along x (m): `exp(clamp(raw, 0, 5))` of raw channel 2, as the
+    /// reference's loss reads it.
+    pub std_x: f32,
+    /// Standard deviation along y (m), from raw channel 3 likewise.
+    pub std_y: f32,
+    /// Heading of travel (rad), from the step's displacement (the previous heading where the
+    /// agent does not move; the current heading before it first moves).
+    pub heading: f32,
+    /// Speed (m/s): the step's displacement over 0.1 s.
+    pub speed: f32,
+}
+
+/// One agent's trajectory in one mode.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AgentTrajectory {
+    /// Track id of the agent, when the scene knows it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub track_id: Option<i64>,
+    /// The future steps (t = 11..=90 at 10 Hz) in the scene frame.
+    pub scene: Vec<TrajectoryPoint>,
+    /// The same steps in the global frame (headings rotated by the pose), when the pose is known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub global: Option<Vec<TrajectoryPoint>>,
+}
+
+/// One scene-level joint mode: a future for both target agents.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct JointMode {
+    /// The mode's index in the network output (before sorting).
+    pub index: usize,
+    /// Scene-level probability: softmax over modes of the two agents' joint scores summed.
+    pub probability: f32,
+    /// Agents 0 and 1.
+    pub agents: [AgentTrajectory; 2],
+}
+
+/// One stage-1 marginal proposal of one agent.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct MarginalProposal {
+    /// The proposal's index among the marginal mode queries.
+    pub index: usize,
+    /// Softmax of the agent's marginal scores.
+    pub probability: f32,
+    /// The future steps in the scene frame.
+    pub trajectory: Vec<TrajectoryPoint>,
+}
+
+/// The raw decoder outputs of one scene, flat row-major, under the reference's names.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RawOutputs {
+    /// [2, M, T, 4]: mean x, mean y (scene frame), raw scale x, raw scale y.
+    pub marginal_interactions: Vec<f32>,
+    /// [2, M] marginal mode logits.
+    pub marginal_scores: Vec<f32>,
+    /// [2, K, T, 4], channels as above.
+    pub joint_interactions: Vec<f32>,
+    /// [2, K] joint mode logits per agent.
+    pub joint_scores: Vec<f32>,
+    /// M: marginal proposals per agent.
+    pub marginal_modes: usize,
+    /// K: joint modes.
+    pub joint_modes: usize,
+    /// T: future steps.
+    pub future_len: usize,
+}
+
+/// The prediction for one scene.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct JointModes {
+    /// The scene's name, when it has one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// The scene's scenario id, when known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scenario_id: Option<String>,
+    /// The scene pose used for the global frame.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pose: Option<Pose>,
+    /// The K joint modes, most probable first.
+    pub modes: Vec<JointMode>,
+    /// Per agent, the stage-1 proposals, most probable first.
+    pub marginals: [Vec<MarginalProposal>; 2],
+    /// The raw tensors.
+    pub raw: RawOutputs,
+}
+
+fn softmax(logits: &[f32]) -> Vec<f32> {
+    let max = logits.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+    let exps: Vec<f32> = logits.iter().map(|&l| (l - max).exp()).collect();
+    let sum: f32 = exps.iter().sum();
+    exps.into_iter().map(|e| e / sum).collect()
+}
+
+/// Converts `future_len` rows of 4 raw channels into trajectory points, starting from the
+/// agent's current position and heading.
+fn trajectory(raw: &[f32], start: (f32, f32, f32)) -> Vec<TrajectoryPoint> {
+    let (mut px, mut py, mut heading) = start;
+    raw.chunks_exact(4)
+        .map(|c| {
+            let (dx, dy) = (c[0] - px, c[1] - py);
+            let dist = dx.hypot(dy);
+            if dist > 1e-6 {
+                heading = dy.atan2(dx);
+            }
+            (px, py) = (c[0], c[1]);
+            TrajectoryPoint {
+                x: c[0],
+                y: c[1],
+                std_x: c[2].clamp(0.0, 5.0).exp(),
+                std_y: c[3].clamp(0.0, 5.0).exp(),
+                heading,
+                speed: dist / STEP_SECONDS,
+            }
+        })
+        .collect()
+}
+
+fn to_global(points: &[TrajectoryPoint], pose: &Pose) -> Vec<TrajectoryPoint> {
+    points
+        .iter()
+        .map(|p| {
+            let (x, y) = pose.to_global(p.x as f64, p.y as f64);
+            let heading = (p.heading as f64 + pose.heading + std::f64::consts::PI)
+                .rem_euclid(2.0 * std::f64::consts::PI)
+                - std::f64::consts::PI;
+            TrajectoryPoint {
+                x: x as f32,
+                y: y as f32,
+                heading: heading as f32,
+                ..*p
+            }
+        })
+        .collect()
+}
+
+/// Current (x, y, heading) of target agents 0 and 1.
+fn current_states(scene: &Scene) -> [(f32, f32, f32); 2] {
+    let cur = |rows: &[f32]| {
+        let r = &rows[(HISTORY - 1) * STATE_DIM..];
+        (r[0], r[1], r[2])
+    };
+    [cur(scene.ego_state()), cur(scene.neighbors_state())]
+}
+
+impl JointModes {
+    /// Assembles the prediction of `scene` from its raw decoder outputs.
+    pub fn from_raw(scene: &Scene, raw: RawOutputs) -> JointModes {
+        let (m, k, t) = (raw.marginal_modes, raw.joint_modes, raw.future_len);
+        let starts = current_states(scene);
+        let pose = scene.meta.pose;
+        let ids = scene.meta.track_ids;
+        let scene_scores: Vec<f32> = (0..k)
+            .map(|j| raw.joint_scores[j] + raw.joint_scores[k + j])
+            .collect();
+        let probs = softmax(&scene_scores);
+        let mut modes: Vec<JointMode> = (0..k)
+            .map(|j| {
+                let agent = |a: usize| {
+                    let off = (a * k + j) * t * 4;
+                    let scene_pts =
+                        trajectory(&raw.joint_interactions[off..off + t * 4], starts[a]);
+                    AgentTrajectory {
+                        track_id: ids.map(|i| i[a]),
+                        global: pose.map(|p| to_global(&scene_pts, &p)),
+                        scene: scene_pts,
+                    }
+                };
+                JointMode {
+                    index: j,
+                    probability: probs[j],
+                    agents: [agent(0), agent(1)],
+                }
+            })
+            .collect();
+        modes.sort_by(|a, b| b.probability.total_cmp(&a.probability));
+        let marginals = [0, 1].map(|a| {
+            let probs = softmax(&raw.marginal_scores[a * m..(a + 1) * m]);
+            let mut props: Vec<MarginalProposal> = (0..m)
+                .map(|i| {
+                    let off = (a * m + i) * t * 4;
+                    MarginalProposal {
+                        index: i,
+                        probability: probs[i],
+                        trajectory: trajectory(
+                            &raw.marginal_interactions[off..off + t * 4],
+                            starts[a],
+                        ),
+                    }
+                })
+                .collect();
+            props.sort_by(|a, b| b.probability.total_cmp(&a.probability));
+            props
+        });
+        JointModes {
+            name: scene.meta.name.clone(),
+            scenario_id: scene.meta.scenario_id.clone(),
+            pose,
+            modes,
+            marginals,
+            raw,
+        }
+    }
+
+    /// Scene-level mode probabilities in network order (what the reference's submission code
+    /// computes: softmax over modes of the joint scores summed over agents).
+    pub fn probabilities_in_network_order(&self) -> Vec<f32> {
+        let mut p = vec![0.0; self.modes.len()];
+        for m in &self.modes {
+            p[m.index] = m.probability;
+        }
+        p
+    }
+}
+
+/// Index of the future step `seconds` after the current step (3 s → 29).
+pub fn step_at_seconds(seconds: f32) -> usize {
+    (((seconds / STEP_SECONDS).round() as usize).clamp(1, FUTURE)) - 1
+}

@@ -1,0 +1,71 @@
+//! The public pipeline: weights in, [`JointModes`] out.
+
+use crate::error::Result;
+use crate::model::{Jam, JamConfig};
+use crate::modes::JointModes;
+use crate::scene::Scene;
+use candle_core::Device;
+use std::path::Path;
+
+/// A loaded JAM model, ready to predict.
+pub struct Predictor {
+    model: Jam,
+    device: Device,
+}
+
+impl Predictor {
+    /// Loads weights from a safetensors file with the reference's key names (f32, f16 or bf16;
+    /// computation in f32).
+    pub fn from_safetensors(path: impl AsRef<Path>, device: &Device) -> Result<Self> {
+        let model = Jam::from_safetensors(path.as_ref(), device)?;
+        Ok(Predictor {
+            model,
+            device: device.clone(),
+        })
+    }
+
+    /// Loads a reference training checkpoint (`.pth`; tensors under `model_states` with the
+    /// DDP `module.` prefix, or a plain state dict).
+    pub fn from_checkpoint(path: impl AsRef<Path>, device: &Device) -> Result<Self> {
+        let model = Jam::from_checkpoint(path.as_ref(), device)?;
+        Ok(Predictor {
+            model,
+            device: device.clone(),
+        })
+    }
+
+    /// Loads `.pth`/`.pt`/`.ckpt` files as checkpoints and everything else as safetensors.
+    pub fn load(path: impl AsRef<Path>, device: &Device) -> Result<Self> {
+        let path = path.as_ref();
+        match path.extension().and_then(|e| e.to_str()) {
+            Some("pth" | "pt" | "ckpt" | "bin") => Self::from_checkpoint(path, device),
+            _ => Self::from_safetensors(path, device),
+        }
+    }
+
+    /// The configuration inferred from the weights.
+    pub fn config(&self) -> &JamConfig {
+        self.model.config()
+    }
+
+    /// The underlying network.
+    pub fn model(&self) -> &Jam {
+        &self.model
+    }
+
+    /// Predicts one scene.
+    pub fn predict(&self, scene: &Scene) -> Result<JointModes> {
+        let mut out = self.predict_batch(std::slice::from_ref(scene))?;
+        Ok(out.remove(0))
+    }
+
+    /// Predicts several scenes as one batch.
+    pub fn predict_batch(&self, scenes: &[Scene]) -> Result<Vec<JointModes>> {
+        let raw = self.model.forward_scenes(scenes, &self.device)?;
+        Ok(scenes
+            .iter()
+            .zip(raw)
+            .map(|(s, r)| JointModes::from_raw(s, r))
+            .collect())
+    }
+}
