@@ -1,43 +1,268 @@
-//! The JAM network (stub; being ported).
+//! The JAM network, module for module as `model/JAM.py` and `model/modules_JAM.py`: a weight
+//! name such as `decoder.initial_stage.keypoint_encoder.pre_mlp.0.weight` reads as the path
+//! [`Jam`] → [`decoder::Decoder`] → [`decoder::JointInitialDecoder`] →
+//! [`decoder::KeyPointEncoder`] → its first Linear.
+
+pub mod decoder;
+pub mod encoder;
+pub mod geometry;
+pub mod layers;
+pub mod weights;
 
 use crate::error::{Error, Result};
 use crate::modes::RawOutputs;
-use crate::scene::Scene;
-use candle_core::Device;
+use crate::scene::{
+    CROSSWALK_DIM, CROSSWALK_POINTS, CROSSWALKS, HISTORY, LANE_DIM, LANE_POINTS, LANES, NEIGHBORS,
+    PREDICTED, STATE_DIM, Scene,
+};
+use candle_core::{DType, Device, Tensor};
+use decoder::{Decoder, DecoderOutput};
+use encoder::{Encoder, EncoderOutput};
+use layers::D_MODEL;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use weights::Weights;
 
-/// Configuration inferred from weight shapes.
+/// The configuration of a JAM model, inferred from its weights' shapes.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct JamConfig {
-    /// Layers of the encoder's scene transformer.
+    /// Layers of the encoder's scene transformer (`encoder_layers`; paper: 6).
     pub encoder_layers: usize,
-    /// Stage-1 marginal mode queries per agent.
+    /// Stage-1 marginal mode queries per agent (`class_query_N × class_query_topK`; paper: 64).
     pub marginal_modes: usize,
-    /// Stage-2 joint modes.
+    /// Stage-2 joint modes (`modalities`; paper: 6).
     pub joint_modes: usize,
-    /// Future steps predicted.
+    /// Future steps predicted (`future_len`; paper: 80).
     pub future_len: usize,
-    /// Target agents predicted jointly.
+    /// Target agents predicted jointly (`neighbors_to_predict + 1`; paper: 2).
     pub predicted_agents: usize,
 }
 
-/// The network.
+impl JamConfig {
+    /// Infers the configuration from the weights and checks that it is consistent.
+    pub fn infer(w: &Weights) -> Result<Self> {
+        let dim0 = |name: &str| -> Result<usize> { Ok(w.get_any(name)?.dim(0)?) };
+        let mut encoder_layers = 0;
+        while w.contains(&format!(
+            "encoder.agent2map_attn.layers.{encoder_layers}.linear1.weight"
+        )) {
+            encoder_layers += 1;
+        }
+        if encoder_layers == 0 {
+            return Err(Error::MissingWeight {
+                name: "encoder.agent2map_attn.layers.0.linear1.weight".into(),
+            });
+        }
+        let marginal_modes = dim0("decoder.pre_initial_stage.multi_modal_query_embedding.weight")?;
+        let joint_modes = dim0("decoder.initial_stage.multi_modal_query_embedding.weight")?;
+        let out_marginal = dim0("decoder.pre_initial_stage.predictor.gaussian.3.weight")?;
+        let out_joint = dim0("decoder.initial_stage.decoder.gaussian.3.weight")?;
+        if out_marginal % 4 != 0 || out_marginal != out_joint {
+            return Err(Error::Config(format!(
+                "GMM head widths {out_marginal} (marginal) and {out_joint} (joint) must be equal \
+                 multiples of 4"
+            )));
+        }
+        let predicted_agents = dim0("decoder.pre_initial_stage.agent_query_embedding.weight")?;
+        let joint_agents = dim0("decoder.initial_stage.agent_query_embedding.weight")?;
+        if predicted_agents != joint_agents {
+            return Err(Error::Config(format!(
+                "stage 1 predicts {predicted_agents} agents, stage 2 {joint_agents}"
+            )));
+        }
+        if predicted_agents != PREDICTED {
+            return Err(Error::Config(format!(
+                "{predicted_agents} predicted agents; this crate's scenes carry {PREDICTED}"
+            )));
+        }
+        let future_len = out_marginal / 4;
+        if future_len <= *decoder::KEYPOINT_STEPS.iter().max().unwrap_or(&0) {
+            return Err(Error::Config(format!(
+                "future length {future_len} is too short for the keypoints at {:?}",
+                decoder::KEYPOINT_STEPS
+            )));
+        }
+        if marginal_modes == 0 || joint_modes == 0 {
+            return Err(Error::Config("zero modes".into()));
+        }
+        Ok(JamConfig {
+            encoder_layers,
+            marginal_modes,
+            joint_modes,
+            future_len,
+            predicted_agents,
+        })
+    }
+}
+
+/// A batch of model inputs as tensors (shapes as [`crate::scene`], with a batch dimension).
+pub struct Inputs {
+    /// [B, 11, 9]
+    pub ego_state: Tensor,
+    /// [B, 33, 11, 9]
+    pub neighbors_state: Tensor,
+    /// [B, 2, 6, 100, 17]
+    pub map_lanes: Tensor,
+    /// [B, 2, 4, 50, 3]
+    pub map_crosswalks: Tensor,
+}
+
+impl Inputs {
+    /// Stacks validated scenes into a batch.
+    pub fn from_scenes(scenes: &[Scene], device: &Device) -> Result<Self> {
+        if scenes.is_empty() {
+            return Err(Error::Invalid("an empty batch of scenes".into()));
+        }
+        let b = scenes.len();
+        let stack = |get: fn(&Scene) -> &[f32], shape: &[usize]| -> Result<Tensor> {
+            let mut data = Vec::with_capacity(b * shape.iter().product::<usize>());
+            for s in scenes {
+                data.extend_from_slice(get(s));
+            }
+            let mut dims = vec![b];
+            dims.extend_from_slice(shape);
+            Ok(Tensor::from_vec(data, dims, device)?)
+        };
+        Ok(Inputs {
+            ego_state: stack(Scene::ego_state, &[HISTORY, STATE_DIM])?,
+            neighbors_state: stack(Scene::neighbors_state, &[NEIGHBORS, HISTORY, STATE_DIM])?,
+            map_lanes: stack(Scene::map_lanes, &[PREDICTED, LANES, LANE_POINTS, LANE_DIM])?,
+            map_crosswalks: stack(
+                Scene::map_crosswalks,
+                &[PREDICTED, CROSSWALKS, CROSSWALK_POINTS, CROSSWALK_DIM],
+            )?,
+        })
+    }
+}
+
+/// Everything one forward pass computes.
+pub struct Outputs {
+    /// The encoder's output and intermediates.
+    pub encoder: EncoderOutput,
+    /// The decoder's output and intermediates.
+    pub decoder: DecoderOutput,
+}
+
+impl Outputs {
+    /// `marginal_interactions` [B, 2, M, T, 4]
+    pub fn marginal_interactions(&self) -> &Tensor {
+        &self.decoder.marginal.interactions
+    }
+    /// `marginal_scores` [B, 2, M]
+    pub fn marginal_scores(&self) -> &Tensor {
+        &self.decoder.marginal.scores
+    }
+    /// `joint_interactions` [B, 2, K, T, 4]
+    pub fn joint_interactions(&self) -> &Tensor {
+        &self.decoder.joint.interactions
+    }
+    /// `joint_scores` [B, 2, K]
+    pub fn joint_scores(&self) -> &Tensor {
+        &self.decoder.joint.scores
+    }
+}
+
+/// The JAM network.
 pub struct Jam {
+    encoder: Encoder,
+    decoder: Decoder,
     config: JamConfig,
+    weights: Weights,
 }
 
 impl Jam {
-    pub fn from_safetensors(_path: &Path, _device: &Device) -> Result<Self> {
-        Err(Error::Invalid("not yet".into()))
+    /// Builds the network from loaded weights, inferring and checking the configuration.
+    pub fn new(weights: Weights) -> Result<Self> {
+        let config = JamConfig::infer(&weights)?;
+        let encoder = Encoder::new(&weights.pp("encoder"), config.encoder_layers)?;
+        let decoder = Decoder::new(
+            &weights.pp("decoder"),
+            config.marginal_modes,
+            config.joint_modes,
+            config.predicted_agents,
+            config.future_len,
+        )?;
+        Ok(Jam {
+            encoder,
+            decoder,
+            config,
+            weights,
+        })
     }
-    pub fn from_checkpoint(_path: &Path, _device: &Device) -> Result<Self> {
-        Err(Error::Invalid("not yet".into()))
+
+    /// Loads a safetensors file with the reference's key names (f32, f16 or bf16), computing
+    /// in f32.
+    pub fn from_safetensors(path: &Path, device: &Device) -> Result<Self> {
+        Self::new(Weights::from_safetensors(path, DType::F32, device)?)
     }
+
+    /// Loads a reference training checkpoint (or a plain state dict) `.pth`.
+    pub fn from_checkpoint(path: &Path, device: &Device) -> Result<Self> {
+        Self::new(Weights::from_checkpoint(path, DType::F32, device)?)
+    }
+
+    /// The inferred configuration.
     pub fn config(&self) -> &JamConfig {
         &self.config
     }
-    pub fn forward_scenes(&self, _scenes: &[Scene], _device: &Device) -> Result<Vec<RawOutputs>> {
-        Err(Error::Invalid("not yet".into()))
+
+    /// The encoder.
+    pub fn encoder(&self) -> &Encoder {
+        &self.encoder
+    }
+
+    /// The decoder.
+    pub fn decoder(&self) -> &Decoder {
+        &self.decoder
+    }
+
+    /// The loaded weights (as used for computation).
+    pub fn weights(&self) -> &Weights {
+        &self.weights
+    }
+
+    /// One forward pass over a batch, with every intermediate.
+    pub fn forward(&self, inputs: &Inputs) -> Result<Outputs> {
+        let encoder = self.encoder.forward(
+            &inputs.ego_state,
+            &inputs.neighbors_state,
+            &inputs.map_lanes,
+            &inputs.map_crosswalks,
+        )?;
+        let decoder = self.decoder.forward(&encoder)?;
+        Ok(Outputs { encoder, decoder })
+    }
+
+    /// Predicts validated scenes and returns each one's raw outputs; an error (never NaN) if
+    /// the network produces a non-finite value.
+    pub fn forward_scenes(&self, scenes: &[Scene], device: &Device) -> Result<Vec<RawOutputs>> {
+        let inputs = Inputs::from_scenes(scenes, device)?;
+        let out = self.forward(&inputs)?;
+        let flat = |name: &str, t: &Tensor| -> Result<Vec<f32>> {
+            let v = t.to_dtype(DType::F32)?.flatten_all()?.to_vec1::<f32>()?;
+            if v.iter().any(|x| !x.is_finite()) {
+                return Err(Error::NonFiniteOutput(name.to_string()));
+            }
+            Ok(v)
+        };
+        let mi = flat("marginal_interactions", out.marginal_interactions())?;
+        let ms = flat("marginal_scores", out.marginal_scores())?;
+        let ji = flat("joint_interactions", out.joint_interactions())?;
+        let js = flat("joint_scores", out.joint_scores())?;
+        let c = &self.config;
+        let b = scenes.len();
+        let chunk = |v: &[f32], i: usize| v[i * v.len() / b..(i + 1) * v.len() / b].to_vec();
+        let _ = D_MODEL;
+        Ok((0..b)
+            .map(|i| RawOutputs {
+                marginal_interactions: chunk(&mi, i),
+                marginal_scores: chunk(&ms, i),
+                joint_interactions: chunk(&ji, i),
+                joint_scores: chunk(&js, i),
+                marginal_modes: c.marginal_modes,
+                joint_modes: c.joint_modes,
+                future_len: c.future_len,
+            })
+            .collect())
     }
 }

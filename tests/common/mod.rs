@@ -30,3 +30,84 @@ pub fn fixture(rel: &str) -> Option<PathBuf> {
     eprintln!("SKIPPED: {msg}");
     None
 }
+
+use candle_core::{DType, Device, Tensor};
+use std::collections::HashMap;
+
+/// Loads every tensor of a safetensors fixture on the CPU.
+pub fn load_tensors(path: &std::path::Path) -> HashMap<String, Tensor> {
+    candle_core::safetensors::load(path, &Device::Cpu)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Max |a − b| over all elements (shapes must match).
+pub fn max_abs_diff(a: &Tensor, b: &Tensor) -> f32 {
+    assert_eq!(a.dims(), b.dims(), "shape mismatch");
+    let a = a
+        .to_dtype(DType::F32)
+        .unwrap()
+        .flatten_all()
+        .unwrap()
+        .to_vec1::<f32>()
+        .unwrap();
+    let b = b
+        .to_dtype(DType::F32)
+        .unwrap()
+        .flatten_all()
+        .unwrap()
+        .to_vec1::<f32>()
+        .unwrap();
+    a.iter()
+        .zip(&b)
+        .map(|(x, y)| {
+            if x.is_finite() && y.is_finite() {
+                (x - y).abs()
+            } else {
+                f32::INFINITY
+            }
+        })
+        .fold(0.0, f32::max)
+}
+
+/// Max |a − b| over the rows (leading dims of `keep`) where `keep` is nonzero; `a`, `b` have
+/// `keep`'s shape plus one trailing feature dimension.
+pub fn max_abs_diff_rows(a: &Tensor, b: &Tensor, keep: &Tensor) -> f32 {
+    assert_eq!(a.dims(), b.dims(), "shape mismatch");
+    let d = *a.dims().last().unwrap();
+    let keep = keep
+        .to_dtype(DType::F32)
+        .unwrap()
+        .flatten_all()
+        .unwrap()
+        .to_vec1::<f32>()
+        .unwrap();
+    let a = a
+        .to_dtype(DType::F32)
+        .unwrap()
+        .flatten_all()
+        .unwrap()
+        .to_vec1::<f32>()
+        .unwrap();
+    let b = b
+        .to_dtype(DType::F32)
+        .unwrap()
+        .flatten_all()
+        .unwrap()
+        .to_vec1::<f32>()
+        .unwrap();
+    assert_eq!(keep.len() * d, a.len(), "mask shape mismatch");
+    let mut worst = 0.0f32;
+    for (r, &k) in keep.iter().enumerate() {
+        if k != 0.0 {
+            for i in r * d..(r + 1) * d {
+                let diff = (a[i] - b[i]).abs();
+                worst = worst.max(if diff.is_finite() {
+                    diff
+                } else {
+                    f32::INFINITY
+                });
+            }
+        }
+    }
+    worst
+}

@@ -1,0 +1,489 @@
+//! `Decoder` of `model/JAM.py` and its modules from `model/modules_JAM.py`: stage 1
+//! (`MarginalInitialDecoder`: classified mode queries → GMM proposals), the proposal state
+//! processing and keypoints, and stage 2 (`JointInitialDecoder` with `GMMFutureEncoder` and
+//! `KeyPointEncoder`: scene-level joint modes). Both target agents run as one batch, and the
+//! joint stage's part that is identical for both (future and keypoint encodings,
+//! before-mode-to-mode and agent-to-agent attention) is computed once.
+
+use super::encoder::{EncoderOutput, category};
+use super::geometry::{clamped_heading, inverse_rotate, rotate, sine_embed};
+use super::layers::{
+    Activation, CrossTransformer, D_MODEL, Embedding, Mlp, SelfTransformer, key_padding_bias,
+};
+use super::weights::Weights;
+use crate::error::Result;
+use candle_core::{D, DType, IndexOp, Tensor};
+
+/// Future time indices of the keypoints (the reference's 30, 50 and last).
+pub const KEYPOINT_STEPS: [usize; 3] = [30, 50, 79];
+/// Time step of the predictions (s).
+const DT: f64 = 0.1;
+
+/// `GMMPredictor`: the Gaussian head (→ T × 4) and the mode score head.
+pub struct GmmPredictor {
+    gaussian: Mlp,
+    modal_score: Mlp,
+    future_len: usize,
+}
+
+impl GmmPredictor {
+    /// Loads `gaussian.{0,3}` and `modal_score.{0,3}`.
+    pub fn new(w: &Weights, future_len: usize) -> Result<Self> {
+        Ok(GmmPredictor {
+            gaussian: Mlp::new(
+                &w.pp("gaussian"),
+                &[(0, D_MODEL, 512), (3, 512, future_len * 4)],
+                Activation::Elu,
+            )?
+            .to_dtype(DType::F64)?,
+            modal_score: Mlp::new(
+                &w.pp("modal_score"),
+                &[(0, D_MODEL, 64), (3, 64, 1)],
+                Activation::Elu,
+            )?,
+            future_len,
+        })
+    }
+
+    /// `x` [N, M, 256] → (trajectories [N, M, T, 4], scores [N, M]).
+    pub fn forward(&self, x: &Tensor) -> Result<(Tensor, Tensor)> {
+        let (n, m, _) = x.dims3()?;
+        let res = self
+            .gaussian
+            .forward(&x.to_dtype(DType::F64)?)?
+            .to_dtype(x.dtype())?
+            .reshape((n, m, self.future_len, 4))?;
+        let score = self.modal_score.forward(x)?.squeeze(D::Minus1)?;
+        Ok((res, score))
+    }
+}
+
+/// The decoders' post-processing: means rotated by +heading and moved to the agent's current
+/// position (scene frame); scale channels untouched. `gmm` [N, M, T, 4], `state` [N, 9].
+fn to_scene_frame(gmm: &Tensor, state: &Tensor) -> Result<Tensor> {
+    let n = state.dim(0)?;
+    let yaw = state.narrow(1, 2, 1)?.reshape((n, 1, 1, 1))?;
+    let xy0 = state.narrow(1, 0, 2)?.reshape((n, 1, 1, 2))?;
+    let xy = rotate(&gmm.narrow(D::Minus1, 0, 2)?, &yaw)?.broadcast_add(&xy0)?;
+    Ok(Tensor::cat(&[xy, gmm.narrow(D::Minus1, 2, 2)?], D::Minus1)?)
+}
+
+/// Token `i` of target agent `i`'s encoding, for every `i`: [B, N, S, 256] → [B, N, 256].
+fn own_tokens(encodings: &Tensor) -> Result<Tensor> {
+    let n = encodings.dim(1)?;
+    let tokens = (0..n)
+        .map(|i| encodings.i((.., i, i)))
+        .collect::<candle_core::Result<Vec<_>>>()?;
+    Ok(Tensor::stack(&tokens, 1)?)
+}
+
+/// `MarginalInitialDecoder`: stage 1.
+pub struct MarginalInitialDecoder {
+    multi_modal_query_embedding: Embedding,
+    agent_query_embedding: Embedding,
+    mode2scene_crs_attn: CrossTransformer,
+    after_mode2mode_attn: SelfTransformer,
+    predictor: GmmPredictor,
+}
+
+/// Stage-1 outputs, target agents as a batch dimension.
+pub struct MarginalOutput {
+    /// [B, N, M, 256]: `after_mode2mode` content.
+    pub content: Tensor,
+    /// [B, N, M, T, 4]: proposals in the scene frame.
+    pub interactions: Tensor,
+    /// [B, N, M]
+    pub scores: Tensor,
+    /// [B, N, M, 256]
+    pub mode2scene: Tensor,
+    /// [B, N, M, T, 4]: the GMM head's raw output.
+    pub local_gmm: Tensor,
+}
+
+impl MarginalInitialDecoder {
+    /// Loads stage 1 with `modes` mode queries for `agents` target agents.
+    pub fn new(w: &Weights, modes: usize, agents: usize, future_len: usize) -> Result<Self> {
+        Ok(MarginalInitialDecoder {
+            multi_modal_query_embedding: Embedding::new(
+                &w.pp("multi_modal_query_embedding"),
+                modes,
+                D_MODEL,
+            )?,
+            agent_query_embedding: Embedding::new(&w.pp("agent_query_embedding"), agents, D_MODEL)?,
+            mode2scene_crs_attn: CrossTransformer::new(&w.pp("mode2scene_crs_attn"))?,
+            after_mode2mode_attn: SelfTransformer::new(&w.pp("after_mode2mode_attn"))?,
+            predictor: GmmPredictor::new(&w.pp("predictor"), future_len)?,
+        })
+    }
+
+    /// Decodes every target agent's proposals. `current` [B, N, 9].
+    pub fn forward(&self, enc: &EncoderOutput, current: &Tensor) -> Result<MarginalOutput> {
+        let (b, n, s, d) = enc.encodings.dims4()?;
+        let modal = self.multi_modal_query_embedding.table();
+        let m = modal.dim(0)?;
+        let agent = self.agent_query_embedding.table().narrow(0, 0, n)?;
+        let mode_agent_query = modal.unsqueeze(0)?.broadcast_add(&agent.unsqueeze(1)?)?; // [N, M, D]
+        let query = own_tokens(&enc.encodings)?
+            .unsqueeze(2)?
+            .broadcast_add(&mode_agent_query.unsqueeze(0)?)?
+            .reshape((b * n, m, d))?;
+        let encodings = enc.encodings.reshape((b * n, s, d))?;
+        let bias = key_padding_bias(&enc.masks.reshape((b * n, s))?)?;
+        let mode2scene = self
+            .mode2scene_crs_attn
+            .forward(&query, &encodings, Some(&bias))?;
+        let content = self.after_mode2mode_attn.forward(&mode2scene, None)?;
+        let (local_gmm, scores) = self.predictor.forward(&content)?;
+        let interactions = to_scene_frame(&local_gmm, &current.reshape((b * n, 9))?)?;
+        let t = local_gmm.dim(2)?;
+        Ok(MarginalOutput {
+            content: content.reshape((b, n, m, d))?,
+            interactions: interactions.reshape((b, n, m, t, 4))?,
+            scores: scores.reshape((b, n, m))?,
+            mode2scene: mode2scene.reshape((b, n, m, d))?,
+            local_gmm: local_gmm.reshape((b, n, m, t, 4))?,
+        })
+    }
+}
+
+/// `Decoder.gmm_state_process`: proposals [B, N, M, T, 4] → [B, N, M, T, 10] with
+/// (mu_x, mu_y, ls_x, ls_y, theta, vx, vy, L, W, H): theta = atan2(dy, max(dx, 1e-3)),
+/// v = step difference / 0.1 (the first step against the current position), sizes from the
+/// current state.
+pub fn gmm_state_process(gmm: &Tensor, current: &Tensor) -> Result<Tensor> {
+    let (b, n, m, t, _) = gmm.dims5()?;
+    let xy = gmm.narrow(D::Minus1, 0, 2)?;
+    let start = current
+        .narrow(D::Minus1, 0, 2)?
+        .reshape((b, n, 1, 1, 2))?
+        .broadcast_as((b, n, m, 1, 2))?;
+    let prev = Tensor::cat(&[start, xy.narrow(3, 0, t - 1)?], 3)?;
+    let dxy = (&xy - prev)?;
+    let v = (&dxy / DT)?;
+    let theta = clamped_heading(&dxy.narrow(D::Minus1, 0, 1)?, &dxy.narrow(D::Minus1, 1, 1)?)?;
+    let size = current
+        .narrow(D::Minus1, 5, 3)?
+        .reshape((b, n, 1, 1, 3))?
+        .broadcast_as((b, n, m, t, 3))?;
+    Ok(Tensor::cat(&[gmm.clone(), theta, v, size], D::Minus1)?)
+}
+
+/// `Decoder.find_keypoint`: (x, y, vx, vy) of every proposal at [`KEYPOINT_STEPS`].
+/// [B, N, M, T, 10] → [B, N, M, 3, 4].
+pub fn find_keypoints(traj: &Tensor) -> Result<Tensor> {
+    let states = Tensor::cat(
+        &[traj.narrow(D::Minus1, 0, 2)?, traj.narrow(D::Minus1, 5, 2)?],
+        D::Minus1,
+    )?;
+    let steps = KEYPOINT_STEPS
+        .iter()
+        .map(|&s| states.narrow(3, s, 1))
+        .collect::<candle_core::Result<Vec<_>>>()?;
+    Ok(Tensor::cat(&steps, 3)?)
+}
+
+/// `GMMFutureEncoder`: proposals in each agent's rotated frame → MLP, max over time, plus
+/// type and sine pose embeddings.
+pub struct GmmFutureEncoder {
+    mlp: Mlp,
+    type_emb: Embedding,
+}
+
+impl GmmFutureEncoder {
+    /// Loads `mlp.{0,2}` and `type_emb`.
+    pub fn new(w: &Weights) -> Result<Self> {
+        Ok(GmmFutureEncoder {
+            mlp: Mlp::new(
+                &w.pp("mlp"),
+                &[(0, 10, 64), (2, 64, D_MODEL)],
+                Activation::Relu,
+            )?,
+            type_emb: Embedding::new(&w.pp("type_emb"), 4, D_MODEL)?,
+        })
+    }
+
+    /// `traj` [B, N, M, T, 10], `current` [B, N, 9] → [B, N, M, 256].
+    pub fn forward(&self, traj: &Tensor, current: &Tensor) -> Result<Tensor> {
+        let (b, n, _, _, _) = traj.dims5()?;
+        let h0 = current.narrow(D::Minus1, 2, 1)?.reshape((b, n, 1, 1, 1))?;
+        let rot = Tensor::cat(
+            &[
+                inverse_rotate(&traj.narrow(D::Minus1, 0, 2)?, &h0)?,
+                traj.narrow(D::Minus1, 2, 2)?,
+                traj.narrow(D::Minus1, 4, 1)?.broadcast_sub(&h0)?,
+                inverse_rotate(&traj.narrow(D::Minus1, 5, 2)?, &h0)?,
+                traj.narrow(D::Minus1, 7, 3)?,
+            ],
+            D::Minus1,
+        )?;
+        let traj_feature = self.mlp.forward(&rot)?.max(3)?; // [B, N, M, 256]
+        let pose = current.narrow(D::Minus1, 0, 3)?;
+        let h = pose.narrow(D::Minus1, 2, 1)?;
+        let pose = Tensor::cat(
+            &[pose.narrow(D::Minus1, 0, 2)?, h.cos()?, h.sin()?],
+            D::Minus1,
+        )?;
+        let cur_pos = sine_embed(&pose)?.unsqueeze(2)?; // [B, N, 1, 256]
+        let type_feature =
+            self.type_emb
+                .forward(&category(&current.narrow(D::Minus1, 8, 1)?)?)?; // [B, N, 1, 256]
+        Ok(traj_feature
+            .broadcast_add(&type_feature)?
+            .broadcast_add(&cur_pos)?)
+    }
+}
+
+/// `KeyPointEncoder`: sine embeddings of the keypoints → MLP, mean over keypoints, plus the
+/// type embedding.
+pub struct KeyPointEncoder {
+    pre_mlp: Mlp,
+    type_emb: Embedding,
+}
+
+impl KeyPointEncoder {
+    /// Loads `pre_mlp.{0,2}` and `type_emb`.
+    pub fn new(w: &Weights) -> Result<Self> {
+        Ok(KeyPointEncoder {
+            pre_mlp: Mlp::new(
+                &w.pp("pre_mlp"),
+                &[(0, D_MODEL, D_MODEL), (2, D_MODEL, D_MODEL)],
+                Activation::Relu,
+            )?,
+            type_emb: Embedding::new(&w.pp("type_emb"), 4, D_MODEL)?,
+        })
+    }
+
+    /// `keypoints` [B, N, M, K, 4], `current` [B, N, 9] → [B, N, M, 256].
+    pub fn forward(&self, keypoints: &Tensor, current: &Tensor) -> Result<Tensor> {
+        let pos = self.pre_mlp.forward(&sine_embed(keypoints)?)?.mean(3)?;
+        let type_feature =
+            self.type_emb
+                .forward(&category(&current.narrow(D::Minus1, 8, 1)?)?)?;
+        Ok(pos.broadcast_add(&type_feature)?)
+    }
+}
+
+/// `JointInitialDecoder`: stage 2.
+pub struct JointInitialDecoder {
+    multi_modal_query_embedding: Embedding,
+    agent_query_embedding: Embedding,
+    before_mode2mode_attn: SelfTransformer,
+    after_mode2mode_attn: SelfTransformer,
+    agent2agent_attn: SelfTransformer,
+    mode2scene_crs_attn: CrossTransformer,
+    future_encoder: GmmFutureEncoder,
+    keypoint_encoder: KeyPointEncoder,
+    decoder: GmmPredictor,
+}
+
+/// Stage-2 outputs and intermediates.
+pub struct JointOutput {
+    /// [B, N, K, T, 4]: joint modes in the scene frame.
+    pub interactions: Tensor,
+    /// [B, N, K]
+    pub scores: Tensor,
+    /// [B, N, K, T, 4]: the GMM head's raw output.
+    pub local_gmm: Tensor,
+    /// [B, N, M, 256]
+    pub future_encoder: Tensor,
+    /// [B, N, M, 256]
+    pub keypoint_encoder: Tensor,
+    /// [B, N·M, 256]
+    pub before_mode2mode: Tensor,
+    /// [B, N, 256]
+    pub agent2agent: Tensor,
+    /// [B, N, K, 256]
+    pub mode2scene: Tensor,
+    /// [B, N, K, 256]
+    pub content: Tensor,
+}
+
+impl JointInitialDecoder {
+    /// The proposal encoder.
+    pub fn future_encoder(&self) -> &GmmFutureEncoder {
+        &self.future_encoder
+    }
+
+    /// The keypoint encoder.
+    pub fn keypoint_encoder(&self) -> &KeyPointEncoder {
+        &self.keypoint_encoder
+    }
+
+    /// Loads stage 2 with `modes` joint modes for `agents` target agents.
+    pub fn new(w: &Weights, modes: usize, agents: usize, future_len: usize) -> Result<Self> {
+        Ok(JointInitialDecoder {
+            multi_modal_query_embedding: Embedding::new(
+                &w.pp("multi_modal_query_embedding"),
+                modes,
+                D_MODEL,
+            )?,
+            agent_query_embedding: Embedding::new(&w.pp("agent_query_embedding"), agents, D_MODEL)?,
+            before_mode2mode_attn: SelfTransformer::new(&w.pp("before_mode2mode_attn"))?,
+            after_mode2mode_attn: SelfTransformer::new(&w.pp("after_mode2mode_attn"))?,
+            agent2agent_attn: SelfTransformer::new(&w.pp("agent2agent_attn"))?,
+            mode2scene_crs_attn: CrossTransformer::new(&w.pp("mode2scene_crs_attn"))?,
+            future_encoder: GmmFutureEncoder::new(&w.pp("future_encoder"))?,
+            keypoint_encoder: KeyPointEncoder::new(&w.pp("keypoint_encoder"))?,
+            decoder: GmmPredictor::new(&w.pp("decoder"), future_len)?,
+        })
+    }
+
+    /// Decodes the joint modes. `current` [B, N, 9], `traj` [B, N, M, T, 10] from
+    /// [`gmm_state_process`], `keypoints` [B, N, M, 3, 4].
+    pub fn forward(
+        &self,
+        enc: &EncoderOutput,
+        current: &Tensor,
+        traj: &Tensor,
+        keypoints: &Tensor,
+        marginal: &MarginalOutput,
+    ) -> Result<JointOutput> {
+        let (b, n, s, d) = enc.encodings.dims4()?;
+        let m = marginal.scores.dim(2)?;
+        // The part shared by every target agent, once.
+        let future_encoder = self.future_encoder.forward(traj, current)?;
+        let keypoint_encoder = self.keypoint_encoder.forward(keypoints, current)?;
+        let weights = candle_nn::ops::softmax_last_dim(&marginal.scores)?.unsqueeze(D::Minus1)?;
+        let fusion = (&future_encoder + &keypoint_encoder)?.broadcast_mul(&weights)?; // [B, N, M, D]
+        let agent_mask = enc.masks.i((.., 0, ..n))?.contiguous()?; // [B, N]
+        let fusion_mask = agent_mask
+            .unsqueeze(2)?
+            .broadcast_as((b, n, m))?
+            .contiguous()?
+            .reshape((b, n * m))?;
+        let before_mode2mode = self.before_mode2mode_attn.forward(
+            &fusion.reshape((b, n * m, d))?,
+            Some(&key_padding_bias(&fusion_mask)?),
+        )?;
+        let agent_summary = before_mode2mode.reshape((b, n, m, d))?.mean(2)?;
+        let agent2agent = self
+            .agent2agent_attn
+            .forward(&agent_summary, Some(&key_padding_bias(&agent_mask)?))?; // [B, N, D]
+
+        // Per target agent i, as a batch of B·N.
+        let modal = self.multi_modal_query_embedding.table();
+        let k = modal.dim(0)?;
+        let agent = self.agent_query_embedding.table().narrow(0, 0, n)?;
+        let mode_agent_query = modal.unsqueeze(0)?.broadcast_add(&agent.unsqueeze(1)?)?; // [N, K, D]
+        let last_content = marginal.content.mean(2)?.unsqueeze(2)?; // [B, N, 1, D]
+        let query_fusion = fusion.mean(2)?.unsqueeze(2)?; // [B, N, 1, D]
+        let query = own_tokens(&enc.encodings)?
+            .unsqueeze(2)?
+            .broadcast_add(&mode_agent_query.unsqueeze(0)?)?
+            .broadcast_add(&query_fusion)?
+            .broadcast_add(&last_content)?
+            .reshape((b * n, k, d))?;
+        let kv = Tensor::cat(
+            &[
+                agent2agent
+                    .unsqueeze(1)?
+                    .broadcast_as((b, n, n, d))?
+                    .contiguous()?
+                    .reshape((b * n, n, d))?,
+                enc.encodings.reshape((b * n, s, d))?,
+            ],
+            1,
+        )?;
+        // Mask: the agents' own-token mask (agent i's interaction token masked out), then the
+        // encoding's mask.
+        let own = Tensor::eye(n, DType::F32, enc.masks.device())?.unsqueeze(0)?; // [1, N, N]
+        let interaction_mask = agent_mask
+            .unsqueeze(1)?
+            .broadcast_as((b, n, n))?
+            .broadcast_maximum(&own)?;
+        let mask =
+            Tensor::cat(&[interaction_mask, enc.masks.clone()], 2)?.reshape((b * n, n + s))?;
+        let mode2scene =
+            self.mode2scene_crs_attn
+                .forward(&query, &kv, Some(&key_padding_bias(&mask)?))?;
+        let content = self.after_mode2mode_attn.forward(&mode2scene, None)?;
+        let (local_gmm, scores) = self.decoder.forward(&content)?;
+        let interactions = to_scene_frame(&local_gmm, &current.reshape((b * n, 9))?)?;
+        let t = local_gmm.dim(2)?;
+        Ok(JointOutput {
+            interactions: interactions.reshape((b, n, k, t, 4))?,
+            scores: scores.reshape((b, n, k))?,
+            local_gmm: local_gmm.reshape((b, n, k, t, 4))?,
+            future_encoder,
+            keypoint_encoder,
+            before_mode2mode,
+            agent2agent,
+            mode2scene: mode2scene.reshape((b, n, k, d))?,
+            content: content.reshape((b, n, k, d))?,
+        })
+    }
+}
+
+/// `Decoder`: stage 1, state processing and keypoints, stage 2.
+pub struct Decoder {
+    pre_initial_stage: MarginalInitialDecoder,
+    initial_stage: JointInitialDecoder,
+    agents: usize,
+}
+
+/// Everything the decoder computes.
+pub struct DecoderOutput {
+    /// Stage 1.
+    pub marginal: MarginalOutput,
+    /// [B, N, M, T, 10]
+    pub last_level_traj: Tensor,
+    /// [B, N, M, 3, 4]
+    pub keypoints: Tensor,
+    /// Stage 2.
+    pub joint: JointOutput,
+}
+
+impl Decoder {
+    /// Stage 1.
+    pub fn pre_initial_stage(&self) -> &MarginalInitialDecoder {
+        &self.pre_initial_stage
+    }
+
+    /// Stage 2.
+    pub fn initial_stage(&self) -> &JointInitialDecoder {
+        &self.initial_stage
+    }
+
+    /// Loads both stages.
+    pub fn new(
+        w: &Weights,
+        marginal_modes: usize,
+        joint_modes: usize,
+        agents: usize,
+        future_len: usize,
+    ) -> Result<Self> {
+        Ok(Decoder {
+            pre_initial_stage: MarginalInitialDecoder::new(
+                &w.pp("pre_initial_stage"),
+                marginal_modes,
+                agents,
+                future_len,
+            )?,
+            initial_stage: JointInitialDecoder::new(
+                &w.pp("initial_stage"),
+                joint_modes,
+                agents,
+                future_len,
+            )?,
+            agents,
+        })
+    }
+
+    /// Decodes the encoder's output.
+    pub fn forward(&self, enc: &EncoderOutput) -> Result<DecoderOutput> {
+        let t = enc.agents.dim(2)?;
+        let current = enc.agents.i((.., ..self.agents, t - 1))?.contiguous()?; // [B, N, 9]
+        let marginal = self.pre_initial_stage.forward(enc, &current)?;
+        let last_level_traj = gmm_state_process(&marginal.interactions, &current)?;
+        let keypoints = find_keypoints(&last_level_traj)?;
+        let joint =
+            self.initial_stage
+                .forward(enc, &current, &last_level_traj, &keypoints, &marginal)?;
+        Ok(DecoderOutput {
+            marginal,
+            last_level_traj,
+            keypoints,
+            joint,
+        })
+    }
+}

@@ -1,0 +1,346 @@
+//! `Encoder` of `model/JAM.py` and the encoders of `model/modules_JAM.py` it uses:
+//! `AgentEncoder`, `LaneEncoder`, `CrosswalkEncoder`, then agent-to-agent attention and the
+//! scene transformer (`agent2map_attn`) per target agent — here both target agents at once.
+
+use super::geometry::{inverse_rotate, sine_embed};
+use super::layers::{
+    Activation, D_MODEL, Embedding, Linear, Lstm, Mlp, SelfTransformer, TransformerEncoderLayer,
+    key_padding_bias,
+};
+use super::weights::Weights;
+use crate::error::Result;
+use candle_core::{D, DType, IndexOp, Tensor};
+
+/// Points per map segment (`segment_map`'s stride).
+const SEGMENT: usize = 10;
+
+/// The heading-centred, rotated copy of `traj` that the reference's "inverse_rotate" helpers
+/// make: positions (and velocities) rotated by −heading about the ORIGIN (the translation the
+/// reference subtracts is overwritten), headings minus `h0`. `xy_cols`: the (x, y) column pairs
+/// to rotate, `heading_cols`: the heading columns to centre.
+fn rotate_into_frame(
+    traj: &Tensor,
+    h0: &Tensor,
+    xy_cols: &[usize],
+    heading_cols: &[usize],
+) -> Result<Tensor> {
+    let width = traj.dim(D::Minus1)?;
+    let mut cols: Vec<Tensor> = Vec::with_capacity(width);
+    let mut c = 0;
+    while c < width {
+        if xy_cols.contains(&c) {
+            cols.push(inverse_rotate(&traj.narrow(D::Minus1, c, 2)?, h0)?);
+            c += 2;
+        } else if heading_cols.contains(&c) {
+            cols.push(traj.narrow(D::Minus1, c, 1)?.broadcast_sub(h0)?);
+            c += 1;
+        } else {
+            cols.push(traj.narrow(D::Minus1, c, 1)?);
+            c += 1;
+        }
+    }
+    Ok(Tensor::cat(&cols, D::Minus1)?)
+}
+
+/// `[x, y, cos h, sin h]` of the last dimension's columns 0, 1, 2.
+fn pose_vector(xyh: &Tensor) -> Result<Tensor> {
+    let h = xyh.narrow(D::Minus1, 2, 1)?;
+    Ok(Tensor::cat(
+        &[xyh.narrow(D::Minus1, 0, 2)?, h.cos()?, h.sin()?],
+        D::Minus1,
+    )?)
+}
+
+/// Truncating `.int()` of a float column as embedding indices.
+pub(crate) fn category(col: &Tensor) -> Result<Tensor> {
+    Ok(col.to_dtype(DType::U32)?)
+}
+
+/// `AgentEncoder`: LSTM over the rotated history + type embedding + sine pose embedding.
+pub struct AgentEncoder {
+    pre_mlp: Lstm,
+    type_emb: Embedding,
+}
+
+impl AgentEncoder {
+    /// Loads `pre_mlp` (LSTM 8 → 256, 2 layers) and `type_emb` (4 × 256).
+    pub fn new(w: &Weights) -> Result<Self> {
+        Ok(AgentEncoder {
+            pre_mlp: Lstm::new(&w.pp("pre_mlp"), 8, D_MODEL, 2)?,
+            type_emb: Embedding::new(&w.pp("type_emb"), 4, D_MODEL)?,
+        })
+    }
+
+    /// `traj` [N, T, 9] → (features [N, 256], cur_pos [N, 256]).
+    pub fn forward(&self, traj: &Tensor) -> Result<(Tensor, Tensor)> {
+        let t = traj.dim(1)?;
+        let current = traj.narrow(1, t - 1, 1)?; // [N, 1, 9]
+        let h0 = current.narrow(D::Minus1, 2, 1)?;
+        let rot = rotate_into_frame(traj, &h0, &[0, 3], &[2])?;
+        let cur_pos = sine_embed(&pose_vector(&current.narrow(D::Minus1, 0, 3)?)?)?.squeeze(1)?;
+        let lstm = self
+            .pre_mlp
+            .forward(&rot.narrow(D::Minus1, 0, 8)?.contiguous()?)?;
+        let traj_feature = lstm.i((.., t - 1))?;
+        let type_feature = self.type_emb.forward(&category(&current.i((.., 0, 8))?)?)?;
+        let features = ((traj_feature + type_feature)? + &cur_pos)?;
+        Ok((features, cur_pos))
+    }
+}
+
+/// `LaneEncoder`: per lane point, rotated self/left/right points, speed limit and six
+/// categorical embeddings → MLP, plus the sine pose embedding of the lane's first point.
+pub struct LaneEncoder {
+    self_line: Linear,
+    left_line: Linear,
+    right_line: Linear,
+    speed_limit: Linear,
+    /// (column, table): self_type, left_type, right_type, traffic_light_type,
+    /// interpolating (column 14), stop_sign (column 15).
+    categories: Vec<(usize, Embedding)>,
+    line2type_mlp: Mlp,
+}
+
+impl LaneEncoder {
+    /// Loads the lane encoder's layers.
+    pub fn new(w: &Weights) -> Result<Self> {
+        let tables = [
+            (10, "self_type", 4),
+            (11, "left_type", 11),
+            (12, "right_type", 11),
+            (13, "traffic_light_type", 9),
+            (14, "interpolating", 2),
+            (15, "stop_sign", 2),
+        ];
+        Ok(LaneEncoder {
+            self_line: Linear::new(&w.pp("self_line"), 3, 128)?,
+            left_line: Linear::new(&w.pp("left_line"), 3, 128)?,
+            right_line: Linear::new(&w.pp("right_line"), 3, 128)?,
+            speed_limit: Linear::new(&w.pp("speed_limit"), 1, 64)?,
+            categories: tables
+                .iter()
+                .map(|&(col, name, n)| Ok((col, Embedding::new(&w.pp(name), n, 64)?)))
+                .collect::<Result<_>>()?,
+            line2type_mlp: Mlp::new(
+                &w.pp("line2type_mlp"),
+                &[(0, 512, 384), (2, 384, 256)],
+                Activation::Relu,
+            )?,
+        })
+    }
+
+    /// `lanes` [L, P, 17] → (features [L, P, 256], cur_pos [L, 256]).
+    pub fn forward(&self, lanes: &Tensor) -> Result<(Tensor, Tensor)> {
+        let first = lanes.narrow(1, 0, 1)?; // [L, 1, 17]
+        let h0 = first.narrow(D::Minus1, 2, 1)?;
+        let rot = rotate_into_frame(&lanes.narrow(D::Minus1, 0, 9)?, &h0, &[0, 3, 6], &[2, 5, 8])?;
+        let self_line = self.self_line.forward(&rot.narrow(D::Minus1, 0, 3)?)?;
+        let left_line = self.left_line.forward(&rot.narrow(D::Minus1, 3, 3)?)?;
+        let right_line = self.right_line.forward(&rot.narrow(D::Minus1, 6, 3)?)?;
+        let speed_limit = self.speed_limit.forward(&lanes.narrow(D::Minus1, 9, 1)?)?;
+        let mut lane_attr: Option<Tensor> = None;
+        for (col, table) in &self.categories {
+            let e = table.forward(&category(
+                &lanes.narrow(D::Minus1, *col, 1)?.squeeze(D::Minus1)?,
+            )?)?;
+            lane_attr = Some(match lane_attr {
+                None => e,
+                Some(acc) => (acc + e)?,
+            });
+        }
+        let lane_attr = lane_attr.ok_or_else(|| crate::Error::Config("no lane tables".into()))?;
+        let embedding = Tensor::cat(
+            &[self_line, left_line, right_line, speed_limit, lane_attr],
+            D::Minus1,
+        )?;
+        let line2type = self.line2type_mlp.forward(&embedding)?;
+        let cur_pos = sine_embed(&pose_vector(&first.narrow(D::Minus1, 0, 3)?)?)?;
+        Ok((line2type.broadcast_add(&cur_pos)?, cur_pos.squeeze(1)?))
+    }
+}
+
+/// `CrosswalkEncoder`: rotated points → point net, plus the first point's sine embedding.
+pub struct CrosswalkEncoder {
+    point_net: Mlp,
+}
+
+impl CrosswalkEncoder {
+    /// Loads `point_net` (3 → 64 → 128 → 256).
+    pub fn new(w: &Weights) -> Result<Self> {
+        Ok(CrosswalkEncoder {
+            point_net: Mlp::new(
+                &w.pp("point_net"),
+                &[(0, 3, 64), (2, 64, 128), (4, 128, 256)],
+                Activation::Relu,
+            )?,
+        })
+    }
+
+    /// `crosswalks` [C, P, 3] → (features [C, P, 256], cur_pos [C, 256]).
+    pub fn forward(&self, crosswalks: &Tensor) -> Result<(Tensor, Tensor)> {
+        let first = crosswalks.narrow(1, 0, 1)?;
+        let h0 = first.narrow(D::Minus1, 2, 1)?;
+        let rot = rotate_into_frame(crosswalks, &h0, &[0], &[2])?;
+        let embedding = self.point_net.forward(&rot)?;
+        let cur_pos = sine_embed(&pose_vector(&first)?)?;
+        Ok((embedding.broadcast_add(&cur_pos)?, cur_pos.squeeze(1)?))
+    }
+}
+
+/// `Encoder.segment_map`: zero the features of padding points (x exactly 0), max-pool each
+/// run of 10 points; a segment is padding when all its points are.
+/// `map` [N, E, P, F], `features` [N, E, P, 256] → ([N, E·P/10, 256], mask [N, E·P/10]).
+pub fn segment_map(map: &Tensor, features: &Tensor) -> Result<(Tensor, Tensor)> {
+    let (n, e, p, _) = map.dims4()?;
+    let d = features.dim(D::Minus1)?;
+    let padding = map.narrow(D::Minus1, 0, 1)?.eq(0.0f32)?; // [N, E, P, 1] u8
+    let valid = padding.eq(0u8)?.to_dtype(features.dtype())?;
+    let zeroed = features.broadcast_mul(&valid)?;
+    let pooled = zeroed.reshape((n, e * p / SEGMENT, SEGMENT, d))?.max(2)?;
+    let mask = padding
+        .reshape((n, e * p / SEGMENT, SEGMENT))?
+        .min(D::Minus1)?
+        .to_dtype(DType::F32)?;
+    Ok((pooled, mask))
+}
+
+/// What the encoder hands to the decoder.
+pub struct EncoderOutput {
+    /// [B, A, T, 9]: ego then neighbours, as given.
+    pub agents: Tensor,
+    /// [B, 2, S, 256]: the scene transformer's output per target agent.
+    pub encodings: Tensor,
+    /// [B, 2, S]: 1.0 where a token is padding.
+    pub masks: Tensor,
+    /// Intermediates, for golden tests and inspection.
+    pub trace: EncoderTrace,
+}
+
+/// The encoder's intermediates, named as in the golden files' `mid.*`.
+pub struct EncoderTrace {
+    /// [B, A, 256]
+    pub agent_features: Tensor,
+    /// [B, A, 256]
+    pub agent_cur_pos: Tensor,
+    /// [B, A]
+    pub agent_mask: Tensor,
+    /// [B, A, 256]
+    pub agent2agent: Tensor,
+    /// [B, 2, 6, 100, 256]
+    pub lane_features: Tensor,
+    /// [B, 2, 6, 256]
+    pub lane_cur_pos: Tensor,
+    /// [B, 2, 4, 50, 256]
+    pub crosswalk_features: Tensor,
+    /// [B, 2, 4, 256]
+    pub crosswalk_cur_pos: Tensor,
+    /// [B, 2, S, 256]
+    pub fusion_input: Tensor,
+    /// Each scene-transformer layer's output, [B, 2, S, 256].
+    pub agent2map_layers: Vec<Tensor>,
+}
+
+/// `Encoder`.
+pub struct Encoder {
+    agent_encoder: AgentEncoder,
+    lane_encoder: LaneEncoder,
+    crosswalk_encoder: CrosswalkEncoder,
+    agent2agent_attn: SelfTransformer,
+    agent2map_attn: Vec<TransformerEncoderLayer>,
+}
+
+impl Encoder {
+    /// Loads the encoder with `layers` scene-transformer layers.
+    pub fn new(w: &Weights, layers: usize) -> Result<Self> {
+        Ok(Encoder {
+            agent_encoder: AgentEncoder::new(&w.pp("agent_encoder"))?,
+            lane_encoder: LaneEncoder::new(&w.pp("lane_encoder"))?,
+            crosswalk_encoder: CrosswalkEncoder::new(&w.pp("crosswalk_encoder"))?,
+            agent2agent_attn: SelfTransformer::new(&w.pp("agent2agent_attn"))?,
+            agent2map_attn: (0..layers)
+                .map(|i| TransformerEncoderLayer::new(&w.pp(format!("agent2map_attn.layers.{i}"))))
+                .collect::<Result<_>>()?,
+        })
+    }
+
+    /// Encodes a batch. `ego` [B, T, 9], `neighbors` [B, A−1, T, 9], `lanes` [B, 2, E, P, 17],
+    /// `crosswalks` [B, 2, C, Q, 3].
+    pub fn forward(
+        &self,
+        ego: &Tensor,
+        neighbors: &Tensor,
+        lanes: &Tensor,
+        crosswalks: &Tensor,
+    ) -> Result<EncoderOutput> {
+        let agents = Tensor::cat(&[ego.unsqueeze(1)?, neighbors.clone()], 1)?;
+        let (b, a, t, f) = agents.dims4()?;
+        let (_, n, e, p, lf) = lanes.dims5()?;
+        let (_, _, c, q, cf) = crosswalks.dims5()?;
+
+        // Agents: every history of every agent in one LSTM call.
+        let (agent_features, agent_cur_pos) =
+            self.agent_encoder
+                .forward(&agents.reshape((b * a, t, f))?)?;
+        let agent_features = agent_features.reshape((b, a, D_MODEL))?;
+        let agent_cur_pos = agent_cur_pos.reshape((b, a, D_MODEL))?;
+        let agent_mask = agents
+            .i((.., .., t - 1))?
+            .sum(D::Minus1)?
+            .eq(0.0f32)?
+            .to_dtype(DType::F32)?;
+        let agent2agent = self
+            .agent2agent_attn
+            .forward(&agent_features, Some(&key_padding_bias(&agent_mask)?))?;
+
+        // Map: every target agent's lanes and crosswalks at once.
+        let (lane_features, lane_cur_pos) =
+            self.lane_encoder
+                .forward(&lanes.reshape((b * n * e, p, lf))?)?;
+        let (cw_features, cw_cur_pos) = self
+            .crosswalk_encoder
+            .forward(&crosswalks.reshape((b * n * c, q, cf))?)?;
+        let lane_features = lane_features.reshape((b * n, e, p, D_MODEL))?;
+        let cw_features = cw_features.reshape((b * n, c, q, D_MODEL))?;
+        let (lane_tokens, lane_mask) =
+            segment_map(&lanes.reshape((b * n, e, p, lf))?, &lane_features)?;
+        let (cw_tokens, cw_mask) =
+            segment_map(&crosswalks.reshape((b * n, c, q, cf))?, &cw_features)?;
+
+        // Scene transformer, both target agents as one batch of B·2.
+        let per_target = |x: &Tensor| -> Result<Tensor> {
+            let mut dims = x.dims().to_vec();
+            dims.insert(1, n);
+            let x = x.unsqueeze(1)?.broadcast_as(dims.as_slice())?;
+            dims.remove(0);
+            dims[0] = b * n;
+            Ok(x.contiguous()?.reshape(dims)?)
+        };
+        let fusion_input = Tensor::cat(&[per_target(&agent2agent)?, lane_tokens, cw_tokens], 1)?;
+        let fusion_mask = Tensor::cat(&[per_target(&agent_mask)?, lane_mask, cw_mask], 1)?;
+        let bias = key_padding_bias(&fusion_mask)?;
+        let s = fusion_input.dim(1)?;
+        let mut x = fusion_input.clone();
+        let mut agent2map_layers = Vec::with_capacity(self.agent2map_attn.len());
+        for layer in &self.agent2map_attn {
+            x = layer.forward(&x, Some(&bias))?;
+            agent2map_layers.push(x.reshape((b, n, s, D_MODEL))?);
+        }
+        Ok(EncoderOutput {
+            agents,
+            encodings: x.reshape((b, n, s, D_MODEL))?,
+            masks: fusion_mask.reshape((b, n, s))?,
+            trace: EncoderTrace {
+                agent_features,
+                agent_cur_pos,
+                agent_mask,
+                agent2agent,
+                lane_features: lane_features.reshape((b, n, e, p, D_MODEL))?,
+                lane_cur_pos: lane_cur_pos.reshape((b, n, e, D_MODEL))?,
+                crosswalk_features: cw_features.reshape((b, n, c, q, D_MODEL))?,
+                crosswalk_cur_pos: cw_cur_pos.reshape((b, n, c, D_MODEL))?,
+                fusion_input: fusion_input.reshape((b, n, s, D_MODEL))?,
+                agent2map_layers,
+            },
+        })
+    }
+}

@@ -1,0 +1,424 @@
+//! The building blocks the reference takes from `torch.nn`: Linear, Sequential MLPs,
+//! Embedding, LayerNorm, a two-layer LSTM, MultiheadAttention, and the reference's
+//! `SelfTransformer` / `CrossTransformer` / `nn.TransformerEncoderLayer` blocks.
+
+use super::weights::Weights;
+use crate::error::Result;
+use candle_core::{D, Module, Tensor};
+
+/// Model width of every attention block.
+pub const D_MODEL: usize = 256;
+/// Attention heads of every attention block.
+pub const HEADS: usize = 8;
+/// Feed-forward width of every attention block.
+pub const D_FF: usize = 4 * D_MODEL;
+/// LayerNorm epsilon (PyTorch's default).
+const LN_EPS: f64 = 1e-5;
+
+/// `nn.Linear` over inputs of any rank (the weight is kept transposed for the GEMM).
+#[derive(Clone)]
+pub struct Linear {
+    weight_t: Tensor,
+    bias: Tensor,
+    out: usize,
+}
+
+impl Linear {
+    /// Loads `weight` [out, in] and `bias` [out] under `w`.
+    pub fn new(w: &Weights, inp: usize, out: usize) -> Result<Self> {
+        let weight_t = w.get("weight", &[out, inp])?.t()?.contiguous()?;
+        let bias = w.get("bias", &[out])?;
+        Ok(Linear {
+            weight_t,
+            bias,
+            out,
+        })
+    }
+
+    /// From an explicit weight [out, in] and bias [out] (slices of a packed projection).
+    pub fn from_parts(weight: &Tensor, bias: &Tensor) -> Result<Self> {
+        let out = weight.dim(0)?;
+        Ok(Linear {
+            weight_t: weight.t()?.contiguous()?,
+            bias: bias.clone(),
+            out,
+        })
+    }
+
+    /// `x @ weightᵀ + bias` over the last dimension.
+    pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
+        let dims = x.dims();
+        let inp = dims[dims.len() - 1];
+        let rows = x.elem_count() / inp.max(1);
+        let y = x
+            .reshape((rows, inp))?
+            .matmul(&self.weight_t)?
+            .broadcast_add(&self.bias)?;
+        let mut out_dims = dims.to_vec();
+        *out_dims.last_mut().unwrap_or(&mut 0) = self.out;
+        Ok(y.reshape(out_dims)?)
+    }
+}
+
+/// The activation between the layers of an [`Mlp`].
+#[derive(Clone, Copy, Debug)]
+pub enum Activation {
+    /// `nn.ReLU`
+    Relu,
+    /// `nn.ELU` (alpha 1)
+    Elu,
+    /// `nn.GELU` / `F.gelu`: the exact (erf) form.
+    Gelu,
+}
+
+impl Activation {
+    fn apply(self, x: &Tensor) -> Result<Tensor> {
+        Ok(match self {
+            Activation::Relu => x.relu()?,
+            Activation::Elu => x.elu(1.0)?,
+            Activation::Gelu => x.gelu_erf()?,
+        })
+    }
+}
+
+/// An `nn.Sequential` of Linear layers with one activation between them (dropouts are
+/// inactive at inference). `layers` gives each Linear's index in the Sequential and its sizes.
+#[derive(Clone)]
+pub struct Mlp {
+    layers: Vec<Linear>,
+    act: Activation,
+}
+
+impl Mlp {
+    /// Loads the Linears at `(index, in, out)` under `w`.
+    pub fn new(w: &Weights, layers: &[(usize, usize, usize)], act: Activation) -> Result<Self> {
+        let layers = layers
+            .iter()
+            .map(|&(i, inp, out)| Linear::new(&w.pp(i), inp, out))
+            .collect::<Result<_>>()?;
+        Ok(Mlp { layers, act })
+    }
+
+    /// The same layers with their weights in `dtype`.
+    pub fn to_dtype(&self, dtype: candle_core::DType) -> Result<Self> {
+        let layers = self
+            .layers
+            .iter()
+            .map(|l| {
+                Ok(Linear {
+                    weight_t: l.weight_t.to_dtype(dtype)?,
+                    bias: l.bias.to_dtype(dtype)?,
+                    out: l.out,
+                })
+            })
+            .collect::<Result<_>>()?;
+        Ok(Mlp {
+            layers,
+            act: self.act,
+        })
+    }
+
+    /// Linear, activation, Linear, ... (no activation after the last).
+    pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
+        let mut x = x.clone();
+        for (i, layer) in self.layers.iter().enumerate() {
+            if i > 0 {
+                x = self.act.apply(&x)?;
+            }
+            x = layer.forward(&x)?;
+        }
+        Ok(x)
+    }
+}
+
+/// `nn.Embedding`.
+#[derive(Clone)]
+pub struct Embedding {
+    weight: Tensor,
+}
+
+impl Embedding {
+    /// Loads `weight` [n, dim].
+    pub fn new(w: &Weights, n: usize, dim: usize) -> Result<Self> {
+        Ok(Embedding {
+            weight: w.get("weight", &[n, dim])?,
+        })
+    }
+
+    /// The whole table [n, dim].
+    pub fn table(&self) -> &Tensor {
+        &self.weight
+    }
+
+    /// Looks up u32 `indices` of any shape → [..., dim].
+    pub fn forward(&self, indices: &Tensor) -> Result<Tensor> {
+        let mut dims = indices.dims().to_vec();
+        dims.push(self.weight.dim(1)?);
+        Ok(self
+            .weight
+            .index_select(&indices.flatten_all()?, 0)?
+            .reshape(dims)?)
+    }
+}
+
+/// `nn.LayerNorm` (eps 1e-5).
+pub fn layer_norm(w: &Weights) -> Result<candle_nn::LayerNorm> {
+    Ok(candle_nn::LayerNorm::new(
+        w.get("weight", &[D_MODEL])?,
+        w.get("bias", &[D_MODEL])?,
+        LN_EPS,
+    ))
+}
+
+/// One `nn.LSTM` layer (gate order i, f, g, o; `bias_ih` and `bias_hh` both applied).
+#[derive(Clone)]
+struct LstmLayer {
+    input: Linear,
+    hidden_t: Tensor,
+    hidden: usize,
+}
+
+/// A multi-layer `nn.LSTM(batch_first=True)` run over all sequences of a batch at once.
+#[derive(Clone)]
+pub struct Lstm {
+    layers: Vec<LstmLayer>,
+}
+
+impl Lstm {
+    /// Loads `num_layers` layers (`weight_ih_l{k}`, `weight_hh_l{k}`, `bias_ih_l{k}`,
+    /// `bias_hh_l{k}`).
+    pub fn new(w: &Weights, inp: usize, hidden: usize, num_layers: usize) -> Result<Self> {
+        let layers = (0..num_layers)
+            .map(|k| {
+                let inp = if k == 0 { inp } else { hidden };
+                let w_ih = w.get(&format!("weight_ih_l{k}"), &[4 * hidden, inp])?;
+                let w_hh = w.get(&format!("weight_hh_l{k}"), &[4 * hidden, hidden])?;
+                let b_ih = w.get(&format!("bias_ih_l{k}"), &[4 * hidden])?;
+                let b_hh = w.get(&format!("bias_hh_l{k}"), &[4 * hidden])?;
+                Ok(LstmLayer {
+                    input: Linear::from_parts(&w_ih, &(b_ih + b_hh)?)?,
+                    hidden_t: w_hh.t()?.contiguous()?,
+                    hidden,
+                })
+            })
+            .collect::<Result<_>>()?;
+        Ok(Lstm { layers })
+    }
+
+    /// `x` [N, T, in] → the last layer's output at every step [N, T, hidden].
+    pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
+        let mut seq = x.clone();
+        for layer in &self.layers {
+            let (n, t, _) = seq.dims3()?;
+            let h_size = layer.hidden;
+            // The input projection of every step in one GEMM.
+            let gates_x = layer.input.forward(&seq)?;
+            let mut h = Tensor::zeros((n, h_size), x.dtype(), x.device())?;
+            let mut c = h.clone();
+            let mut outs = Vec::with_capacity(t);
+            for step in 0..t {
+                let gates =
+                    (gates_x.narrow(1, step, 1)?.squeeze(1)? + h.matmul(&layer.hidden_t)?)?;
+                let i = candle_nn::ops::sigmoid(&gates.narrow(1, 0, h_size)?)?;
+                let f = candle_nn::ops::sigmoid(&gates.narrow(1, h_size, h_size)?)?;
+                let g = gates.narrow(1, 2 * h_size, h_size)?.tanh()?;
+                let o = candle_nn::ops::sigmoid(&gates.narrow(1, 3 * h_size, h_size)?)?;
+                c = ((f * &c)? + (i * g)?)?;
+                h = (o * c.tanh()?)?;
+                outs.push(h.clone());
+            }
+            seq = Tensor::stack(&outs, 1)?;
+        }
+        Ok(seq)
+    }
+}
+
+/// An additive key-padding bias from a mask (1 = padding): 0 for valid keys, −∞ for padding,
+/// as PyTorch turns a boolean `key_padding_mask` into. [B, L] → [B, 1, 1, L].
+pub fn key_padding_bias(mask: &Tensor) -> Result<Tensor> {
+    let (b, l) = mask.dims2()?;
+    let zeros = Tensor::zeros((b, l), candle_core::DType::F32, mask.device())?;
+    let neg = Tensor::full(f32::NEG_INFINITY, (b, l), mask.device())?;
+    Ok(mask
+        .ne(0.0f32)?
+        .where_cond(&neg, &zeros)?
+        .reshape((b, 1, 1, l))?)
+}
+
+/// `nn.MultiheadAttention(256, 8, batch_first=True)` with a packed `in_proj`.
+#[derive(Clone)]
+pub struct MultiheadAttention {
+    q: Linear,
+    k: Linear,
+    v: Linear,
+    qkv: Linear,
+    out_proj: Linear,
+}
+
+impl MultiheadAttention {
+    /// Loads `in_proj_weight` [768, 256], `in_proj_bias` [768] and `out_proj`.
+    pub fn new(w: &Weights) -> Result<Self> {
+        let in_w = w.get("in_proj_weight", &[3 * D_MODEL, D_MODEL])?;
+        let in_b = w.get("in_proj_bias", &[3 * D_MODEL])?;
+        let part = |i: usize| -> Result<Linear> {
+            Linear::from_parts(
+                &in_w.narrow(0, i * D_MODEL, D_MODEL)?,
+                &in_b.narrow(0, i * D_MODEL, D_MODEL)?,
+            )
+        };
+        Ok(MultiheadAttention {
+            q: part(0)?,
+            k: part(1)?,
+            v: part(2)?,
+            qkv: Linear::from_parts(&in_w, &in_b)?,
+            out_proj: Linear::new(&w.pp("out_proj"), D_MODEL, D_MODEL)?,
+        })
+    }
+
+    fn heads(x: &Tensor) -> Result<Tensor> {
+        let (b, l, _) = x.dims3()?;
+        Ok(x.reshape((b, l, HEADS, D_MODEL / HEADS))?
+            .transpose(1, 2)?
+            .contiguous()?)
+    }
+
+    fn attend(&self, q: &Tensor, k: &Tensor, v: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
+        let (b, lq, _) = q.dims3()?;
+        let scale = 1.0 / ((D_MODEL / HEADS) as f64).sqrt();
+        let (q, k, v) = (Self::heads(q)?, Self::heads(k)?, Self::heads(v)?);
+        let mut scores = (q.matmul(&k.t()?)? * scale)?;
+        if let Some(bias) = bias {
+            scores = scores.broadcast_add(bias)?;
+        }
+        let attn = candle_nn::ops::softmax_last_dim(&scores)?;
+        let out = attn
+            .matmul(&v)?
+            .transpose(1, 2)?
+            .reshape((b, lq, D_MODEL))?;
+        self.out_proj.forward(&out)
+    }
+
+    /// Self-attention of `x` [B, L, 256]; `bias` from [`key_padding_bias`].
+    pub fn self_attention(&self, x: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
+        let qkv = self.qkv.forward(x)?;
+        let q = qkv.narrow(D::Minus1, 0, D_MODEL)?;
+        let k = qkv.narrow(D::Minus1, D_MODEL, D_MODEL)?;
+        let v = qkv.narrow(D::Minus1, 2 * D_MODEL, D_MODEL)?;
+        self.attend(&q, &k, &v, bias)
+    }
+
+    /// Attention of `query` [B, Lq, 256] over `kv` [B, Lk, 256] (key = value = `kv`).
+    pub fn cross_attention(
+        &self,
+        query: &Tensor,
+        kv: &Tensor,
+        bias: Option<&Tensor>,
+    ) -> Result<Tensor> {
+        let q = self.q.forward(query)?;
+        let k = self.k.forward(kv)?;
+        let v = self.v.forward(kv)?;
+        self.attend(&q, &k, &v, bias)
+    }
+}
+
+/// The feed-forward of the reference's transformer blocks: Linear, GELU (erf), Linear.
+fn ffn(w: &Weights, first: &str, second: &str) -> Result<(Linear, Linear)> {
+    Ok((
+        Linear::new(&w.pp(first), D_MODEL, D_FF)?,
+        Linear::new(&w.pp(second), D_FF, D_MODEL)?,
+    ))
+}
+
+fn ffn_forward(ffn: &(Linear, Linear), x: &Tensor) -> Result<Tensor> {
+    ffn.1.forward(&ffn.0.forward(x)?.gelu_erf()?)
+}
+
+/// The reference's `SelfTransformer`: `norm_1(attn + x)`, then `norm_2(ffn + ·)`.
+#[derive(Clone)]
+pub struct SelfTransformer {
+    self_attention: MultiheadAttention,
+    norm_1: candle_nn::LayerNorm,
+    norm_2: candle_nn::LayerNorm,
+    ffn: (Linear, Linear),
+}
+
+impl SelfTransformer {
+    /// Loads `self_attention`, `norm_1`, `norm_2`, `ffn.0`, `ffn.3`.
+    pub fn new(w: &Weights) -> Result<Self> {
+        Ok(SelfTransformer {
+            self_attention: MultiheadAttention::new(&w.pp("self_attention"))?,
+            norm_1: layer_norm(&w.pp("norm_1"))?,
+            norm_2: layer_norm(&w.pp("norm_2"))?,
+            ffn: ffn(w, "ffn.0", "ffn.3")?,
+        })
+    }
+
+    /// `x` [B, L, 256], `bias` from [`key_padding_bias`].
+    pub fn forward(&self, x: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
+        let attn = self.self_attention.self_attention(x, bias)?;
+        let attn = self.norm_1.forward(&(attn + x)?)?;
+        Ok(self
+            .norm_2
+            .forward(&(ffn_forward(&self.ffn, &attn)? + attn)?)?)
+    }
+}
+
+/// The reference's `CrossTransformer`: `norm_1(attn)` — no residual from the query — then
+/// `norm_2(ffn + ·)`.
+#[derive(Clone)]
+pub struct CrossTransformer {
+    cross_attention: MultiheadAttention,
+    norm_1: candle_nn::LayerNorm,
+    norm_2: candle_nn::LayerNorm,
+    ffn: (Linear, Linear),
+}
+
+impl CrossTransformer {
+    /// Loads `cross_attention`, `norm_1`, `norm_2`, `ffn.0`, `ffn.3`.
+    pub fn new(w: &Weights) -> Result<Self> {
+        Ok(CrossTransformer {
+            cross_attention: MultiheadAttention::new(&w.pp("cross_attention"))?,
+            norm_1: layer_norm(&w.pp("norm_1"))?,
+            norm_2: layer_norm(&w.pp("norm_2"))?,
+            ffn: ffn(w, "ffn.0", "ffn.3")?,
+        })
+    }
+
+    /// `query` [B, Lq, 256] over `kv` [B, Lk, 256].
+    pub fn forward(&self, query: &Tensor, kv: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
+        let attn = self.cross_attention.cross_attention(query, kv, bias)?;
+        let attn = self.norm_1.forward(&attn)?;
+        Ok(self
+            .norm_2
+            .forward(&(ffn_forward(&self.ffn, &attn)? + attn)?)?)
+    }
+}
+
+/// `nn.TransformerEncoderLayer(256, 8, 1024, gelu, batch_first=True)`, post-norm.
+#[derive(Clone)]
+pub struct TransformerEncoderLayer {
+    self_attn: MultiheadAttention,
+    norm1: candle_nn::LayerNorm,
+    norm2: candle_nn::LayerNorm,
+    ffn: (Linear, Linear),
+}
+
+impl TransformerEncoderLayer {
+    /// Loads `self_attn`, `linear1`, `linear2`, `norm1`, `norm2`.
+    pub fn new(w: &Weights) -> Result<Self> {
+        Ok(TransformerEncoderLayer {
+            self_attn: MultiheadAttention::new(&w.pp("self_attn"))?,
+            norm1: layer_norm(&w.pp("norm1"))?,
+            norm2: layer_norm(&w.pp("norm2"))?,
+            ffn: ffn(w, "linear1", "linear2")?,
+        })
+    }
+
+    /// `x` [B, L, 256], `bias` from [`key_padding_bias`].
+    pub fn forward(&self, x: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
+        let x = self
+            .norm1
+            .forward(&(x + self.self_attn.self_attention(x, bias)?)?)?;
+        Ok(self.norm2.forward(&(&x + ffn_forward(&self.ffn, &x)?)?)?)
+    }
+}
