@@ -201,6 +201,18 @@ impl Jam {
         Self::new(Weights::from_checkpoint(path, DType::F32, device)?)
     }
 
+    /// Writes the weights as safetensors (reference key names, floats as `dtype`) with the
+    /// configuration as JSON under the metadata key `jam_config`.
+    pub fn export_safetensors(&self, path: &Path, dtype: DType) -> Result<()> {
+        let mut metadata = std::collections::HashMap::new();
+        metadata.insert("format".to_string(), "pt".to_string());
+        metadata.insert(
+            "jam_config".to_string(),
+            serde_json::to_string(&self.config)?,
+        );
+        self.weights.save_safetensors(path, dtype, metadata)
+    }
+
     /// The inferred configuration.
     pub fn config(&self) -> &JamConfig {
         &self.config

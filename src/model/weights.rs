@@ -132,6 +132,30 @@ impl Weights {
         self.tensors.keys()
     }
 
+    /// Writes every tensor to a safetensors file, float tensors as `dtype` (integer buffers as
+    /// they are), with `metadata` in the header; keys sorted, reference names, no prefix.
+    pub fn save_safetensors(
+        &self,
+        path: &Path,
+        dtype: DType,
+        metadata: HashMap<String, String>,
+    ) -> Result<()> {
+        let mut names: Vec<&String> = self.tensors.keys().collect();
+        names.sort();
+        let mut out = Vec::with_capacity(names.len());
+        for name in names {
+            let t = &self.tensors[name];
+            let t = if t.dtype().is_float() {
+                t.to_dtype(dtype)?
+            } else {
+                t.clone()
+            };
+            out.push((name.clone(), t.to_device(&Device::Cpu)?.contiguous()?));
+        }
+        safetensors::serialize_to_file(out, Some(metadata), path)
+            .map_err(|e| Error::format(path, format!("writing safetensors: {e}")))
+    }
+
     /// The whole map, for export.
     pub fn tensors(&self) -> &HashMap<String, Tensor> {
         &self.tensors

@@ -1,5 +1,7 @@
 //! `jam`: command-line front end of the jam crate.
 
+mod export;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
@@ -11,11 +13,16 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Convert a reference checkpoint (.pth) to safetensors.
+    ExportWeights(export::Args),
+}
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result: jam::Result<()> = match cli.command {};
+    let result = match cli.command {
+        Command::ExportWeights(args) => export::run(args),
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
