@@ -236,3 +236,33 @@ impl JointModes {
 pub fn step_at_seconds(seconds: f32) -> usize {
     (((seconds / STEP_SECONDS).round() as usize).clamp(1, FUTURE)) - 1
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Worked by hand: from (0, 0) heading 0.3, steps (1, 0), (1, 0) (standing), (1, 1):
+    /// speeds 10, 0, 10 m/s; headings 0, 0 (kept), π/2; std = exp(clamp(raw, 0, 5)).
+    #[test]
+    fn derived_heading_speed_and_std() {
+        let raw = [1.0, 0.0, -1.0, 0.5, 1.0, 0.0, 7.0, 0.0, 1.0, 1.0, 0.0, 0.0];
+        let p = trajectory(&raw, (0.0, 0.0, 0.3));
+        assert!((p[0].speed - 10.0).abs() < 1e-5 && p[0].heading.abs() < 1e-7);
+        assert_eq!(p[0].std_x, 1.0);
+        assert!((p[0].std_y - 0.5f32.exp()).abs() < 1e-6);
+        assert_eq!(p[1].speed, 0.0);
+        assert_eq!(p[1].heading, 0.0);
+        assert!((p[1].std_x - 5.0f32.exp()).abs() < 1e-3);
+        assert!((p[2].heading - std::f32::consts::FRAC_PI_2).abs() < 1e-6);
+        assert!((p[2].speed - 10.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn softmax_sums_to_one() {
+        let p = softmax(&[1.0, 2.0, 3.0]);
+        // e^-2, e^-1, 1 over their sum.
+        let z = (-2f32).exp() + (-1f32).exp() + 1.0;
+        assert!((p[2] - 1.0 / z).abs() < 1e-7);
+        assert!((p.iter().sum::<f32>() - 1.0).abs() < 1e-6);
+    }
+}
