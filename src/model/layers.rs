@@ -206,30 +206,63 @@ impl Lstm {
     }
 
     /// `x` [N, T, in] → the last layer's output at every step [N, T, hidden].
+    ///
+    /// Each layer projects every step's input in one GEMM, then steps the recurrence: one GEMM
+    /// for `h @ W_hhᵀ` per step and the gate arithmetic in one pass over the batch.
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
         let mut seq = x.clone();
         for layer in &self.layers {
-            let (n, t, _) = seq.dims3()?;
-            let h_size = layer.hidden;
-            // The input projection of every step in one GEMM.
-            let gates_x = layer.input.forward(&seq)?;
-            let mut h = Tensor::zeros((n, h_size), x.dtype(), x.device())?;
-            let mut c = h.clone();
-            let mut outs = Vec::with_capacity(t);
-            for step in 0..t {
-                let gates =
-                    (gates_x.narrow(1, step, 1)?.squeeze(1)? + h.matmul(&layer.hidden_t)?)?;
-                let i = candle_nn::ops::sigmoid(&gates.narrow(1, 0, h_size)?)?;
-                let f = candle_nn::ops::sigmoid(&gates.narrow(1, h_size, h_size)?)?;
-                let g = gates.narrow(1, 2 * h_size, h_size)?.tanh()?;
-                let o = candle_nn::ops::sigmoid(&gates.narrow(1, 3 * h_size, h_size)?)?;
-                c = ((f * &c)? + (i * g)?)?;
-                h = (o * c.tanh()?)?;
-                outs.push(h.clone());
-            }
-            seq = Tensor::stack(&outs, 1)?;
+            seq = layer.forward(&seq)?;
         }
         Ok(seq)
+    }
+}
+
+fn sigmoid(v: f32) -> f32 {
+    1.0 / (1.0 + (-v).exp())
+}
+
+impl LstmLayer {
+    fn forward(&self, seq: &Tensor) -> Result<Tensor> {
+        let (n, t, _) = seq.dims3()?;
+        let hs = self.hidden;
+        let gates_x = self
+            .input
+            .forward(seq)?
+            .to_dtype(candle_core::DType::F32)?
+            .flatten_all()?
+            .to_vec1::<f32>()?; // [N, T, 4H]
+        let mut h = vec![0f32; n * hs];
+        let mut c = vec![0f32; n * hs];
+        let mut out = vec![0f32; n * t * hs];
+        for step in 0..t {
+            let hw = if step == 0 {
+                vec![0f32; n * 4 * hs]
+            } else {
+                Tensor::from_slice(&h, (n, hs), seq.device())?
+                    .to_dtype(self.hidden_t.dtype())?
+                    .matmul(&self.hidden_t)?
+                    .to_dtype(candle_core::DType::F32)?
+                    .flatten_all()?
+                    .to_vec1::<f32>()?
+            };
+            for r in 0..n {
+                let gx = &gates_x[(r * t + step) * 4 * hs..(r * t + step + 1) * 4 * hs];
+                let gh = &hw[r * 4 * hs..(r + 1) * 4 * hs];
+                for j in 0..hs {
+                    let i = sigmoid(gx[j] + gh[j]);
+                    let f = sigmoid(gx[hs + j] + gh[hs + j]);
+                    let g = (gx[2 * hs + j] + gh[2 * hs + j]).tanh();
+                    let o = sigmoid(gx[3 * hs + j] + gh[3 * hs + j]);
+                    let cell = f * c[r * hs + j] + i * g;
+                    c[r * hs + j] = cell;
+                    h[r * hs + j] = o * cell.tanh();
+                }
+                out[(r * t + step) * hs..(r * t + step + 1) * hs]
+                    .copy_from_slice(&h[r * hs..(r + 1) * hs]);
+            }
+        }
+        Ok(Tensor::from_vec(out, (n, t, hs), seq.device())?.to_dtype(seq.dtype())?)
     }
 }
 
