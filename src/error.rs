@@ -56,6 +56,9 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+    /// Drawing or encoding a picture failed.
+    #[error("rendering failed: {0}")]
+    Render(String),
     /// An error from candle.
     #[error(transparent)]
     Candle(#[from] candle_core::Error),

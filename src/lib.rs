@@ -17,6 +17,7 @@ pub mod error;
 pub mod model;
 pub mod modes;
 pub mod predictor;
+pub mod render;
 pub mod scene;
 
 pub use error::{Error, Result};

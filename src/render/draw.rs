@@ -1,0 +1,502 @@
+//! Drawing a [`RenderInput`] on any plotters back end, back to front: map, other agents,
+//! ground truth, joint modes, target agents, legend.
+
+use super::input::{AgentRole, FeatureKind, RenderAgent, RenderInput, SignalState};
+use super::style::{self, RenderOptions};
+use crate::error::{Error, Result};
+use glam::Vec2;
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// The one font, registered with plotters under this family name (see [`super::font`]).
+const FONT: &str = "monospace";
+/// Legend text size (px).
+const TEXT_SIZE: f64 = 15.0;
+/// Legend line height (px).
+const LINE: i32 = 20;
+/// Smallest drawn box side (px), so that pedestrians stay visible.
+const MIN_BOX_PX: f32 = 4.0;
+
+type Px = (i32, i32);
+
+/// Maps scene-frame metres to pixels: fixed scale, +y up, `centre` at the picture's centre.
+struct View {
+    centre: Vec2,
+    scale: f32,
+    size: Vec2,
+}
+
+impl View {
+    fn new(input: &RenderInput, options: &RenderOptions) -> View {
+        View {
+            centre: options.centre.unwrap_or_else(|| input.focus()),
+            scale: options.pixels_per_metre,
+            size: Vec2::new(options.width as f32, options.height as f32),
+        }
+    }
+
+    fn px(&self, p: Vec2) -> Px {
+        let d = (p - self.centre) * self.scale;
+        let x = self.size.x / 2.0 + d.x;
+        let y = self.size.y / 2.0 - d.y;
+        // Clamped far outside the picture, so that a wild point cannot overflow.
+        let limit = 1.0e6;
+        (
+            x.clamp(-limit, limit).round() as i32,
+            y.clamp(-limit, limit).round() as i32,
+        )
+    }
+
+    fn pxs(&self, points: &[Vec2]) -> Vec<Px> {
+        points.iter().map(|&p| self.px(p)).collect()
+    }
+
+    /// Whether any part of the points' bounding box (grown by `margin` m) is in the picture.
+    fn sees(&self, points: &[Vec2], margin: f32) -> bool {
+        let Some(first) = points.first() else {
+            return false;
+        };
+        let (lo, hi) = points
+            .iter()
+            .fold((*first, *first), |(lo, hi), &p| (lo.min(p), hi.max(p)));
+        let half = self.size / (2.0 * self.scale) + Vec2::splat(margin);
+        let (view_lo, view_hi) = (self.centre - half, self.centre + half);
+        lo.x <= view_hi.x && hi.x >= view_lo.x && lo.y <= view_hi.y && hi.y >= view_lo.y
+    }
+}
+
+fn render_error(e: impl std::fmt::Display) -> Error {
+    Error::Render(e.to_string())
+}
+
+fn stroke(colour: RGBAColor, width: u32) -> ShapeStyle {
+    ShapeStyle {
+        color: colour,
+        filled: false,
+        stroke_width: width,
+    }
+}
+
+fn fill(colour: RGBAColor) -> ShapeStyle {
+    ShapeStyle {
+        color: colour,
+        filled: true,
+        stroke_width: 1,
+    }
+}
+
+fn opaque(c: RGBColor) -> RGBAColor {
+    c.to_rgba()
+}
+
+/// Draws the whole picture on `area`.
+pub(crate) fn draw<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    input: &RenderInput,
+    options: &RenderOptions,
+) -> Result<()> {
+    let view = View::new(input, options);
+    area.fill(&style::BACKGROUND).map_err(render_error)?;
+    draw_map(area, &view, input)?;
+    let (targets, others): (Vec<&RenderAgent>, Vec<&RenderAgent>) = input
+        .agents
+        .iter()
+        .partition(|a| a.role != AgentRole::Other);
+    for agent in &others {
+        draw_history(area, &view, agent)?;
+        draw_box(area, &view, agent)?;
+    }
+    draw_ground_truth(area, &view, input)?;
+    draw_modes(area, &view, input)?;
+    for agent in &targets {
+        draw_history(area, &view, agent)?;
+    }
+    for agent in &targets {
+        draw_box(area, &view, agent)?;
+    }
+    if options.legend {
+        draw_scale_bar(area, &view)?;
+        draw_legend(area, input)?;
+    }
+    area.present().map_err(render_error)
+}
+
+fn draw_map<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &View,
+    input: &RenderInput,
+) -> Result<()> {
+    let features = &input.map.features;
+    let of_kind = |pick: fn(&FeatureKind) -> bool| {
+        features
+            .iter()
+            .filter(move |f| pick(&f.kind) && view.sees(&f.points, 1.0))
+    };
+    for f in of_kind(|k| *k == FeatureKind::Crosswalk) {
+        let mut outline = view.pxs(&f.points);
+        area.draw(&Polygon::new(
+            outline.clone(),
+            fill(style::with_alpha(style::CROSSWALK, 0.18)),
+        ))
+        .map_err(render_error)?;
+        outline.push(outline[0]);
+        area.draw(&PathElement::new(
+            outline,
+            stroke(opaque(style::CROSSWALK), 1),
+        ))
+        .map_err(render_error)?;
+    }
+    for f in of_kind(|k| *k == FeatureKind::LaneCentre) {
+        area.draw(&PathElement::new(
+            view.pxs(&f.points),
+            stroke(opaque(style::LANE_CENTRE), 1),
+        ))
+        .map_err(render_error)?;
+    }
+    for f in of_kind(|k| matches!(k, FeatureKind::RoadLine(_))) {
+        let FeatureKind::RoadLine(kind) = f.kind else {
+            continue;
+        };
+        let line = stroke(opaque(style::road_line_colour(kind)), 1);
+        if kind.is_broken() {
+            area.draw(&DashedPathElement::new(view.pxs(&f.points), 6, 6, line))
+        } else {
+            area.draw(&PathElement::new(view.pxs(&f.points), line))
+        }
+        .map_err(render_error)?;
+    }
+    for f in of_kind(|k| *k == FeatureKind::RoadEdge) {
+        area.draw(&PathElement::new(
+            view.pxs(&f.points),
+            stroke(opaque(style::ROAD_EDGE), 2),
+        ))
+        .map_err(render_error)?;
+    }
+    for &p in &input.map.stop_signs {
+        draw_stop_sign(area, view.px(p))?;
+    }
+    for s in &input.map.signals {
+        draw_signal(area, view.px(s.position), s.state)?;
+    }
+    Ok(())
+}
+
+/// A red octagon with a white rim.
+fn draw_stop_sign<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, at: Px) -> Result<()> {
+    let octagon = |r: f32| -> Vec<Px> {
+        (0..8)
+            .map(|i| {
+                let a = std::f32::consts::PI / 8.0 * (2 * i + 1) as f32;
+                (
+                    at.0 + (r * a.cos()).round() as i32,
+                    at.1 + (r * a.sin()).round() as i32,
+                )
+            })
+            .collect()
+    };
+    area.draw(&Polygon::new(octagon(7.0), fill(opaque(WHITE))))
+        .map_err(render_error)?;
+    area.draw(&Polygon::new(octagon(5.5), fill(opaque(style::STOP_SIGN))))
+        .map_err(render_error)
+}
+
+/// A disc (a triangle for arrow states) in the state's colour with a dark rim.
+fn draw_signal<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    at: Px,
+    state: SignalState,
+) -> Result<()> {
+    let colour = opaque(style::signal_colour(state));
+    let rim = opaque(RGBColor(40, 40, 40));
+    if state.is_arrow() {
+        let triangle = |r: i32| vec![(at.0, at.1 - r), (at.0 - r, at.1 + r), (at.0 + r, at.1 + r)];
+        area.draw(&Polygon::new(triangle(7), fill(rim)))
+            .map_err(render_error)?;
+        area.draw(&Polygon::new(triangle(5), fill(colour)))
+            .map_err(render_error)
+    } else {
+        area.draw(&Circle::new(at, 6, fill(rim)))
+            .map_err(render_error)?;
+        area.draw(&Circle::new(at, 4, fill(colour)))
+            .map_err(render_error)
+    }
+}
+
+fn draw_history<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &View,
+    agent: &RenderAgent,
+) -> Result<()> {
+    if agent.history.len() < 2 || !view.sees(&agent.history, 5.0) {
+        return Ok(());
+    }
+    let (alpha, width) = match agent.role {
+        AgentRole::Other => (0.8, 1),
+        _ => (0.6, 3),
+    };
+    let colour = style::with_alpha(style::agent_colour(agent.role), alpha);
+    area.draw(&PathElement::new(
+        view.pxs(&agent.history),
+        stroke(colour, width),
+    ))
+    .map_err(render_error)
+}
+
+/// An oriented box with a lighter triangle in its front third showing the heading.
+fn draw_box<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &View,
+    agent: &RenderAgent,
+) -> Result<()> {
+    if !view.sees(&[agent.position], 10.0) {
+        return Ok(());
+    }
+    let min = MIN_BOX_PX / view.scale;
+    let (half_l, half_w) = (agent.length.max(min) / 2.0, agent.width.max(min) / 2.0);
+    let dir = Vec2::from_angle(agent.heading);
+    let at =
+        |along: f32, across: f32| view.px(agent.position + dir.rotate(Vec2::new(along, across)));
+    let corners = vec![
+        at(half_l, half_w),
+        at(-half_l, half_w),
+        at(-half_l, -half_w),
+        at(half_l, -half_w),
+    ];
+    let colour = style::agent_colour(agent.role);
+    area.draw(&Polygon::new(corners.clone(), fill(opaque(colour))))
+        .map_err(render_error)?;
+    let mut outline = corners;
+    outline.push(outline[0]);
+    area.draw(&PathElement::new(
+        outline,
+        stroke(opaque(style::shade(colour, 0.55)), 1),
+    ))
+    .map_err(render_error)?;
+    if 2.0 * half_l * view.scale >= 10.0 {
+        let back = half_l * 0.4;
+        let arrow = vec![
+            at(half_l * 0.9, 0.0),
+            at(back, half_w * 0.6),
+            at(back, -half_w * 0.6),
+        ];
+        area.draw(&Polygon::new(arrow, fill(style::with_alpha(WHITE, 0.75))))
+            .map_err(render_error)?;
+    }
+    Ok(())
+}
+
+/// The polyline from target agent `a`'s current position through `points`.
+fn from_target(input: &RenderInput, a: usize, points: &[Vec2]) -> Vec<Vec2> {
+    let role = [AgentRole::Target0, AgentRole::Target1][a];
+    input
+        .target(role)
+        .into_iter()
+        .chain(points.iter().copied())
+        .collect()
+}
+
+fn draw_ground_truth<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &View,
+    input: &RenderInput,
+) -> Result<()> {
+    for (a, future) in input.ground_truth.iter().enumerate() {
+        if future.is_empty() {
+            continue;
+        }
+        let line = from_target(input, a, future);
+        area.draw(&DashedPathElement::new(
+            view.pxs(&line),
+            7,
+            5,
+            stroke(opaque(style::GROUND_TRUTH), 2),
+        ))
+        .map_err(render_error)?;
+    }
+    Ok(())
+}
+
+/// The joint modes, least probable first so the likeliest lie on top; each agent's line ends
+/// in a dot.
+fn draw_modes<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &View,
+    input: &RenderInput,
+) -> Result<()> {
+    let p_max = input
+        .modes
+        .iter()
+        .map(|m| m.probability)
+        .fold(0.0, f32::max);
+    for (rank, mode) in input.modes.iter().enumerate().rev() {
+        let alpha = style::mode_opacity(mode.probability, p_max);
+        for (a, future) in mode.trajectories.iter().enumerate() {
+            let Some(&end) = future.last() else {
+                continue;
+            };
+            let colour = style::with_alpha(style::mode_colour(rank, a), alpha);
+            let line = from_target(input, a, future);
+            area.draw(&PathElement::new(view.pxs(&line), stroke(colour, 2)))
+                .map_err(render_error)?;
+            area.draw(&Circle::new(view.px(end), 4, fill(colour)))
+                .map_err(render_error)?;
+        }
+    }
+    Ok(())
+}
+
+/// A bar of a round length near 100 px, bottom left.
+fn draw_scale_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, view: &View) -> Result<()> {
+    let metres = [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0]
+        .into_iter()
+        .rev()
+        .find(|&m| m * view.scale <= 120.0)
+        .unwrap_or(1.0);
+    let length = (metres * view.scale).round() as i32;
+    let (x0, y) = (16, view.size.y as i32 - 20);
+    let ink = stroke(opaque(style::TEXT), 2);
+    area.draw(&PathElement::new(vec![(x0, y), (x0 + length, y)], ink))
+        .map_err(render_error)?;
+    for x in [x0, x0 + length] {
+        area.draw(&PathElement::new(vec![(x, y - 5), (x, y + 5)], ink))
+            .map_err(render_error)?;
+    }
+    let text = text_style().pos(Pos::new(HPos::Left, VPos::Center));
+    area.draw(&Text::new(
+        format!("{metres} m"),
+        (x0 + length + 8, y),
+        text,
+    ))
+    .map_err(render_error)
+}
+
+fn text_style() -> TextStyle<'static> {
+    TextStyle::from((FONT, TEXT_SIZE).into_font()).color(&style::TEXT)
+}
+
+/// One legend row: a swatch drawn by `swatch` in a 24 × LINE cell, then the label.
+struct Row {
+    label: String,
+    swatch: Swatch,
+}
+
+enum Swatch {
+    None,
+    Box(RGBColor),
+    Dashed(RGBColor),
+    Mode(usize, f64),
+}
+
+/// Title, agent key and one row per joint mode with its probability, top left.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    input: &RenderInput,
+) -> Result<()> {
+    let mut rows = Vec::new();
+    if let Some(title) = &input.title {
+        let title: String = title.chars().take(60).collect();
+        rows.push(Row {
+            label: title,
+            swatch: Swatch::None,
+        });
+    }
+    let has = |role| input.agents.iter().any(|a| a.role == role);
+    for (role, label) in [
+        (AgentRole::Target0, "agent 0"),
+        (AgentRole::Target1, "agent 1"),
+        (AgentRole::Other, "other agents"),
+    ] {
+        if has(role) {
+            rows.push(Row {
+                label: label.into(),
+                swatch: Swatch::Box(style::agent_colour(role)),
+            });
+        }
+    }
+    if input.ground_truth.iter().any(|g| !g.is_empty()) {
+        rows.push(Row {
+            label: "ground truth".into(),
+            swatch: Swatch::Dashed(style::GROUND_TRUTH),
+        });
+    }
+    let p_max = input
+        .modes
+        .iter()
+        .map(|m| m.probability)
+        .fold(0.0, f32::max);
+    for (rank, mode) in input.modes.iter().enumerate() {
+        rows.push(Row {
+            label: format!("mode {}  p = {:.3}", rank + 1, mode.probability),
+            swatch: Swatch::Mode(rank, style::mode_opacity(mode.probability, p_max)),
+        });
+    }
+    if rows.is_empty() {
+        return Ok(());
+    }
+
+    let text = text_style().pos(Pos::new(HPos::Left, VPos::Center));
+    let swatch_w = 28;
+    let pad = 8;
+    let mut text_w = 0;
+    for row in &rows {
+        let (w, _) = area
+            .estimate_text_size(&row.label, &text)
+            .map_err(render_error)?;
+        text_w = text_w.max(w as i32);
+    }
+    let (x0, y0) = (10, 10);
+    let width = pad + swatch_w + 6 + text_w + pad;
+    let height = pad + LINE * rows.len() as i32 + pad;
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x0 + width, y0 + height)],
+        fill(style::with_alpha(WHITE, 0.88)),
+    ))
+    .map_err(render_error)?;
+    area.draw(&Rectangle::new(
+        [(x0, y0), (x0 + width, y0 + height)],
+        stroke(opaque(RGBColor(160, 160, 160)), 1),
+    ))
+    .map_err(render_error)?;
+
+    for (i, row) in rows.iter().enumerate() {
+        let y = y0 + pad + LINE * i as i32 + LINE / 2;
+        let sx = x0 + pad;
+        match row.swatch {
+            Swatch::None => {}
+            Swatch::Box(c) => area
+                .draw(&Rectangle::new(
+                    [(sx + 6, y - 5), (sx + swatch_w - 6, y + 5)],
+                    fill(opaque(c)),
+                ))
+                .map_err(render_error)?,
+            Swatch::Dashed(c) => area
+                .draw(&DashedPathElement::new(
+                    vec![(sx, y), (sx + swatch_w, y)],
+                    6,
+                    4,
+                    stroke(opaque(c), 2),
+                ))
+                .map_err(render_error)?,
+            Swatch::Mode(rank, alpha) => {
+                // The mode's family: agent 0's shade above, agent 1's below.
+                for (a, dy) in [(0, -3), (1, 3)] {
+                    let c = style::with_alpha(style::mode_colour(rank, a), alpha);
+                    area.draw(&PathElement::new(
+                        vec![(sx, y + dy), (sx + swatch_w, y + dy)],
+                        stroke(c, 3),
+                    ))
+                    .map_err(render_error)?;
+                }
+            }
+        }
+        let tx = match row.swatch {
+            Swatch::None => sx,
+            _ => sx + swatch_w + 6,
+        };
+        area.draw(&Text::new(row.label.clone(), (tx, y), text.clone()))
+            .map_err(render_error)?;
+    }
+    Ok(())
+}
