@@ -16,8 +16,8 @@ const FONT: &str = "monospace";
 const TEXT_SIZE: f64 = 15.0;
 /// Legend line height (px).
 const LINE: i32 = 20;
-/// Smallest drawn box side (px), so that pedestrians stay visible.
-const MIN_BOX_PX: f32 = 4.0;
+/// Smallest drawn box side (px), so that pedestrians stay visible: other agents, targets.
+const MIN_BOX_PX: [f32; 2] = [4.0, 8.0];
 
 type Px = (i32, i32);
 
@@ -253,7 +253,7 @@ fn draw_box<DB: DrawingBackend>(
     if !view.sees(&[agent.position], 10.0) {
         return Ok(());
     }
-    let min = MIN_BOX_PX / view.scale;
+    let min = MIN_BOX_PX[usize::from(agent.role != AgentRole::Other)] / view.scale;
     let (half_l, half_w) = (agent.length.max(min) / 2.0, agent.width.max(min) / 2.0);
     let dir = Vec2::from_angle(agent.heading);
     let at =
@@ -499,4 +499,38 @@ fn draw_legend<DB: DrawingBackend>(
             .map_err(render_error)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn view() -> View {
+        View {
+            centre: Vec2::new(10.0, 5.0),
+            scale: 4.0,
+            size: Vec2::new(200.0, 100.0),
+        }
+    }
+
+    #[test]
+    fn view_maps_metres_to_pixels_with_y_up() {
+        let v = view();
+        assert_eq!(v.px(Vec2::new(10.0, 5.0)), (100, 50));
+        assert_eq!(v.px(Vec2::new(11.0, 5.0)), (104, 50));
+        assert_eq!(v.px(Vec2::new(10.0, 6.0)), (100, 46));
+        assert_eq!(v.px(Vec2::new(1.0e9, -1.0e9)), (1_000_000, 1_000_000));
+    }
+
+    #[test]
+    fn view_sees_what_overlaps_the_picture() {
+        let v = view();
+        // The picture spans x in -15..35 and y in -7.5..17.5.
+        assert!(v.sees(&[Vec2::new(30.0, 0.0)], 0.0));
+        assert!(!v.sees(&[Vec2::new(40.0, 0.0)], 0.0));
+        assert!(v.sees(&[Vec2::new(40.0, 0.0)], 6.0));
+        // A line crossing the picture with both ends outside.
+        assert!(v.sees(&[Vec2::new(-100.0, 0.0), Vec2::new(100.0, 0.0)], 0.0));
+        assert!(!v.sees(&[], 100.0));
+    }
 }

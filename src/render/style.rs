@@ -123,3 +123,28 @@ pub fn signal_colour(state: SignalState) -> RGBColor {
         Unknown => RGBColor(130, 130, 130),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn opacity_follows_probability() {
+        assert_eq!(mode_opacity(0.4, 0.4), 1.0);
+        assert_eq!(mode_opacity(0.0, 0.4), 0.25);
+        assert!(mode_opacity(0.1, 0.4) < mode_opacity(0.2, 0.4));
+        assert_eq!(mode_opacity(0.3, 0.0), 1.0);
+    }
+
+    #[test]
+    fn a_joint_mode_is_one_colour_family() {
+        for rank in 0..8 {
+            let (a, b) = (mode_colour(rank, 0), mode_colour(rank, 1));
+            assert_ne!(a, b, "the two agents are told apart");
+            assert_eq!(b, shade(a, 0.7));
+            assert_ne!(a, AGENT_0);
+            assert_ne!(a, AGENT_1);
+        }
+        assert_ne!(mode_colour(0, 0), mode_colour(1, 0));
+    }
+}

@@ -1,5 +1,7 @@
 //! `jam`: command-line front end of the jam crate.
 
+mod render;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
@@ -11,11 +13,16 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Draw scenes and their joint modes as PNG/SVG pictures.
+    Render(render::Args),
+}
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result: jam::Result<()> = match cli.command {};
+    let result: jam::Result<()> = match cli.command {
+        Command::Render(args) => render::run(args),
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
