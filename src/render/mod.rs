@@ -53,10 +53,10 @@ fn check(options: &RenderOptions) -> Result<()> {
             "pixels per metre must be positive and finite, not {ppm}"
         )));
     }
-    if let Some(c) = options.centre {
-        if !c.is_finite() {
-            return Err(Error::Invalid(format!("view centre is not finite: {c}")));
-        }
+    if let Some(c) = options.centre
+        && !c.is_finite()
+    {
+        return Err(Error::Invalid(format!("view centre is not finite: {c}")));
     }
     Ok(())
 }
