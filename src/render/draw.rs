@@ -303,7 +303,7 @@ fn draw_ground_truth<DB: DrawingBackend>(
     input: &RenderInput,
 ) -> Result<()> {
     for (a, future) in input.ground_truth.iter().enumerate() {
-        if future.is_empty() {
+        if !view.sees(future, 5.0) {
             continue;
         }
         let line = from_target(input, a, future);

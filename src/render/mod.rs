@@ -18,7 +18,8 @@
 //! boxes and histories); the ground truth (dashed); the joint modes, one hue per mode, agent 1
 //! in a darker shade of agent 0's hue, opacity following the mode's probability; the two
 //! target agents (agent 0 blue, agent 1 red) with their histories; a legend with the mode
-//! probabilities and a scale bar.
+//! probabilities and a scale bar. Features wholly outside the picture are skipped, so a
+//! source may hand over a whole scenario's map.
 
 mod draw;
 mod font;
@@ -26,6 +27,8 @@ mod from_scene;
 mod input;
 mod style;
 
+/// The point type of the drawing model (re-exported so that sources need no `glam` of their own).
+pub use glam::Vec2;
 pub use input::{
     AgentKind, AgentRole, FeatureKind, MapFeature, MapLayer, RenderAgent, RenderInput, RenderMode,
     RoadLineKind, SignalMark, SignalState,
