@@ -1,6 +1,7 @@
 //! `jam`: command-line front end of the jam crate.
 
 mod export;
+mod render;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -16,12 +17,15 @@ struct Cli {
 enum Command {
     /// Convert a reference checkpoint (.pth) to safetensors.
     ExportWeights(export::Args),
+    /// Draw scenes and their joint modes as PNG/SVG pictures.
+    Render(render::Args),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::ExportWeights(args) => export::run(args),
+        Command::Render(args) => render::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
