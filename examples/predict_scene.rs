@@ -6,7 +6,8 @@
 //! ```
 //!
 //! `--scene` takes a scene JSON (schema in `jam::scene::json`) or a reference `.npz` pair file;
-//! `--weights` a safetensors file or a reference `.pth` checkpoint.
+//! `--weights` a safetensors file or a reference `.pth` checkpoint. A picture of the scene and
+//! its joint modes goes to `--picture` (default `predict_scene.png`).
 
 use clap::Parser;
 use jam::{Predictor, Scene};
@@ -22,6 +23,9 @@ struct Args {
     /// Scene (.json or reference .npz). Default: the shipped intersection.
     #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/intersection.json"))]
     scene: PathBuf,
+    /// Where to write the picture of the prediction (.png or .svg).
+    #[arg(long, default_value = "predict_scene.png")]
+    picture: PathBuf,
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -66,5 +70,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     println!("prediction took {:.1} ms", elapsed.as_secs_f64() * 1e3);
+
+    let picture = jam::render::RenderInput::from_scene(&scene, Some(&modes));
+    jam::render::save(&picture, &jam::render::RenderOptions::default(), &args.picture)?;
+    println!("picture of the scene and its joint modes: {}", args.picture.display());
     Ok(())
 }
