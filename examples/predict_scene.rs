@@ -72,7 +72,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!("prediction took {:.1} ms", elapsed.as_secs_f64() * 1e3);
 
     let picture = jam::render::RenderInput::from_scene(&scene, Some(&modes));
-    jam::render::save(&picture, &jam::render::RenderOptions::default(), &args.picture)?;
-    println!("picture of the scene and its joint modes: {}", args.picture.display());
+    jam::render::save(
+        &picture,
+        &jam::render::RenderOptions::default(),
+        &args.picture,
+    )?;
+    println!(
+        "picture of the scene and its joint modes: {}",
+        args.picture.display()
+    );
     Ok(())
 }

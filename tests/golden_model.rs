@@ -35,7 +35,7 @@ fn check_all(g: &HashMap<String, Tensor>, out: &Outputs) -> Vec<String> {
     let mut failures = Vec::new();
     let mut report = |name: &str, diff: f32, tol: f32| {
         println!("{name:32} max |diff| = {diff:.3e} (tol {tol:.0e})");
-        if !(diff <= tol) {
+        if diff.is_nan() || diff > tol {
             failures.push(format!("{name}: {diff:e} > {tol:e}"));
         }
     };
@@ -75,6 +75,9 @@ fn check_all(g: &HashMap<String, Tensor>, out: &Outputs) -> Vec<String> {
 
     // Intermediates, where the fixture has them.
     let agent_valid = g["mid.agent_mask"].eq(0.0f32).unwrap();
+    let layer_names: Vec<String> = (0..enc.trace.agent2map_layers.len())
+        .map(|i| format!("mid.agent2map_layer{i}"))
+        .collect();
     let mut mids: Vec<(&str, Tensor, Option<Tensor>)> = vec![
         ("mid.agent_features", enc.trace.agent_features.clone(), None),
         ("mid.agent_cur_pos", enc.trace.agent_cur_pos.clone(), None),
@@ -124,8 +127,7 @@ fn check_all(g: &HashMap<String, Tensor>, out: &Outputs) -> Vec<String> {
         ("mid.joint_local_gmm", dec.joint.local_gmm.clone(), None),
     ];
     for (i, layer) in enc.trace.agent2map_layers.iter().enumerate() {
-        let name: &'static str = Box::leak(format!("mid.agent2map_layer{i}").into_boxed_str());
-        mids.push((name, layer.clone(), Some(valid.clone())));
+        mids.push((layer_names[i].as_str(), layer.clone(), Some(valid.clone())));
     }
     for (name, ours, keep) in mids {
         let Some(reference) = g.get(name) else {
@@ -174,7 +176,7 @@ fn check_isolated(jam: &Jam, g: &HashMap<String, Tensor>) -> Vec<String> {
     let mut failures = Vec::new();
     let mut report = |name: &str, diff: f32, tol: f32| {
         println!("{name:32} max |diff| = {diff:.3e} (tol {tol:.0e}, on reference inputs)");
-        if !(diff <= tol) {
+        if diff.is_nan() || diff > tol {
             failures.push(format!("{name} (isolated): {diff:e} > {tol:e}"));
         }
     };

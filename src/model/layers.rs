@@ -47,6 +47,23 @@ impl Linear {
 
     /// `x @ weightᵀ + bias` over the last dimension.
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
+        self.forward_act(x, None)
+    }
+
+    /// `act(x @ weightᵀ + bias)`: one fused GEMM on the CPU.
+    pub fn forward_act(&self, x: &Tensor, act: Option<Activation>) -> Result<Tensor> {
+        let x = x.contiguous()?;
+        if let Some(y) = super::kernels::linear(&x, &self.weight_t, &self.bias, act)? {
+            return Ok(y);
+        }
+        let y = self.forward_generic(&x)?;
+        match act {
+            Some(act) => act.apply(&y),
+            None => Ok(y),
+        }
+    }
+
+    fn forward_generic(&self, x: &Tensor) -> Result<Tensor> {
         let dims = x.dims();
         let inp = dims[dims.len() - 1];
         let rows = x.elem_count() / inp.max(1);
@@ -121,11 +138,9 @@ impl Mlp {
     /// Linear, activation, Linear, ... (no activation after the last).
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
         let mut x = x.clone();
+        let last = self.layers.len().saturating_sub(1);
         for (i, layer) in self.layers.iter().enumerate() {
-            if i > 0 {
-                x = self.act.apply(&x)?;
-            }
-            x = layer.forward(&x)?;
+            x = layer.forward_act(&x, (i < last).then_some(self.act))?;
         }
         Ok(x)
     }
@@ -363,7 +378,8 @@ fn ffn(w: &Weights, first: &str, second: &str) -> Result<(Linear, Linear)> {
 }
 
 fn ffn_forward(ffn: &(Linear, Linear), x: &Tensor) -> Result<Tensor> {
-    ffn.1.forward(&ffn.0.forward(x)?.gelu_erf()?)
+    ffn.1
+        .forward(&ffn.0.forward_act(x, Some(Activation::Gelu))?)
 }
 
 /// The reference's `SelfTransformer`: `norm_1(attn + x)`, then `norm_2(ffn + ·)`.

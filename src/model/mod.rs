@@ -6,6 +6,7 @@
 pub mod decoder;
 pub mod encoder;
 pub mod geometry;
+mod kernels;
 pub mod layers;
 pub mod weights;
 

@@ -1,0 +1,142 @@
+//! CPU fast paths: a Linear layer as one GEMM with the bias and the activation fused, instead
+//! of a matmul followed by two more passes over the output. `None` means "not applicable
+//! here" (another device or dtype), and the caller takes candle's general path.
+
+use super::layers::Activation;
+use crate::error::Result;
+use candle_core::{DType, Storage, Tensor};
+
+/// Borrows a contiguous CPU tensor's elements, or `None`.
+fn with_slice<T: candle_core::WithDType, R>(t: &Tensor, f: impl FnOnce(&[T]) -> R) -> Option<R> {
+    let (storage, layout) = t.storage_and_layout();
+    let Storage::Cpu(cpu) = &*storage else {
+        return None;
+    };
+    let (start, end) = layout.contiguous_offsets()?;
+    let data = cpu.as_slice::<T>().ok()?;
+    Some(f(&data[start..end]))
+}
+
+trait Act: Copy + Send + Sync + 'static {
+    fn apply(self, act: Activation) -> Self;
+}
+
+impl Act for f32 {
+    fn apply(self, act: Activation) -> f32 {
+        match act {
+            Activation::Relu => self.max(0.0),
+            Activation::Elu => {
+                if self.is_sign_positive() {
+                    self
+                } else {
+                    self.exp() - 1.0
+                }
+            }
+            Activation::Gelu => {
+                (candle_core::cpu::erf::erf_f32(self * std::f32::consts::FRAC_1_SQRT_2) + 1.0)
+                    * 0.5
+                    * self
+            }
+        }
+    }
+}
+
+impl Act for f64 {
+    fn apply(self, act: Activation) -> f64 {
+        match act {
+            Activation::Relu => self.max(0.0),
+            Activation::Elu => {
+                if self.is_sign_positive() {
+                    self
+                } else {
+                    self.exp() - 1.0
+                }
+            }
+            Activation::Gelu => {
+                (candle_core::cpu::erf::erf_f64(self * std::f64::consts::FRAC_1_SQRT_2) + 1.0)
+                    * 0.5
+                    * self
+            }
+        }
+    }
+}
+
+fn linear_typed<T: candle_core::WithDType + Act>(
+    x: &Tensor,
+    weight_t: &Tensor,
+    bias: &Tensor,
+    act: Option<Activation>,
+) -> Option<Tensor> {
+    let (inp, out) = weight_t.dims2().ok()?;
+    let rows = x.elem_count() / inp.max(1);
+    let mut dst: Vec<T> = with_slice::<T, _>(bias, |b| {
+        let mut dst = Vec::with_capacity(rows * out);
+        for _ in 0..rows {
+            dst.extend_from_slice(b);
+        }
+        dst
+    })?;
+    let threads = candle_core::utils::get_num_threads();
+    let parallelism = if threads > 1 && rows * out * inp > 1 << 16 {
+        gemm::Parallelism::Rayon(threads)
+    } else {
+        gemm::Parallelism::None
+    };
+    with_slice::<T, _>(x, |xs| {
+        with_slice::<T, _>(weight_t, |ws| {
+            // SAFETY: dst is rows × out, xs rows × inp, ws inp × out, all row-major and
+            // contiguous; the strides below describe exactly those buffers.
+            unsafe {
+                gemm::gemm(
+                    rows,
+                    out,
+                    inp,
+                    dst.as_mut_ptr(),
+                    1,
+                    out as isize,
+                    true,
+                    xs.as_ptr(),
+                    1,
+                    inp as isize,
+                    ws.as_ptr(),
+                    1,
+                    out as isize,
+                    T::from_f64(1.0),
+                    T::from_f64(1.0),
+                    false,
+                    false,
+                    false,
+                    parallelism,
+                )
+            }
+        })
+    })??;
+    if let Some(act) = act {
+        for v in dst.iter_mut() {
+            *v = v.apply(act);
+        }
+    }
+    let mut dims = x.dims().to_vec();
+    *dims.last_mut()? = out;
+    Tensor::from_vec(dst, dims, x.device()).ok()
+}
+
+/// `act(x @ weight_t + bias)` for contiguous CPU f32/f64 tensors; `None` elsewhere.
+pub fn linear(
+    x: &Tensor,
+    weight_t: &Tensor,
+    bias: &Tensor,
+    act: Option<Activation>,
+) -> Result<Option<Tensor>> {
+    if !x.device().is_cpu() || x.dtype() != weight_t.dtype() || x.dtype() != bias.dtype() {
+        return Ok(None);
+    }
+    if x.dim(candle_core::D::Minus1)? != weight_t.dim(0)? {
+        return Ok(None);
+    }
+    Ok(match x.dtype() {
+        DType::F32 => linear_typed::<f32>(x, weight_t, bias, act),
+        DType::F64 => linear_typed::<f64>(x, weight_t, bias, act),
+        _ => None,
+    })
+}
