@@ -15,7 +15,10 @@ const TOL_THETA: f32 = 5e-3;
 
 fn model() -> Option<Jam> {
     let path = fixture("golden/jam_paper.safetensors")?;
-    Some(Jam::from_safetensors(&path, &Device::Cpu).expect("golden weights load"))
+    Some(
+        Jam::from_safetensors(&path, &Device::Cpu, candle_core::DType::F32)
+            .expect("golden weights load"),
+    )
 }
 
 fn inputs(g: &HashMap<String, Tensor>) -> Inputs {

@@ -148,7 +148,7 @@ fn golden_exported_weights_match() {
     };
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("exported.safetensors");
-    let jam = jam::model::Jam::from_checkpoint(&ckpt, &Device::Cpu).unwrap();
+    let jam = jam::model::Jam::from_checkpoint(&ckpt, &Device::Cpu, DType::F32).unwrap();
     jam.export_safetensors(&out, DType::F32).unwrap();
     let bytes = std::fs::read(&out).unwrap();
     let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).unwrap();
@@ -242,4 +242,16 @@ fn global_frame_follows_the_pose() {
             }
         }
     }
+}
+
+/// Computing in f64 (weights converted on load) also reproduces the reference at the same
+/// tolerances: the float32 reference is within its own float32-vs-float64 spread of exact.
+#[test]
+fn golden_predictor_f64() {
+    let Some(w) = fixture("golden/jam_paper.safetensors") else {
+        return;
+    };
+    let predictor = Predictor::from_safetensors_in(&w, &Device::Cpu, DType::F64).unwrap();
+    assert_eq!(predictor.model().dtype(), DType::F64);
+    check_predictor(&predictor, "golden/womd_ee519cf571686d19.safetensors");
 }

@@ -140,3 +140,45 @@ pub fn linear(
         _ => None,
     })
 }
+
+fn layer_norm_typed<T: candle_core::WithDType>(
+    x: &Tensor,
+    weight: &Tensor,
+    bias: &Tensor,
+    eps: f64,
+) -> Option<Tensor> {
+    let d = weight.elem_count();
+    let w: Vec<f64> = with_slice::<T, _>(weight, |w| w.iter().map(|v| v.to_f64()).collect())?;
+    let b: Vec<f64> = with_slice::<T, _>(bias, |b| b.iter().map(|v| v.to_f64()).collect())?;
+    let out = with_slice::<T, _>(x, |xs| {
+        let mut out = Vec::with_capacity(xs.len());
+        for row in xs.chunks_exact(d) {
+            let mean = row.iter().map(|v| v.to_f64()).sum::<f64>() / d as f64;
+            let var = row.iter().map(|v| (v.to_f64() - mean).powi(2)).sum::<f64>() / d as f64;
+            let rstd = 1.0 / (var + eps).sqrt();
+            out.extend(
+                row.iter()
+                    .zip(w.iter().zip(&b))
+                    .map(|(v, (w, b))| T::from_f64((v.to_f64() - mean) * rstd * w + b)),
+            );
+        }
+        out
+    })?;
+    Tensor::from_vec(out, x.dims(), x.device()).ok()
+}
+
+/// LayerNorm over the last dimension (statistics in f64) for contiguous CPU f32/f64 tensors;
+/// `None` elsewhere.
+pub fn layer_norm(x: &Tensor, weight: &Tensor, bias: &Tensor, eps: f64) -> Result<Option<Tensor>> {
+    if !x.device().is_cpu() || x.dim(candle_core::D::Minus1)? != weight.elem_count() {
+        return Ok(None);
+    }
+    if x.dtype() != weight.dtype() || x.dtype() != bias.dtype() {
+        return Ok(None);
+    }
+    Ok(match x.dtype() {
+        DType::F32 => layer_norm_typed::<f32>(x, weight, bias, eps),
+        DType::F64 => layer_norm_typed::<f64>(x, weight, bias, eps),
+        _ => None,
+    })
+}

@@ -4,7 +4,7 @@
 
 use super::weights::Weights;
 use crate::error::Result;
-use candle_core::{D, Module, Tensor};
+use candle_core::{D, Tensor};
 
 /// Model width of every attention block.
 pub const D_MODEL: usize = 256;
@@ -176,13 +176,36 @@ impl Embedding {
     }
 }
 
-/// `nn.LayerNorm` (eps 1e-5).
-pub fn layer_norm(w: &Weights) -> Result<candle_nn::LayerNorm> {
-    Ok(candle_nn::LayerNorm::new(
-        w.get("weight", &[D_MODEL])?,
-        w.get("bias", &[D_MODEL])?,
-        LN_EPS,
-    ))
+/// `nn.LayerNorm(256)` (eps 1e-5).
+#[derive(Clone)]
+pub struct LayerNorm {
+    weight: Tensor,
+    bias: Tensor,
+}
+
+impl LayerNorm {
+    /// Loads `weight` and `bias` [256].
+    pub fn new(w: &Weights) -> Result<Self> {
+        Ok(LayerNorm {
+            weight: w.get("weight", &[D_MODEL])?,
+            bias: w.get("bias", &[D_MODEL])?,
+        })
+    }
+
+    /// Normalises over the last dimension.
+    pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
+        let x = x.contiguous()?;
+        if let Some(y) = super::kernels::layer_norm(&x, &self.weight, &self.bias, LN_EPS)? {
+            return Ok(y);
+        }
+        let mean = x.mean_keepdim(D::Minus1)?;
+        let centred = x.broadcast_sub(&mean)?;
+        let var = centred.sqr()?.mean_keepdim(D::Minus1)?;
+        let normed = centred.broadcast_div(&(var + LN_EPS)?.sqrt()?)?;
+        Ok(normed
+            .broadcast_mul(&self.weight)?
+            .broadcast_add(&self.bias)?)
+    }
 }
 
 /// One `nn.LSTM` layer (gate order i, f, g, o; `bias_ih` and `bias_hh` both applied).
@@ -336,7 +359,7 @@ impl MultiheadAttention {
         let (q, k, v) = (Self::heads(q)?, Self::heads(k)?, Self::heads(v)?);
         let mut scores = (q.matmul(&k.t()?)? * scale)?;
         if let Some(bias) = bias {
-            scores = scores.broadcast_add(bias)?;
+            scores = scores.broadcast_add(&bias.to_dtype(scores.dtype())?)?;
         }
         let attn = candle_nn::ops::softmax_last_dim(&scores)?;
         let out = attn
@@ -386,8 +409,8 @@ fn ffn_forward(ffn: &(Linear, Linear), x: &Tensor) -> Result<Tensor> {
 #[derive(Clone)]
 pub struct SelfTransformer {
     self_attention: MultiheadAttention,
-    norm_1: candle_nn::LayerNorm,
-    norm_2: candle_nn::LayerNorm,
+    norm_1: LayerNorm,
+    norm_2: LayerNorm,
     ffn: (Linear, Linear),
 }
 
@@ -396,8 +419,8 @@ impl SelfTransformer {
     pub fn new(w: &Weights) -> Result<Self> {
         Ok(SelfTransformer {
             self_attention: MultiheadAttention::new(&w.pp("self_attention"))?,
-            norm_1: layer_norm(&w.pp("norm_1"))?,
-            norm_2: layer_norm(&w.pp("norm_2"))?,
+            norm_1: LayerNorm::new(&w.pp("norm_1"))?,
+            norm_2: LayerNorm::new(&w.pp("norm_2"))?,
             ffn: ffn(w, "ffn.0", "ffn.3")?,
         })
     }
@@ -417,8 +440,8 @@ impl SelfTransformer {
 #[derive(Clone)]
 pub struct CrossTransformer {
     cross_attention: MultiheadAttention,
-    norm_1: candle_nn::LayerNorm,
-    norm_2: candle_nn::LayerNorm,
+    norm_1: LayerNorm,
+    norm_2: LayerNorm,
     ffn: (Linear, Linear),
 }
 
@@ -427,8 +450,8 @@ impl CrossTransformer {
     pub fn new(w: &Weights) -> Result<Self> {
         Ok(CrossTransformer {
             cross_attention: MultiheadAttention::new(&w.pp("cross_attention"))?,
-            norm_1: layer_norm(&w.pp("norm_1"))?,
-            norm_2: layer_norm(&w.pp("norm_2"))?,
+            norm_1: LayerNorm::new(&w.pp("norm_1"))?,
+            norm_2: LayerNorm::new(&w.pp("norm_2"))?,
             ffn: ffn(w, "ffn.0", "ffn.3")?,
         })
     }
@@ -447,8 +470,8 @@ impl CrossTransformer {
 #[derive(Clone)]
 pub struct TransformerEncoderLayer {
     self_attn: MultiheadAttention,
-    norm1: candle_nn::LayerNorm,
-    norm2: candle_nn::LayerNorm,
+    norm1: LayerNorm,
+    norm2: LayerNorm,
     ffn: (Linear, Linear),
 }
 
@@ -457,8 +480,8 @@ impl TransformerEncoderLayer {
     pub fn new(w: &Weights) -> Result<Self> {
         Ok(TransformerEncoderLayer {
             self_attn: MultiheadAttention::new(&w.pp("self_attn"))?,
-            norm1: layer_norm(&w.pp("norm1"))?,
-            norm2: layer_norm(&w.pp("norm2"))?,
+            norm1: LayerNorm::new(&w.pp("norm1"))?,
+            norm2: LayerNorm::new(&w.pp("norm2"))?,
             ffn: ffn(w, "linear1", "linear2")?,
         })
     }

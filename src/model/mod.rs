@@ -109,6 +109,16 @@ pub struct Inputs {
 }
 
 impl Inputs {
+    /// The same inputs in `dtype`.
+    pub fn to_dtype(&self, dtype: DType) -> Result<Self> {
+        Ok(Inputs {
+            ego_state: self.ego_state.to_dtype(dtype)?,
+            neighbors_state: self.neighbors_state.to_dtype(dtype)?,
+            map_lanes: self.map_lanes.to_dtype(dtype)?,
+            map_crosswalks: self.map_crosswalks.to_dtype(dtype)?,
+        })
+    }
+
     /// Stacks validated scenes into a batch.
     pub fn from_scenes(scenes: &[Scene], device: &Device) -> Result<Self> {
         if scenes.is_empty() {
@@ -169,11 +179,16 @@ pub struct Jam {
     decoder: Decoder,
     config: JamConfig,
     weights: Weights,
+    dtype: DType,
 }
 
 impl Jam {
-    /// Builds the network from loaded weights, inferring and checking the configuration.
+    /// Builds the network from loaded weights, inferring and checking the configuration; it
+    /// computes in the dtype of the weights' float tensors.
     pub fn new(weights: Weights) -> Result<Self> {
+        let dtype = weights
+            .get_any("encoder.agent_encoder.type_emb.weight")?
+            .dtype();
         let config = JamConfig::infer(&weights)?;
         let encoder = Encoder::new(&weights.pp("encoder"), config.encoder_layers)?;
         let decoder = Decoder::new(
@@ -188,18 +203,25 @@ impl Jam {
             decoder,
             config,
             weights,
+            dtype,
         })
     }
 
-    /// Loads a safetensors file with the reference's key names (f32, f16 or bf16), computing
-    /// in f32.
-    pub fn from_safetensors(path: &Path, device: &Device) -> Result<Self> {
-        Self::new(Weights::from_safetensors(path, DType::F32, device)?)
+    /// Loads a safetensors file with the reference's key names (f32, f16 or bf16 weights),
+    /// computing in `dtype` (f32 matches the reference; f64 is slower and closer to exact).
+    pub fn from_safetensors(path: &Path, device: &Device, dtype: DType) -> Result<Self> {
+        Self::new(Weights::from_safetensors(path, dtype, device)?)
     }
 
-    /// Loads a reference training checkpoint (or a plain state dict) `.pth`.
-    pub fn from_checkpoint(path: &Path, device: &Device) -> Result<Self> {
-        Self::new(Weights::from_checkpoint(path, DType::F32, device)?)
+    /// Loads a reference training checkpoint (or a plain state dict) `.pth`, computing in
+    /// `dtype`.
+    pub fn from_checkpoint(path: &Path, device: &Device, dtype: DType) -> Result<Self> {
+        Self::new(Weights::from_checkpoint(path, dtype, device)?)
+    }
+
+    /// The dtype the network computes in.
+    pub fn dtype(&self) -> DType {
+        self.dtype
     }
 
     /// Writes the weights as safetensors (reference key names, floats as `dtype`) with the
@@ -249,7 +271,7 @@ impl Jam {
     /// Predicts validated scenes and returns each one's raw outputs; an error (never NaN) if
     /// the network produces a non-finite value.
     pub fn forward_scenes(&self, scenes: &[Scene], device: &Device) -> Result<Vec<RawOutputs>> {
-        let inputs = Inputs::from_scenes(scenes, device)?;
+        let inputs = Inputs::from_scenes(scenes, device)?.to_dtype(self.dtype)?;
         let out = self.forward(&inputs)?;
         let flat = |name: &str, t: &Tensor| -> Result<Vec<f32>> {
             let v = t.to_dtype(DType::F32)?.flatten_all()?.to_vec1::<f32>()?;

@@ -39,8 +39,8 @@ impl From<WeightType> for DType {
 pub fn run(args: Args) -> jam::Result<()> {
     let device = Device::Cpu;
     let jam = match args.input.extension().and_then(|e| e.to_str()) {
-        Some("safetensors") => Jam::from_safetensors(&args.input, &device)?,
-        _ => Jam::from_checkpoint(&args.input, &device)?,
+        Some("safetensors") => Jam::from_safetensors(&args.input, &device, DType::F32)?,
+        _ => Jam::from_checkpoint(&args.input, &device, DType::F32)?,
     };
     jam.export_safetensors(&args.output, args.dtype.into())?;
     println!(
