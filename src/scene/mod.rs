@@ -246,10 +246,10 @@ impl Scene {
                 });
             }
         }
-        if let Some(p) = &meta.pose {
-            if !(p.x.is_finite() && p.y.is_finite() && p.heading.is_finite()) {
-                return Err(Error::Invalid(format!("pose is not finite: {p:?}")));
-            }
+        if let Some(p) = &meta.pose
+            && !(p.x.is_finite() && p.y.is_finite() && p.heading.is_finite())
+        {
+            return Err(Error::Invalid(format!("pose is not finite: {p:?}")));
         }
         Ok(Scene { arrays, meta })
     }
