@@ -81,7 +81,10 @@ impl MotionMetricsConfig {
                 "prediction_steps_per_second cannot be greater than track_steps_per_second".into(),
             );
         }
-        if self.track_steps_per_second % self.prediction_steps_per_second != 0 {
+        if !self
+            .track_steps_per_second
+            .is_multiple_of(self.prediction_steps_per_second)
+        {
             return invalid(
                 "track_steps_per_second must be an integer multiple of \
                  prediction_steps_per_second"

@@ -123,12 +123,8 @@ impl MetricsReport {
     /// A table for people: one row per bucket (by object type, then measurement step, with the
     /// step's time from `config`), then the averages.
     pub fn table(&self, config: &MotionMetricsConfig) -> String {
-        let mut rows: Vec<(Option<(ObjectType, usize)>, &String, &BucketMetrics)> = self
-            .breakdown
-            .iter()
-            .map(|(name, m)| (parse_breakdown_name(name), name, m))
-            .collect();
-        rows.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.cmp(b.1)));
+        let mut rows: Vec<(&String, &BucketMetrics)> = self.breakdown.iter().collect();
+        rows.sort_by_key(|(name, _)| (parse_breakdown_name(name), *name));
 
         let mut out = String::new();
         let header = [
@@ -151,8 +147,8 @@ impl MetricsReport {
             }
             out.push('\n');
         };
-        for (parsed, name, m) in rows {
-            let label = match parsed {
+        for (name, m) in rows {
+            let label = match parse_breakdown_name(name) {
                 Some((_, step)) => format!("{name} ({} s)", config.step_seconds(step)),
                 None => name.clone(),
             };

@@ -1,5 +1,7 @@
 //! `jam`: command-line front end of the jam crate.
 
+mod metrics;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
@@ -11,11 +13,17 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Waymo's interaction metrics (minADE, minFDE, miss rate, overlap rate, mAP, soft mAP)
+    /// of the predictions in a JSON case file.
+    Metrics(metrics::MetricsArgs),
+}
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result: jam::Result<()> = match cli.command {};
+    let result: jam::Result<()> = match cli.command {
+        Command::Metrics(args) => metrics::run(args),
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
