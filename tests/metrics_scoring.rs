@@ -274,10 +274,7 @@ fn errors_are_measured_in_the_agent_frame() {
 #[test]
 fn miss_rate_is_one_measurement_per_scenario() {
     let (a, b) = pair(10);
-    let off = |i: usize| {
-        let _ = i;
-        (0.0, 5.0)
-    };
+    let off = |_: usize| (0.0, 5.0);
     // Scenario 1: mode 0 misses (5 m lateral > 3 m at every step), mode 1 hits: not a miss.
     let s1 = scenario(
         "hit",
@@ -299,11 +296,11 @@ fn miss_rate_is_one_measurement_per_scenario() {
         ],
     );
     assert_eq!(
-        bucket(&report(&[s1.clone()]), "TYPE_VEHICLE_9").miss_rate,
+        bucket(&report(std::slice::from_ref(&s1)), "TYPE_VEHICLE_9").miss_rate,
         0.0
     );
     assert_eq!(
-        bucket(&report(&[s2.clone()]), "TYPE_VEHICLE_9").miss_rate,
+        bucket(&report(std::slice::from_ref(&s2)), "TYPE_VEHICLE_9").miss_rate,
         1.0
     );
     // Together: 1 miss in 2 scenarios, at every step.
