@@ -83,8 +83,10 @@ fn invalid_ground_truth_steps_are_skipped_not_zero() {
 
 #[test]
 fn an_agent_without_valid_steps_makes_the_mode_unmeasurable() {
-    // A invalid at points 0..=5: nothing to measure at step 5 (bucket value 0, Waymo's mean of
-    // no measurements). At step 9, A has points 6..=9 with errors 7, 8, 9, 10 → 8.5, joint 4.25.
+    // A invalid at points 0..=5, B 2 m off everywhere. At step 5 A has nothing to measure, so
+    // the joint mode has no ADE (not B's alone: (0 + 2)/2 = 1) and the bucket has no
+    // measurement (value 0, Waymo's mean of none). At step 9 A has points 6..=9 with errors
+    // 7, 8, 9, 10 → 8.5, B 2: joint (8.5 + 2)/2 = 5.25.
     let (mut a, b) = pair(10);
     for i in 0..=5 {
         a.states[track_step(i)].valid = false;
@@ -96,13 +98,13 @@ fn an_agent_without_valid_steps_makes_the_mode_unmeasurable() {
         vec![mode(
             1.0,
             (1, shifted(&a, |i| ((i + 1) as f32, 0.0))),
-            (2, gt_points(&b)),
+            (2, shifted(&b, |_| (0.0, 2.0))),
         )],
     );
     let r = report(&[s]);
     assert_eq!(bucket(&r, "TYPE_VEHICLE_5").min_ade, 0.0);
     assert_eq!(bucket(&r, "TYPE_VEHICLE_5").miss_rate, 0.0);
-    close(bucket(&r, "TYPE_VEHICLE_9").min_ade, 4.25);
+    close(bucket(&r, "TYPE_VEHICLE_9").min_ade, 5.25);
 }
 
 // ---------------------------------------------------------------- matches and miss rate
