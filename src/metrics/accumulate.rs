@@ -7,7 +7,7 @@
 use super::ap::ApStats;
 use super::config::MotionMetricsConfig;
 use super::input::{EvalScenario, ObjectType};
-use super::joint::{StepOutcome, measure_step};
+use super::joint::{StepOutcome, measure};
 use super::report::{BucketMetrics, MetricsReport};
 use crate::error::{Error, Result};
 use std::collections::BTreeMap;
@@ -237,15 +237,7 @@ impl MetricsAccumulator {
     pub fn add(&mut self, scenario: &EvalScenario) -> Result<()> {
         let view = scenario.view(&self.config)?;
         let object_type = view.agents[0].object_type.max(view.agents[1].object_type);
-        let outcomes: Vec<(usize, StepOutcome)> = self
-            .config
-            .step_configurations
-            .iter()
-            .map(|step| {
-                let outcome = measure_step(&self.config, &view, step);
-                (step.measurement_step, outcome)
-            })
-            .collect();
+        let outcomes = measure(&self.config, &view);
         for (step, outcome) in outcomes {
             self.stats
                 .entry((object_type, step))

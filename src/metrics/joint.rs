@@ -31,32 +31,47 @@ pub(crate) struct PrecisionSamples {
     pub soft: Vec<PredictionSample>,
 }
 
-/// Measures `view` at `step`.
-pub(crate) fn measure_step(
+/// Measures `view` at every measurement step of the configuration, in its order.
+pub(crate) fn measure(
     config: &MotionMetricsConfig,
     view: &ScenarioView<'_>,
-    step: &MeasurementStepConfig,
-) -> StepOutcome {
+) -> Vec<(usize, StepOutcome)> {
     // Only the first max_predictions modes, in submission order.
     let modes = &view.modes[..view.modes.len().min(config.max_predictions)];
-    let s = step.measurement_step;
-    let min_over_modes = |final_only: bool| {
-        modes
-            .iter()
-            .filter_map(|m| joint_displacement(config, view, m, s, final_only))
-            .min_by(f64::total_cmp)
-    };
-    let matches: Vec<Option<bool>> = modes
+    // The overlap test up to step s only depends on s through the last point it looks at,
+    // so find the first overlapping point once, up to the last measurement step.
+    let last = config
+        .step_configurations
         .iter()
-        .map(|m| is_match(config, view, m, step))
-        .collect();
-    StepOutcome {
-        min_ade: min_over_modes(false),
-        min_fde: min_over_modes(true),
-        miss: miss(&matches),
-        overlap: overlap(config, view, modes, s),
-        precision: precision_samples(config, view, modes, &matches),
-    }
+        .map(|c| c.measurement_step)
+        .max()
+        .unwrap_or(0);
+    let first_overlap = first_overlap_point(config, view, modes, last);
+    config
+        .step_configurations
+        .iter()
+        .map(|step| {
+            let s = step.measurement_step;
+            let min_over_modes = |final_only: bool| {
+                modes
+                    .iter()
+                    .filter_map(|m| joint_displacement(config, view, m, s, final_only))
+                    .min_by(f64::total_cmp)
+            };
+            let matches: Vec<Option<bool>> = modes
+                .iter()
+                .map(|m| is_match(config, view, m, step))
+                .collect();
+            let outcome = StepOutcome {
+                min_ade: min_over_modes(false),
+                min_fde: min_over_modes(true),
+                miss: miss(&matches),
+                overlap: first_overlap.is_some_and(|i| i <= s),
+                precision: precision_samples(config, view, modes, &matches),
+            };
+            (s, outcome)
+        })
+        .collect()
 }
 
 /// Euclidean error of point `i` against the track, `None` if the track is invalid there.
@@ -186,16 +201,17 @@ fn state_box(x: f64, y: f64, heading: f64, length: f32, width: f32) -> OrientedB
     }
 }
 
-/// Whether the most confident mode (the first of equal ones) puts either agent's box, at any
-/// point up to `s`, over the ground-truth box of another track at the same step. Only tracks
-/// valid at the current step and at that step count; the predicted box takes its agent's
-/// ground-truth length and width at that step.
-fn overlap(
+/// The first point, up to `last`, at which the most confident mode (the first of equal ones)
+/// puts either agent's box over the ground-truth box of another track at the same step; the
+/// overlap rate at step s counts an overlap when that point is ≤ s. Only tracks valid at the
+/// current step and at that step count; the predicted box takes its agent's ground-truth
+/// length and width at that step (valid or not, as the server does).
+fn first_overlap_point(
     config: &MotionMetricsConfig,
     view: &ScenarioView<'_>,
     modes: &[ModeView<'_>],
-    s: usize,
-) -> bool {
+    last: usize,
+) -> Option<usize> {
     let confidences = normalized_confidences(modes);
     let mut best = 0;
     for (i, c) in confidences.iter().enumerate() {
@@ -210,9 +226,9 @@ fn overlap(
         .iter()
         .filter(|t| t.states[current].valid)
         .collect();
-    for (xy, agent) in mode.xy.iter().zip(view.agents) {
-        for i in 0..=s {
-            let t = config.prediction_to_track_step(i);
+    (0..=last).find(|&i| {
+        let t = config.prediction_to_track_step(i);
+        mode.xy.iter().zip(view.agents).any(|(xy, agent)| {
             let size = &agent.states[t];
             let predicted = state_box(
                 xy[i][0] as f64,
@@ -221,7 +237,7 @@ fn overlap(
                 size.length,
                 size.width,
             );
-            let hit = others_now
+            others_now
                 .iter()
                 .filter(|other| other.id != agent.id)
                 .map(|other| &other.states[t])
@@ -234,13 +250,9 @@ fn overlap(
                         gt.length,
                         gt.width,
                     ))
-                });
-            if hit {
-                return true;
-            }
-        }
-    }
-    false
+                })
+        })
+    })
 }
 
 /// The mAP samples: modes ranked by raw confidence, each measurable mode a sample; only the
