@@ -165,6 +165,38 @@ mod tests {
     }
 
     #[test]
+    fn waymo_test_values() {
+        // Waymo's ComputeMeanAveragePrecision test: 4 trajectories.
+        // Sorted: .8 T, .7 T, .5 F, .4 F, .3 T, .2 F.
+        // Curve: (1, 1/4), (1, 1/2), (2/3, 1/2), (1/2, 1/2), (3/5, 3/4), (1/2, 3/4).
+        // From the end: highest (1/2, 3/4); (3/5, 3/4) higher: + 0; (2/3, 1/2) higher:
+        // + 3/5·(3/4 − 1/2) = 3/20; (1, 1/2) higher: + 0; remainder 1/2·1. AP = 0.65.
+        let mut v = vec![
+            s(0.3, true),
+            s(0.7, true),
+            s(0.4, false),
+            s(0.8, true),
+            s(0.5, false),
+            s(0.2, false),
+        ];
+        assert!((average_precision(&mut v, 4) - 0.65).abs() < 1e-6);
+        // Waymo's ...EqualConfidences test: 6 trajectories.
+        // Sorted: .8 T, then the .5s with false positives first: F, F, F, T, T.
+        // Curve: (1, 1/6), (1/2, 1/6), (1/3, 1/6), (1/4, 1/6), (2/5, 1/3), (1/2, 1/2).
+        // From the end: highest (1/2, 1/2); (1, 1/6) higher: + 1/2·(1/2 − 1/6) = 1/6;
+        // remainder 1/6·1. AP = 1/3.
+        let mut v = vec![
+            s(0.8, true),
+            s(0.5, false),
+            s(0.5, true),
+            s(0.5, true),
+            s(0.5, false),
+            s(0.5, false),
+        ];
+        assert!((average_precision(&mut v, 6) - 1.0 / 3.0).abs() < 1e-6);
+    }
+
+    #[test]
     fn ties_put_false_positives_first() {
         // Both at 0.5: the false positive ranks first → curve (0, 0), (1/2, 1); AP = 1/2.
         // Ranked the other way round it would be 1.
