@@ -44,8 +44,10 @@ fn st(x: f64, y: f64, heading: f32, vx: f32, vy: f32) -> EvalState {
 /// Track 1 drives diagonally (2, 2) → (10, 10) at heading π/4, velocity (20, 20) at the
 /// current state; track 2 drives west (−1, 0) → (−5, 0) at heading 3.14159, velocity
 /// (−10, 0).
+// Waymo's fixture writes π/4 as 0.78539816 and π as 3.14159; we keep its values.
+#[allow(clippy::approx_constant)]
 fn tracks() -> Vec<EvalTrack> {
-    let h1 = 0.785_398_16;
+    let h1 = std::f32::consts::FRAC_PI_4;
     let h2 = 3.14159;
     vec![
         EvalTrack {
