@@ -473,3 +473,15 @@ fn scenario_from_joint_modes_needs_the_global_frame_and_track_ids() {
     let no_ids = EvalScenario::from_joint_modes(&jam_prediction(true, false), vec![], &config);
     assert!(matches!(no_ids, Err(Error::Invalid(m)) if m.contains("track id")));
 }
+
+#[test]
+fn accumulators_can_move_between_threads() {
+    // `jam eval --jobs N` scores shards on worker threads and merges them.
+    fn send<T: Send + 'static>() {}
+    send::<MetricsAccumulator>();
+    send::<EvalScenario>();
+    let handle = std::thread::spawn(|| accumulate(&[valid_case()]));
+    let mut acc = accumulate(&[]);
+    acc.merge(handle.join().unwrap()).unwrap();
+    assert_eq!(acc.scenarios(), 1);
+}

@@ -1,4 +1,4 @@
-//! Per-scenario measurements of one joint prediction at one measurement step (Waymo's
+//! Per-scenario measurements of one joint prediction at each measurement step (Waymo's
 //! `ComputeMinAverageDisplacement`, `IsMatch`, `ComputeMissRate`, `ComputeOverlapRate` and
 //! the per-scenario half of `ComputeMeanAveragePrecision`).
 
