@@ -1,6 +1,7 @@
 //! `jam`: command-line front end of the jam crate.
 
 mod export;
+mod metrics;
 mod render;
 
 use clap::{Parser, Subcommand};
@@ -17,6 +18,9 @@ struct Cli {
 enum Command {
     /// Convert a reference checkpoint (.pth) to safetensors.
     ExportWeights(export::Args),
+    /// Waymo's interaction metrics (minADE, minFDE, miss rate, overlap rate, mAP, soft mAP)
+    /// of the predictions in a JSON case file.
+    Metrics(metrics::MetricsArgs),
     /// Draw scenes and their joint modes as PNG/SVG pictures.
     Render(render::Args),
 }
@@ -25,6 +29,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::ExportWeights(args) => export::run(args),
+        Command::Metrics(args) => metrics::run(args),
         Command::Render(args) => render::run(args),
     };
     match result {
