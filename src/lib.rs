@@ -18,6 +18,7 @@ pub mod model;
 pub mod modes;
 pub mod predictor;
 pub mod scene;
+pub mod womd;
 
 pub use error::{Error, Result};
 pub use model::JamConfig;
@@ -25,4 +26,7 @@ pub use modes::{
     AgentTrajectory, JointMode, JointModes, MarginalProposal, RawOutputs, TrajectoryPoint,
 };
 pub use predictor::Predictor;
-pub use scene::{Pose, Scene, SceneArrays, SceneMeta};
+pub use scene::{
+    AgentPair, PairArrays, PairMode, Pose, ScenarioInput, Scene, SceneArrays, SceneBuilder,
+    SceneMeta,
+};

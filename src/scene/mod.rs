@@ -13,10 +13,20 @@
 //! Agent types: 0 padding, 1 vehicle, 2 pedestrian, 3 cyclist. An agent whose last-step row
 //! sums to 0 is padding; a map point whose x is exactly 0 is padding.
 
+mod agents;
+pub mod builder;
+mod geometry;
+pub mod input;
 mod json;
+pub mod lanes;
+pub mod map_index;
 mod npz;
+pub mod pairs;
 
+pub use builder::{PairArrays, SceneBuilder};
+pub use input::ScenarioInput;
 pub use json::SceneJson;
+pub use pairs::{AgentPair, PairMode, select_pairs};
 
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};

@@ -1,0 +1,386 @@
+//! The scene builder: a port of the JAM reference preprocessing (`data_process.py`), from a
+//! [`ScenarioInput`] to the reference's per-pair arrays ([`PairArrays`]) and to [`Scene`]s.
+//!
+//! ```no_run
+//! use jam::scene::{PairMode, SceneBuilder};
+//! for scenario in jam::womd::read_scenarios("scenario.tfrecord")? {
+//!     let scenario = scenario?;
+//!     let builder = SceneBuilder::new(&scenario)?;
+//!     for (pair, built) in builder.build_all(PairMode::Training)? {
+//!         match built {
+//!             Ok(arrays) => println!("{}: ok", arrays.name),
+//!             Err(e) => eprintln!("{}: {e}", pair.file_stem(&scenario.scenario_id)),
+//!         }
+//!     }
+//! }
+//! # Ok::<(), jam::Error>(())
+//! ```
+//!
+//! Per pair, as the reference does it: both target agents' histories (raw), the 32 nearest
+//! other agents, each target agent's lanes and crosswalks (searched around that agent), the
+//! futures; then everything is normalized into agent 0's frame at the current step, with the
+//! reference's imputation of invalid history steps and its zero-value masks.
+//!
+//! Where the reference crashes or its output would be meaningless, the builder returns an
+//! error instead, for the pair or the scenario it concerns (see [`select_pairs`] and
+//! [`SceneBuilder::build`]); every other pair is still built. The per-scenario [`MapIndex`] is
+//! built once in [`SceneBuilder::new`] and shared by all pairs.
+
+use super::agents::{NEIGHBOR_SLOTS, future, history, impute, nearest_neighbors, neighbor_type};
+use super::geometry::Frame;
+use super::input::ScenarioInput;
+use super::lanes::{
+    AgentPose, CROSSWALK_SLOTS, LANE_SEQUENCE_POINTS, LANE_SEQUENCES, agent_crosswalks, agent_lanes,
+};
+use super::map_index::{CROSSWALK_RING_POINTS, LANE_COLUMNS, MapIndex};
+use super::pairs::{AgentPair, PairMode, select_pairs, state_at};
+use super::{
+    CROSSWALK_POINTS, FUTURE, GT_DIM, GroundTruth, HISTORY, LANE_POINTS, PREDICTED, Pose,
+    STATE_DIM, Scene, SceneArrays, SceneMeta,
+};
+use crate::error::{Error, Result};
+use candle_core::{Device, Tensor};
+use std::path::Path;
+
+/// One pair's arrays exactly as the reference writes them to its `.npz` file (full resolution,
+/// before the loader's subsampling), plus the ground-truth validity the file does not carry.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PairArrays {
+    /// File stem `<scenario>_<a>_<b>_<interest|r>`.
+    pub name: String,
+    /// Scenario id.
+    pub scenario_id: String,
+    /// The pair.
+    pub pair: AgentPair,
+    /// `ego` [2, 11, 9]: agents 0 and 1.
+    pub ego: Vec<f32>,
+    /// `neighbors` [32, 11, 9].
+    pub neighbors: Vec<f32>,
+    /// `map_lanes` [2, 6, 300, 17].
+    pub map_lanes: Vec<f32>,
+    /// `map_crosswalks` [2, 4, 100, 3].
+    pub map_crosswalks: Vec<f32>,
+    /// `object_type`: raw WOMD types of agents 0 and 1.
+    pub object_type: [i64; 2],
+    /// `object_index`: track ids of agents 0 and 1.
+    pub object_index: [i64; 2],
+    /// `current_state`: agent 0's raw global x, y, z, heading at the current step.
+    pub current_state: [f64; 4],
+    /// `gt_future_states` [2, 80, 5] (training mode only).
+    pub gt_future_states: Option<Vec<f32>>,
+    /// [2, 80]: whether each future state is valid in the scenario (training mode only).
+    pub gt_valid: Option<Vec<bool>>,
+}
+
+/// Builds the reference's arrays and [`Scene`]s for the pairs of one scenario.
+pub struct SceneBuilder<'a> {
+    input: &'a ScenarioInput,
+    map: MapIndex,
+}
+
+/// Checks what every pair of a scenario needs: the reference's fixed 11-step history.
+fn check_scenario(input: &ScenarioInput) -> Result<()> {
+    if input.current_time_index != HISTORY - 1 {
+        return Err(Error::Invalid(format!(
+            "scenario {}: current_time_index is {}, the reference preprocessing needs {}",
+            input.scenario_id,
+            input.current_time_index,
+            HISTORY - 1
+        )));
+    }
+    Ok(())
+}
+
+impl<'a> SceneBuilder<'a> {
+    /// Indexes the scenario's map (once; shared by every pair).
+    pub fn new(input: &'a ScenarioInput) -> Result<Self> {
+        check_scenario(input)?;
+        Ok(SceneBuilder {
+            input,
+            map: MapIndex::new(input, input.current_time_index),
+        })
+    }
+
+    /// The scenario.
+    pub fn input(&self) -> &ScenarioInput {
+        self.input
+    }
+
+    /// The pairs of the scenario in `mode`, in the reference's order (see [`select_pairs`]).
+    pub fn pairs(&self, mode: PairMode) -> Result<Vec<AgentPair>> {
+        select_pairs(self.input, mode)
+    }
+
+    /// Every pair of the scenario in `mode`, each built or with its own error. The outer error
+    /// is for the scenario as a whole (no pair can be chosen).
+    pub fn build_all(&self, mode: PairMode) -> Result<Vec<(AgentPair, Result<PairArrays>)>> {
+        Ok(self
+            .pairs(mode)?
+            .into_iter()
+            .map(|pair| (pair, self.build(pair, mode)))
+            .collect())
+    }
+
+    /// Builds one pair; with ground truth in [`PairMode::Training`].
+    ///
+    /// Errors: a track index outside the scenario; a target agent with no valid state at the
+    /// current step, or with x exactly 0 there (the reference's imputer then indexes past the
+    /// history and crashes); a lane graph whose forward search does not terminate.
+    pub fn build(&self, pair: AgentPair, mode: PairMode) -> Result<PairArrays> {
+        let input = self.input;
+        let name = pair.file_stem(&input.scenario_id);
+        let current = input.current_time_index;
+        for (role, &track) in pair.agents.iter().enumerate() {
+            let Some(t) = input.tracks.get(track) else {
+                return Err(Error::Invalid(format!(
+                    "{name}: agent {role} is track index {track}, outside the {} tracks",
+                    input.tracks.len()
+                )));
+            };
+            let s = state_at(input, track, current);
+            if !s.valid || s.x as f32 == 0.0 {
+                return Err(Error::Invalid(format!(
+                    "{name}: agent {role} (track index {track}, id {}) has no valid state at \
+                     the current step (t = {current}), so there is no frame to build the \
+                     scene in",
+                    t.id
+                )));
+            }
+        }
+        let [a, b] = pair.agents;
+        let (track_a, track_b) = (&input.tracks[a], &input.tracks[b]);
+
+        // Raw arrays, global frame.
+        let mut ego = history(input, a, track_a.object_type as f32);
+        ego.extend(history(input, b, track_b.object_type as f32));
+        let neighbor_tracks = nearest_neighbors(input, pair.agents);
+        let mut neighbors = vec![0f32; NEIGHBOR_SLOTS * HISTORY * STATE_DIM];
+        for (slot, &track) in neighbors
+            .chunks_exact_mut(HISTORY * STATE_DIM)
+            .zip(&neighbor_tracks)
+        {
+            slot.copy_from_slice(&history(
+                input,
+                track,
+                neighbor_type(input.tracks[track].object_type),
+            ));
+        }
+        let mut map_lanes =
+            Vec::with_capacity(PREDICTED * LANE_SEQUENCES * LANE_SEQUENCE_POINTS * LANE_COLUMNS);
+        let mut map_crosswalks =
+            Vec::with_capacity(PREDICTED * CROSSWALK_SLOTS * CROSSWALK_RING_POINTS * 3);
+        for agent in ego.chunks_exact(HISTORY * STATE_DIM) {
+            let now = &agent[(HISTORY - 1) * STATE_DIM..];
+            let pose = AgentPose {
+                x: now[0],
+                y: now[1],
+                heading: now[2],
+                object_type: now[8] as i32,
+            };
+            map_lanes.extend(agent_lanes(&self.map, &pose)?);
+            map_crosswalks.extend(agent_crosswalks(&self.map, &pose));
+        }
+        let (mut gt, gt_valid) = match mode {
+            PairMode::Training => {
+                let (mut states, mut valid) = future(input, a);
+                let (states_b, valid_b) = future(input, b);
+                states.extend(states_b);
+                valid.extend(valid_b);
+                (Some(states), Some(valid))
+            }
+            PairMode::Test => (None, None),
+        };
+
+        // Normalization into agent 0's frame at the current step.
+        let now = &ego[(HISTORY - 1) * STATE_DIM..HISTORY * STATE_DIM];
+        let frame = Frame::new(now[0], now[1], now[2]);
+        for agent in ego.chunks_exact_mut(HISTORY * STATE_DIM) {
+            impute(agent);
+            frame.agent_rows(agent, STATE_DIM);
+        }
+        if let Some(gt) = gt.as_mut() {
+            frame.agent_rows(gt, GT_DIM);
+        }
+        for agent in neighbors.chunks_exact_mut(HISTORY * STATE_DIM) {
+            if agent[(HISTORY - 1) * STATE_DIM] != 0.0 {
+                impute(agent);
+                frame.agent_rows(agent, STATE_DIM);
+            }
+        }
+        for lane in map_lanes.chunks_exact_mut(LANE_SEQUENCE_POINTS * LANE_COLUMNS) {
+            if lane[0] != 0.0 {
+                normalize_lane(&frame, lane);
+            }
+        }
+        for crosswalk in map_crosswalks.chunks_exact_mut(CROSSWALK_RING_POINTS * 3) {
+            if crosswalk[0] != 0.0 {
+                for p in crosswalk.chunks_exact_mut(3) {
+                    let (x, y) = frame.position(p[0], p[1]);
+                    p[0] = x;
+                    p[1] = y;
+                    p[2] = frame.heading(p[2]);
+                }
+            }
+        }
+
+        let s = state_at(input, a, current);
+        Ok(PairArrays {
+            name,
+            scenario_id: input.scenario_id.clone(),
+            pair,
+            ego,
+            neighbors,
+            map_lanes,
+            map_crosswalks,
+            object_type: [track_a.object_type.into(), track_b.object_type.into()],
+            object_index: [track_a.id, track_b.id],
+            current_state: [s.x, s.y, s.z, s.heading as f64],
+            gt_future_states: gt,
+            gt_valid,
+        })
+    }
+}
+
+/// The reference's `map_norm` on one lane (columns 0..9): centre-line positions and headings,
+/// left and right boundary positions and headings; boundary headings (not centre-line
+/// headings) keep 0 where their raw value is 0.
+fn normalize_lane(frame: &Frame, lane: &mut [f32]) {
+    for p in lane.chunks_exact_mut(LANE_COLUMNS) {
+        let (x, y) = frame.position(p[0], p[1]);
+        p[0] = x;
+        p[1] = y;
+        p[2] = frame.heading(p[2]);
+        for c in [3, 6] {
+            let (x, y) = frame.position(p[c], p[c + 1]);
+            p[c] = x;
+            p[c + 1] = y;
+            p[c + 2] = frame.heading_masked(p[c + 2]);
+        }
+    }
+}
+
+impl PairArrays {
+    /// The model input, with the reference loader's slicing (as [`Scene::from_npz`]): agent 0
+    /// from `ego[0]`, `neighbors_state` = `ego[1]` then `neighbors`, lanes `[:, :, :200:2]`,
+    /// crosswalks `[:, :, :100:2]`. The metadata carries the pair name, scenario id, pose
+    /// (from `current_state`), track ids, object types and, in training mode, the ground truth
+    /// with its real validity flags.
+    pub fn to_scene(&self) -> Result<Scene> {
+        let agent = HISTORY * STATE_DIM;
+        let ego_state = self.ego[..agent].to_vec();
+        let mut neighbors_state = self.ego[agent..].to_vec();
+        neighbors_state.extend_from_slice(&self.neighbors);
+        let map_lanes = self
+            .map_lanes
+            .chunks_exact(LANE_SEQUENCE_POINTS * LANE_COLUMNS)
+            .flat_map(|lane| {
+                lane.chunks_exact(LANE_COLUMNS)
+                    .step_by(2)
+                    .take(LANE_POINTS)
+                    .flatten()
+                    .copied()
+            })
+            .collect();
+        let map_crosswalks = self
+            .map_crosswalks
+            .chunks_exact(CROSSWALK_RING_POINTS * 3)
+            .flat_map(|cw| {
+                cw.chunks_exact(3)
+                    .step_by(2)
+                    .take(CROSSWALK_POINTS)
+                    .flatten()
+                    .copied()
+            })
+            .collect();
+        let ground_truth = match (&self.gt_future_states, &self.gt_valid) {
+            (Some(states), Some(valid)) => Some(GroundTruth {
+                states: states.clone(),
+                valid: valid.clone(),
+            }),
+            _ => None,
+        };
+        debug_assert!(
+            ground_truth
+                .as_ref()
+                .is_none_or(|g| g.states.len() == PREDICTED * FUTURE * GT_DIM)
+        );
+        let meta = SceneMeta {
+            name: Some(self.name.clone()),
+            scenario_id: Some(self.scenario_id.clone()),
+            pose: Some(Pose {
+                x: self.current_state[0],
+                y: self.current_state[1],
+                heading: self.current_state[3],
+            }),
+            track_ids: Some(self.object_index),
+            object_types: Some([self.object_type[0] as i32, self.object_type[1] as i32]),
+            ground_truth,
+        };
+        Scene::new(
+            SceneArrays {
+                ego_state,
+                neighbors_state,
+                map_lanes,
+                map_crosswalks,
+            },
+            meta,
+        )
+        .map_err(|e| Error::Invalid(format!("{}: {e}", self.name)))
+    }
+
+    /// Writes the reference's `.npz` (uncompressed; keys, shapes and dtypes as `np.savez` in
+    /// the reference: float32 arrays, int64 `object_type`/`object_index`, float64
+    /// `current_state` and the all-zero `region_6` [6, 2]; `gt_future_states` only in training
+    /// mode).
+    pub fn write_npz(&self, path: impl AsRef<Path>) -> Result<()> {
+        let path = path.as_ref();
+        let dev = &Device::Cpu;
+        let f32s = |v: &[f32], shape: &[usize]| Tensor::from_slice(v, shape, dev);
+        let mut arrays: Vec<(&str, Tensor)> = vec![
+            ("ego", f32s(&self.ego, &[PREDICTED, HISTORY, STATE_DIM])?),
+            (
+                "neighbors",
+                f32s(&self.neighbors, &[NEIGHBOR_SLOTS, HISTORY, STATE_DIM])?,
+            ),
+            (
+                "map_lanes",
+                f32s(
+                    &self.map_lanes,
+                    &[
+                        PREDICTED,
+                        LANE_SEQUENCES,
+                        LANE_SEQUENCE_POINTS,
+                        LANE_COLUMNS,
+                    ],
+                )?,
+            ),
+            (
+                "map_crosswalks",
+                f32s(
+                    &self.map_crosswalks,
+                    &[PREDICTED, CROSSWALK_SLOTS, CROSSWALK_RING_POINTS, 3],
+                )?,
+            ),
+            (
+                "object_type",
+                Tensor::from_slice(&self.object_type, 2, dev)?,
+            ),
+            (
+                "region_6",
+                Tensor::zeros((6, 2), candle_core::DType::F64, dev)?,
+            ),
+            (
+                "object_index",
+                Tensor::from_slice(&self.object_index, 2, dev)?,
+            ),
+            (
+                "current_state",
+                Tensor::from_slice(&self.current_state, 4, dev)?,
+            ),
+        ];
+        if let Some(gt) = &self.gt_future_states {
+            arrays.push(("gt_future_states", f32s(gt, &[PREDICTED, FUTURE, GT_DIM])?));
+        }
+        Tensor::write_npz(&arrays, path).map_err(|e| Error::format(path, e))
+    }
+}

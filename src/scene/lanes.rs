@@ -1,0 +1,285 @@
+//! Per-agent map arrays: the lanes an agent may follow (`map_lanes[agent]`, 6 × 300 × 17) and
+//! the crosswalks ahead of it (`map_crosswalks[agent]`, 4 × 100 × 3), as the reference's
+//! `map_process` builds them (global frame; normalization comes later).
+//!
+//! The flow: find the agent's reference lanes → (non-pedestrians) add their left and right
+//! neighbours → extend each along exit lanes, depth first, past 300 points → drop overlapping
+//! sequences → concatenate each of the first 6 sequences' precomputed point rows (≤ 500) →
+//! resample to 300 points. Crosswalks: those whose polygon meets a trapezoid ahead of the agent.
+
+use super::geometry::{nearest_index, point_polyline_distance, polygons_intersect, resample_index};
+use super::map_index::{CROSSWALK_RING_POINTS, LANE_COLUMNS, MapIndex};
+use crate::error::{Error, Result};
+use std::collections::HashSet;
+
+/// Lane sequences kept per agent.
+pub const LANE_SEQUENCES: usize = 6;
+/// Points per lane sequence in the reference arrays.
+pub const LANE_SEQUENCE_POINTS: usize = 300;
+/// Points a lane sequence may collect before resampling.
+const LANE_CACHE_POINTS: usize = 500;
+/// The forward search stops once a sequence holds more than this many points.
+const FORWARD_POINTS: usize = 300;
+/// Crosswalks kept per agent.
+pub const CROSSWALK_SLOTS: usize = 4;
+/// Guard against cyclic lane graphs of empty lanes (Python would hit its recursion limit).
+const MAX_SEARCH_DEPTH: usize = 1000;
+/// Guard against a combinatorial explosion of forward sequences.
+const MAX_SEQUENCES: usize = 100_000;
+
+/// The agent as the map search sees it: its raw (float32) state at the current step.
+#[derive(Clone, Copy, Debug)]
+pub struct AgentPose {
+    /// Global x.
+    pub x: f32,
+    /// Global y.
+    pub y: f32,
+    /// Global heading.
+    pub heading: f32,
+    /// Raw object type (2 = pedestrian selects the pedestrian rules).
+    pub object_type: i32,
+}
+
+impl AgentPose {
+    fn xy(&self) -> [f64; 2] {
+        [self.x as f64, self.y as f64]
+    }
+}
+
+/// Lanes chosen as starting points, with the polyline index each starts from, in the order the
+/// reference's dict holds them (insertion order; an update keeps the position).
+#[derive(Default)]
+struct StartLanes(Vec<(usize, usize)>);
+
+impl StartLanes {
+    fn get(&self, lane: usize) -> Option<usize> {
+        self.0.iter().find(|(l, _)| *l == lane).map(|&(_, s)| s)
+    }
+
+    fn contains(&self, lane: usize) -> bool {
+        self.get(lane).is_some()
+    }
+
+    fn set(&mut self, lane: usize, start: usize) {
+        match self.0.iter_mut().find(|(l, _)| *l == lane) {
+            Some(entry) => entry.1 = start,
+            None => self.0.push((lane, start)),
+        }
+    }
+}
+
+/// The lanes near the agent, with their start indices. Non-pedestrians: every lane with a point
+/// within r (r = 3.5, 7, …, 49 m, the first r that finds any), from its first such point.
+/// Pedestrians: every lane of ≥ 2 points whose polyline is closer than r (r = 5, 10, …, 50 m),
+/// from index 0.
+fn reference_lanes(map: &MapIndex, agent: &AgentPose) -> StartLanes {
+    let p = agent.xy();
+    let mut found = StartLanes::default();
+    if agent.object_type == 2 {
+        let distances: Vec<Option<f64>> = map
+            .lanes
+            .iter()
+            .map(|l| (l.xy.len() > 1).then(|| point_polyline_distance(p, &l.xy)))
+            .collect();
+        for step in 1..=10 {
+            let threshold = 5.0 * step as f64;
+            for (lane, d) in distances.iter().enumerate() {
+                if d.is_some_and(|d| d < threshold) {
+                    found.set(lane, 0);
+                }
+            }
+            if !found.0.is_empty() {
+                break;
+            }
+        }
+    } else {
+        let distances: Vec<Vec<f64>> = map
+            .lanes
+            .iter()
+            .map(|l| l.xy.iter().map(|&q| super::geometry::dist(p, q)).collect())
+            .collect();
+        for step in 1..=14 {
+            let threshold = 3.5 * step as f64;
+            for (lane, d) in distances.iter().enumerate() {
+                if let Some(k) = d.iter().position(|&d| d <= threshold) {
+                    found.set(lane, k);
+                }
+            }
+            if !found.0.is_empty() {
+                break;
+            }
+        }
+    }
+    found
+}
+
+/// The left and right neighbours of the reference lanes at their start index (the last listed
+/// neighbour covering it that is not itself a reference lane), each starting at its point
+/// nearest the agent.
+fn neighbor_lanes(map: &MapIndex, agent: &AgentPose, reference: &StartLanes) -> StartLanes {
+    let mut found = StartLanes::default();
+    for &(lane, start) in &reference.0 {
+        let lane = &map.lanes[lane];
+        let start = start as i64;
+        for side in [&lane.left_neighbors, &lane.right_neighbors] {
+            let chosen = side
+                .iter()
+                .filter(|n| n.self_start_index <= start && start <= n.self_end_index)
+                .filter(|n| {
+                    !map.lane_by_id
+                        .get(&n.feature_id)
+                        .is_some_and(|&i| reference.contains(i))
+                })
+                .next_back();
+            let Some(&index) = chosen.and_then(|n| map.lane_by_id.get(&n.feature_id)) else {
+                continue;
+            };
+            if let Some(k) = nearest_index(agent.xy(), &map.lanes[index].xy) {
+                found.set(index, k);
+            }
+        }
+    }
+    found
+}
+
+/// Depth-first extension of `lane` along exit lanes until a path holds more than 300 points;
+/// appends every path (root first) to `out`.
+fn forward_sequences(
+    map: &MapIndex,
+    lane: usize,
+    points: usize,
+    depth: usize,
+    prefix: &mut Vec<usize>,
+    out: &mut Vec<Vec<usize>>,
+) -> Result<()> {
+    if depth > MAX_SEARCH_DEPTH || out.len() > MAX_SEQUENCES {
+        return Err(Error::Invalid(format!(
+            "lane graph search from lane {} does not terminate (cyclic graph of empty lanes?)",
+            map.lanes[lane].id
+        )));
+    }
+    prefix.push(lane);
+    let exits = &map.lanes[lane].exits;
+    if points > FORWARD_POINTS || exits.is_empty() {
+        out.push(prefix.clone());
+    } else {
+        for &child in exits {
+            let child_points = points + map.lanes[child].xy.len();
+            forward_sequences(map, child, child_points, depth + 1, prefix, out)?;
+        }
+    }
+    prefix.pop();
+    Ok(())
+}
+
+/// The reference's overlap test: same lanes after the first, or `b`'s lanes a subset of `a`'s.
+fn overlapping(a: &[usize], b: &[usize]) -> bool {
+    if a[1..] == b[1..] {
+        return true;
+    }
+    let a: HashSet<usize> = a.iter().copied().collect();
+    b.iter().all(|l| a.contains(l))
+}
+
+/// The reference's `remove_overlapping_lane_seq`: for each sequence i not yet marked
+/// redundant, mark every other sequence j that overlaps it.
+fn remove_overlapping(sequences: Vec<Vec<usize>>) -> Vec<Vec<usize>> {
+    let mut redundant = vec![false; sequences.len()];
+    for i in 0..sequences.len() {
+        for j in 0..sequences.len() {
+            if redundant[i] || i == j {
+                continue;
+            }
+            if overlapping(&sequences[i], &sequences[j]) {
+                redundant[j] = true;
+            }
+        }
+    }
+    sequences
+        .into_iter()
+        .zip(redundant)
+        .filter_map(|(s, r)| (!r).then_some(s))
+        .collect()
+}
+
+/// `map_lanes[agent]` before normalization: [6 × 300 × 17] flat, float32.
+pub fn agent_lanes(map: &MapIndex, agent: &AgentPose) -> Result<Vec<f32>> {
+    let mut starts = reference_lanes(map, agent);
+    let mut sequences = Vec::new();
+    let mut prefix = Vec::new();
+    for &(lane, start) in &starts.0 {
+        let points = map.lanes[lane].xy.len() - start;
+        forward_sequences(map, lane, points, 0, &mut prefix, &mut sequences)?;
+    }
+    if agent.object_type != 2 {
+        let neighbors = neighbor_lanes(map, agent, &starts);
+        for &(lane, start) in &neighbors.0 {
+            let points = map.lanes[lane].xy.len() - start;
+            forward_sequences(map, lane, points, 0, &mut prefix, &mut sequences)?;
+        }
+        for (lane, start) in neighbors.0 {
+            starts.set(lane, start);
+        }
+    }
+    let sequences = remove_overlapping(sequences);
+
+    let stride = LANE_SEQUENCE_POINTS * LANE_COLUMNS;
+    let mut out = vec![0f32; LANE_SEQUENCES * stride];
+    let mut cache: Vec<[f32; LANE_COLUMNS]> = Vec::with_capacity(LANE_CACHE_POINTS);
+    for (slot, sequence) in out.chunks_exact_mut(stride).zip(&sequences) {
+        cache.clear();
+        for &lane in sequence {
+            if cache.len() >= LANE_CACHE_POINTS {
+                break;
+            }
+            let start = starts.get(lane).unwrap_or(0);
+            let rows = map.lanes[lane].rows.get(start..).unwrap_or(&[]);
+            let room = LANE_CACHE_POINTS - cache.len();
+            cache.extend_from_slice(&rows[..rows.len().min(room)]);
+        }
+        for (k, row) in slot.chunks_exact_mut(LANE_COLUMNS).enumerate() {
+            let i = resample_index(k, cache.len(), LANE_SEQUENCE_POINTS);
+            if let Some(src) = cache.get(i) {
+                row.copy_from_slice(src);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The detection trapezoid ahead of the agent, corners (0, −5), (50, −20), (50, 20), (0, 5) in
+/// its frame, placed as shapely's translate-then-rotate places it.
+fn detection_region(agent: &AgentPose) -> [[f64; 2]; 4] {
+    let (x0, y0) = (agent.x as f64, agent.y as f64);
+    let (mut sin, mut cos) = (agent.heading as f64).sin_cos();
+    if cos.abs() < 2.5e-16 {
+        cos = 0.0;
+    }
+    if sin.abs() < 2.5e-16 {
+        sin = 0.0;
+    }
+    let xoff = x0 - x0 * cos + y0 * sin;
+    let yoff = y0 - x0 * sin - y0 * cos;
+    [[0.0, -5.0], [50.0, -20.0], [50.0, 20.0], [0.0, 5.0]].map(|[px, py]| {
+        let (x, y) = (px + x0, py + y0);
+        [cos * x - sin * y + xoff, sin * x + cos * y + yoff]
+    })
+}
+
+/// `map_crosswalks[agent]` before normalization: [4 × 100 × 3] flat, float32 — the first 4
+/// crosswalks (map order) meeting the detection region.
+pub fn agent_crosswalks(map: &MapIndex, agent: &AgentPose) -> Vec<f32> {
+    let region = detection_region(agent);
+    let stride = CROSSWALK_RING_POINTS * 3;
+    let mut out = vec![0f32; CROSSWALK_SLOTS * stride];
+    let hits = map
+        .crosswalks
+        .iter()
+        .filter(|c| polygons_intersect(&region, &c.polygon));
+    for (slot, crosswalk) in out.chunks_exact_mut(stride).zip(hits) {
+        for (dst, src) in slot.chunks_exact_mut(3).zip(&crosswalk.ring) {
+            dst.copy_from_slice(src);
+        }
+    }
+    out
+}

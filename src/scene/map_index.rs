@@ -1,0 +1,246 @@
+//! [`MapIndex`]: everything about a scenario's map that does not depend on the agent, computed
+//! once per scenario and shared by every pair.
+//!
+//! The reference recomputes, for every agent, the polylines of all lanes and boundaries and, for
+//! every lane point it emits, the nearest point of each covering boundary. All of that depends
+//! only on the lane and the point index, so the index stores each lane point's complete
+//! 17-column attribute row; a lane sequence is then a copy of precomputed rows.
+
+use super::geometry::{nearest_index, polyline_headings, resample_index};
+use super::input::{Lane, LaneNeighbor, MapPoint, ScenarioInput};
+use std::collections::{HashMap, HashSet};
+
+/// Attribute columns of a lane point (see `../shared/womd/README.md`, "map_lanes").
+pub const LANE_COLUMNS: usize = 17;
+/// Points per crosswalk in the reference arrays.
+pub const CROSSWALK_RING_POINTS: usize = 100;
+/// The reference's conversion from mph to m/s.
+const MPH_PER_MPS: f64 = 2.237;
+/// Distance (m) from a signal's stop point under which a lane point is flagged (column 14).
+const STOP_POINT_RADIUS: f64 = 3.0;
+
+/// One lane, with its points' precomputed attribute rows.
+#[derive(Clone, Debug)]
+pub struct IndexedLane {
+    /// Feature id.
+    pub id: i64,
+    /// Centre-line points (x, y).
+    pub xy: Vec<[f64; 2]>,
+    /// Exit lanes as indices into [`MapIndex::lanes`]; ids not in the map are dropped.
+    pub exits: Vec<usize>,
+    /// Left neighbours, as given.
+    pub left_neighbors: Vec<LaneNeighbor>,
+    /// Right neighbours, as given.
+    pub right_neighbors: Vec<LaneNeighbor>,
+    /// The 17 attribute columns of each point, as the reference's lane cache holds them
+    /// (rounded to float32, which the reference does before normalization).
+    pub rows: Vec<[f32; LANE_COLUMNS]>,
+}
+
+/// One crosswalk: its polygon and its densified, resampled ring.
+#[derive(Clone, Debug)]
+pub struct IndexedCrosswalk {
+    /// Polygon vertices (x, y).
+    pub polygon: Vec<[f64; 2]>,
+    /// x, y, heading of the 100 ring points, float32.
+    pub ring: Vec<[f32; 3]>,
+}
+
+/// A road line or edge used as a lane boundary.
+struct Road {
+    road_type: i32,
+    xy: Vec<[f64; 2]>,
+    headings: Vec<f64>,
+}
+
+/// A scenario's map, indexed for the scene builder.
+#[derive(Clone, Debug)]
+pub struct MapIndex {
+    /// Lanes in map order (a repeated id keeps its first position and its last value).
+    pub lanes: Vec<IndexedLane>,
+    /// Lane id → index into `lanes`.
+    pub lane_by_id: HashMap<i64, usize>,
+    /// Crosswalks in map order; polygons of fewer than 3 vertices are left out.
+    pub crosswalks: Vec<IndexedCrosswalk>,
+}
+
+fn xy(points: &[MapPoint]) -> Vec<[f64; 2]> {
+    points.iter().map(|p| [p.x, p.y]).collect()
+}
+
+/// Keyed by id, map order of first occurrence, last value wins (a Python dict's behaviour).
+fn dedup_lanes(lanes: &[Lane]) -> (Vec<&Lane>, HashMap<i64, usize>) {
+    let mut order: Vec<&Lane> = Vec::with_capacity(lanes.len());
+    let mut by_id = HashMap::with_capacity(lanes.len());
+    for lane in lanes {
+        match by_id.get(&lane.id) {
+            Some(&i) => order[i] = lane,
+            None => {
+                by_id.insert(lane.id, order.len());
+                order.push(lane);
+            }
+        }
+    }
+    (order, by_id)
+}
+
+/// `polygon_completion` of the reference, then the 100-point resampling: each edge of length
+/// d gets `1 + 2·ceil(d)` evenly interpolated points (its end point dropped), headings point to
+/// the next point.
+fn crosswalk_ring(polygon: &[[f64; 2]]) -> Vec<[f32; 3]> {
+    let n = polygon.len();
+    let mut ring: Vec<[f64; 2]> = Vec::new();
+    for i in 0..n {
+        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
+        let d = super::geometry::dist(b, a);
+        let last = 1.0 + 2.0 * d.ceil();
+        let count = last as usize; // points 0..last-1; point `last` (= b) is dropped
+        for k in 0..count {
+            if k == 0 {
+                ring.push(a);
+                continue;
+            }
+            let t = k as f64;
+            let interp = |p: f64, q: f64| (q - p) / last * t + p;
+            ring.push([interp(a[0], b[0]), interp(a[1], b[1])]);
+        }
+    }
+    let headings = polyline_headings(&ring);
+    (0..CROSSWALK_RING_POINTS)
+        .map(|k| {
+            let i = resample_index(k, ring.len(), CROSSWALK_RING_POINTS);
+            [ring[i][0] as f32, ring[i][1] as f32, headings[i] as f32]
+        })
+        .collect()
+}
+
+impl MapIndex {
+    /// Indexes the map of `input`, reading signals at step `current` (the reference's t = 10).
+    pub fn new(input: &ScenarioInput, current: usize) -> Self {
+        let (lanes, lane_by_id) = dedup_lanes(&input.lanes);
+
+        let mut roads: HashMap<i64, Road> = HashMap::new();
+        let lines = input
+            .road_lines
+            .iter()
+            .map(|r| (r.id, r.line_type, &r.polyline));
+        let edges = input
+            .road_edges
+            .iter()
+            .map(|r| (r.id, r.edge_type, &r.polyline));
+        for (id, road_type, polyline) in lines.chain(edges) {
+            let xy = xy(polyline);
+            let headings = polyline_headings(&xy);
+            roads.insert(
+                id,
+                Road {
+                    road_type,
+                    xy,
+                    headings,
+                },
+            );
+        }
+
+        // Signal states at the current step, copied onto each controlled lane's entry lanes;
+        // later entries overwrite earlier ones.
+        let mut signals: HashMap<i64, (i32, [f64; 2])> = HashMap::new();
+        for signal in input.traffic_signals.get(current).into_iter().flatten() {
+            let value = (signal.state, [signal.stop_point.x, signal.stop_point.y]);
+            signals.insert(signal.lane, value);
+            if let Some(&i) = lane_by_id.get(&signal.lane) {
+                for &entry in &lanes[i].entry_lanes {
+                    signals.insert(entry, value);
+                }
+            }
+        }
+        let stop_sign_lanes: HashSet<i64> = input
+            .stop_signs
+            .iter()
+            .flat_map(|s| s.lanes.iter().copied())
+            .collect();
+
+        let indexed = lanes
+            .iter()
+            .map(|lane| {
+                let xy = xy(&lane.polyline);
+                let headings = polyline_headings(&xy);
+                let signal = signals.get(&lane.id).copied();
+                let stop_sign = stop_sign_lanes.contains(&lane.id);
+                let rows = (0..xy.len())
+                    .map(|k| {
+                        let mut row = [0f64; LANE_COLUMNS];
+                        row[0] = xy[k][0];
+                        row[1] = xy[k][1];
+                        row[2] = headings[k];
+                        row[10] = lane.lane_type as f64;
+                        for (boundaries, col, type_col) in [
+                            (&lane.left_boundaries, 3, 11),
+                            (&lane.right_boundaries, 6, 12),
+                        ] {
+                            for b in boundaries {
+                                let Some(road) = roads.get(&b.boundary_feature_id) else {
+                                    continue;
+                                };
+                                let k = k as i64;
+                                if !(b.lane_start_index <= k && k <= b.lane_end_index) {
+                                    continue;
+                                }
+                                let Some(n) = nearest_index(xy[k as usize], &road.xy) else {
+                                    continue;
+                                };
+                                let boundary_type = if b.boundary_type == 0 {
+                                    road.road_type + 8
+                                } else {
+                                    b.boundary_type
+                                };
+                                row[col] = road.xy[n][0];
+                                row[col + 1] = road.xy[n][1];
+                                row[col + 2] = road.headings[n];
+                                row[type_col] = boundary_type as f64;
+                            }
+                        }
+                        row[9] = lane.speed_limit_mph / MPH_PER_MPS;
+                        row[15] = lane.interpolating as u8 as f64;
+                        if let Some((state, stop)) = signal {
+                            row[13] = state as f64;
+                            if super::geometry::dist(stop, xy[k]) < STOP_POINT_RADIUS {
+                                row[14] = 1.0;
+                            }
+                        }
+                        row[16] = stop_sign as u8 as f64;
+                        row.map(|v| v as f32)
+                    })
+                    .collect();
+                IndexedLane {
+                    id: lane.id,
+                    xy,
+                    exits: lane
+                        .exit_lanes
+                        .iter()
+                        .filter_map(|id| lane_by_id.get(id).copied())
+                        .collect(),
+                    left_neighbors: lane.left_neighbors.clone(),
+                    right_neighbors: lane.right_neighbors.clone(),
+                    rows,
+                }
+            })
+            .collect();
+
+        let crosswalks = input
+            .crosswalks
+            .iter()
+            .filter(|c| c.polygon.len() >= 3)
+            .map(|c| {
+                let polygon = xy(&c.polygon);
+                let ring = crosswalk_ring(&polygon);
+                IndexedCrosswalk { polygon, ring }
+            })
+            .collect();
+
+        MapIndex {
+            lanes: indexed,
+            lane_by_id,
+            crosswalks,
+        }
+    }
+}
