@@ -1,5 +1,7 @@
 //! `jam`: command-line front end of the jam crate.
 
+mod preprocess;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
@@ -11,11 +13,16 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// Build the reference preprocessing's per-pair `.npz` files from a WOMD scenario TFRecord.
+    Preprocess(preprocess::Args),
+}
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result: jam::Result<()> = match cli.command {};
+    let result: jam::Result<()> = match cli.command {
+        Command::Preprocess(args) => preprocess::run(args),
+    };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
