@@ -10,7 +10,6 @@
 use super::geometry::{nearest_index, point_polyline_distance, polygons_intersect, resample_index};
 use super::map_index::{CROSSWALK_RING_POINTS, LANE_COLUMNS, MapIndex};
 use crate::error::{Error, Result};
-use std::collections::HashSet;
 
 /// Lane sequences kept per agent.
 pub const LANE_SEQUENCES: usize = 6;
@@ -172,25 +171,32 @@ fn forward_sequences(
     Ok(())
 }
 
-/// The reference's overlap test: same lanes after the first, or `b`'s lanes a subset of `a`'s.
-fn overlapping(a: &[usize], b: &[usize]) -> bool {
-    if a[1..] == b[1..] {
-        return true;
-    }
-    let a: HashSet<usize> = a.iter().copied().collect();
-    b.iter().all(|l| a.contains(l))
+/// Whether every element of sorted `b` is in sorted `a`.
+fn sorted_subset(b: &[usize], a: &[usize]) -> bool {
+    let mut a = a.iter();
+    b.iter().all(|x| a.by_ref().any(|y| y == x))
 }
 
 /// The reference's `remove_overlapping_lane_seq`: for each sequence i not yet marked
-/// redundant, mark every other sequence j that overlaps it.
+/// redundant, mark every other sequence j that overlaps it — the same lanes after the first,
+/// or j's lanes a subset of i's.
 fn remove_overlapping(sequences: Vec<Vec<usize>>) -> Vec<Vec<usize>> {
+    let sets: Vec<Vec<usize>> = sequences
+        .iter()
+        .map(|s| {
+            let mut set = s.clone();
+            set.sort_unstable();
+            set.dedup();
+            set
+        })
+        .collect();
     let mut redundant = vec![false; sequences.len()];
     for i in 0..sequences.len() {
         for j in 0..sequences.len() {
             if redundant[i] || i == j {
                 continue;
             }
-            if overlapping(&sequences[i], &sequences[j]) {
+            if sequences[i][1..] == sequences[j][1..] || sorted_subset(&sets[j], &sets[i]) {
                 redundant[j] = true;
             }
         }

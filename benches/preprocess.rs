@@ -1,0 +1,70 @@
+//! Per-pair scene-building time on the shared WOMD scenario (`womd/womd_scenario_input.tfrecord`,
+//! found through `JAM_FIXTURES` or `../shared`; skipped when absent).
+//!
+//! - `preprocess/pair`: one pair (18_234) with the scenario's map index already built — the
+//!   per-pair cost once a scenario is loaded.
+//! - `preprocess/scenario_all_pairs`: map index + all 8 training pairs; divide by 8 for the
+//!   amortized per-pair cost including the index.
+//! - `preprocess/map_index`: building the map index alone.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use jam::scene::{PairMode, SceneBuilder};
+use std::hint::black_box;
+use std::path::PathBuf;
+
+fn fixture() -> Option<PathBuf> {
+    let root = std::env::var_os("JAM_FIXTURES")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared"));
+    let path = root.join("womd/womd_scenario_input.tfrecord");
+    path.exists().then_some(path)
+}
+
+fn bench(c: &mut Criterion) {
+    let Some(path) = fixture() else {
+        eprintln!("SKIPPED: womd/womd_scenario_input.tfrecord not found (set JAM_FIXTURES)");
+        return;
+    };
+    let Some(Ok(input)) = jam::womd::read_scenarios(&path)
+        .ok()
+        .and_then(|mut s| s.next())
+    else {
+        eprintln!("SKIPPED: could not read a scenario from {}", path.display());
+        return;
+    };
+    let Ok(builder) = SceneBuilder::new(&input) else {
+        eprintln!("SKIPPED: scenario not usable");
+        return;
+    };
+    let Some(pair) = builder
+        .pairs(PairMode::Training)
+        .ok()
+        .and_then(|p| p.first().copied())
+    else {
+        eprintln!("SKIPPED: scenario has no pairs");
+        return;
+    };
+    let mut group = c.benchmark_group("preprocess");
+    group.bench_function("pair", |b| {
+        b.iter(|| builder.build(black_box(pair), PairMode::Training))
+    });
+    group.bench_function("pair_to_scene", |b| {
+        b.iter(|| {
+            builder
+                .build(black_box(pair), PairMode::Training)
+                .and_then(|a| a.to_scene())
+        })
+    });
+    group.bench_function("map_index", |b| {
+        b.iter(|| SceneBuilder::new(black_box(&input)))
+    });
+    group.bench_function("scenario_all_pairs", |b| {
+        b.iter(|| {
+            SceneBuilder::new(black_box(&input)).and_then(|b| b.build_all(PairMode::Training))
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
