@@ -33,7 +33,7 @@ use super::lanes::{
     AgentPose, CROSSWALK_SLOTS, LANE_SEQUENCE_POINTS, LANE_SEQUENCES, agent_crosswalks, agent_lanes,
 };
 use super::map_index::{CROSSWALK_RING_POINTS, LANE_COLUMNS, MapIndex};
-use super::pairs::{AgentPair, PairMode, select_pairs, state_at};
+use super::pairs::{AgentPair, PairMode, check_current_time, select_pairs, state_at};
 use super::{
     CROSSWALK_POINTS, FUTURE, GT_DIM, GroundTruth, HISTORY, LANE_POINTS, PREDICTED, Pose,
     STATE_DIM, Scene, SceneArrays, SceneMeta,
@@ -78,23 +78,10 @@ pub struct SceneBuilder<'a> {
     map: MapIndex,
 }
 
-/// Checks what every pair of a scenario needs: the reference's fixed 11-step history.
-fn check_scenario(input: &ScenarioInput) -> Result<()> {
-    if input.current_time_index != HISTORY - 1 {
-        return Err(Error::Invalid(format!(
-            "scenario {}: current_time_index is {}, the reference preprocessing needs {}",
-            input.scenario_id,
-            input.current_time_index,
-            HISTORY - 1
-        )));
-    }
-    Ok(())
-}
-
 impl<'a> SceneBuilder<'a> {
     /// Indexes the scenario's map (once; shared by every pair).
     pub fn new(input: &'a ScenarioInput) -> Result<Self> {
-        check_scenario(input)?;
+        check_current_time(input)?;
         Ok(SceneBuilder {
             input,
             map: MapIndex::new(input, input.current_time_index),

@@ -24,7 +24,7 @@ pub const CROSSWALK_SLOTS: usize = 4;
 /// Guard against cyclic lane graphs of empty lanes (Python would hit its recursion limit).
 const MAX_SEARCH_DEPTH: usize = 1000;
 /// Guard against a combinatorial explosion of forward sequences.
-const MAX_SEQUENCES: usize = 100_000;
+const MAX_SEQUENCES: usize = 10_000;
 
 /// The agent as the map search sees it: its raw (float32) state at the current step.
 #[derive(Clone, Copy, Debug)]
@@ -121,15 +121,14 @@ fn neighbor_lanes(map: &MapIndex, agent: &AgentPose, reference: &StartLanes) -> 
         let lane = &map.lanes[lane];
         let start = start as i64;
         for side in [&lane.left_neighbors, &lane.right_neighbors] {
-            let chosen = side
-                .iter()
-                .filter(|n| n.self_start_index <= start && start <= n.self_end_index)
-                .filter(|n| {
-                    !map.lane_by_id
+            let chosen = side.iter().rfind(|n| {
+                n.self_start_index <= start
+                    && start <= n.self_end_index
+                    && !map
+                        .lane_by_id
                         .get(&n.feature_id)
                         .is_some_and(|&i| reference.contains(i))
-                })
-                .next_back();
+            });
             let Some(&index) = chosen.and_then(|n| map.lane_by_id.get(&n.feature_id)) else {
                 continue;
             };

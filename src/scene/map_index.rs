@@ -60,7 +60,8 @@ pub struct MapIndex {
     pub lanes: Vec<IndexedLane>,
     /// Lane id → index into `lanes`.
     pub lane_by_id: HashMap<i64, usize>,
-    /// Crosswalks in map order; polygons of fewer than 3 vertices are left out.
+    /// Crosswalks in map order; polygons of fewer than 3 vertices (on which the reference
+    /// crashes) and degenerate ones (non-finite, or absurdly large) are left out.
     pub crosswalks: Vec<IndexedCrosswalk>,
 }
 
@@ -84,34 +85,47 @@ fn dedup_lanes(lanes: &[Lane]) -> (Vec<&Lane>, HashMap<i64, usize>) {
     (order, by_id)
 }
 
+/// Most points a densified crosswalk ring may have; larger (or non-finite) polygons are
+/// degenerate input and left out.
+const MAX_RING_POINTS: usize = 100_000;
+
 /// `polygon_completion` of the reference, then the 100-point resampling: each edge of length
 /// d gets `1 + 2·ceil(d)` evenly interpolated points (its end point dropped), headings point to
-/// the next point.
-fn crosswalk_ring(polygon: &[[f64; 2]]) -> Vec<[f32; 3]> {
+/// the next point. `None` for a degenerate polygon (non-finite, or a ring over
+/// [`MAX_RING_POINTS`]).
+fn crosswalk_ring(polygon: &[[f64; 2]]) -> Option<Vec<[f32; 3]>> {
     let n = polygon.len();
-    let mut ring: Vec<[f64; 2]> = Vec::new();
-    for i in 0..n {
-        let (a, b) = (polygon[i], polygon[(i + 1) % n]);
-        let d = super::geometry::dist(b, a);
-        let last = 1.0 + 2.0 * d.ceil();
-        let count = last as usize; // points 0..last-1; point `last` (= b) is dropped
-        for k in 0..count {
-            if k == 0 {
-                ring.push(a);
-                continue;
-            }
+    let edge = |i: usize| (polygon[i], polygon[(i + 1) % n]);
+    // Points per edge: 1 + 2·ceil(d) (np.interp over 0..=1+2·ceil(d), last point dropped).
+    let counts: Vec<f64> = (0..n)
+        .map(|i| {
+            let (a, b) = edge(i);
+            1.0 + 2.0 * super::geometry::dist(b, a).ceil()
+        })
+        .collect();
+    let total: f64 = counts.iter().sum();
+    if !total.is_finite() || total > MAX_RING_POINTS as f64 {
+        return None;
+    }
+    let mut ring: Vec<[f64; 2]> = Vec::with_capacity(total as usize);
+    for (i, &last) in counts.iter().enumerate() {
+        let (a, b) = edge(i);
+        ring.push(a);
+        for k in 1..last as usize {
             let t = k as f64;
             let interp = |p: f64, q: f64| (q - p) / last * t + p;
             ring.push([interp(a[0], b[0]), interp(a[1], b[1])]);
         }
     }
     let headings = polyline_headings(&ring);
-    (0..CROSSWALK_RING_POINTS)
-        .map(|k| {
-            let i = resample_index(k, ring.len(), CROSSWALK_RING_POINTS);
-            [ring[i][0] as f32, ring[i][1] as f32, headings[i] as f32]
-        })
-        .collect()
+    Some(
+        (0..CROSSWALK_RING_POINTS)
+            .map(|k| {
+                let i = resample_index(k, ring.len(), CROSSWALK_RING_POINTS);
+                [ring[i][0] as f32, ring[i][1] as f32, headings[i] as f32]
+            })
+            .collect(),
+    )
 }
 
 impl MapIndex {
@@ -230,10 +244,10 @@ impl MapIndex {
             .crosswalks
             .iter()
             .filter(|c| c.polygon.len() >= 3)
-            .map(|c| {
+            .filter_map(|c| {
                 let polygon = xy(&c.polygon);
-                let ring = crosswalk_ring(&polygon);
-                IndexedCrosswalk { polygon, ring }
+                let ring = crosswalk_ring(&polygon)?;
+                Some(IndexedCrosswalk { polygon, ring })
             })
             .collect();
 

@@ -2,6 +2,7 @@
 
 use super::input::{ScenarioInput, TrackState};
 use crate::error::{Error, Result};
+use crate::scene::HISTORY;
 use serde::{Deserialize, Serialize};
 
 /// Which of the reference's two pair selections to reproduce.
@@ -54,13 +55,28 @@ fn sort_by_distance(candidates: &mut [(usize, f64)]) {
     candidates.sort_by(|a, b| a.1.total_cmp(&b.1));
 }
 
+/// Checks that the scenario has the reference's fixed 11-step history (current step 10).
+pub(crate) fn check_current_time(input: &ScenarioInput) -> Result<()> {
+    if input.current_time_index != HISTORY - 1 {
+        return Err(Error::Invalid(format!(
+            "scenario {}: current_time_index is {}, the reference preprocessing needs {}",
+            input.scenario_id,
+            input.current_time_index,
+            HISTORY - 1
+        )));
+    }
+    Ok(())
+}
+
 /// The pairs of a scenario, in the reference's order.
 ///
-/// Errors for the whole scenario (the reference raises or writes nothing): no
+/// Errors for the whole scenario (the reference raises or writes nothing): a current step
+/// other than 10, no
 /// tracks_to_predict, a tracks_to_predict index outside `tracks`, an object of interest that is
 /// not among the tracks to predict, and, in test mode, a tracks_to_predict list the reference's
 /// test path cannot handle (it needs 2 entries, or at least 2 when the first is a vehicle).
 pub fn select_pairs(input: &ScenarioInput, mode: PairMode) -> Result<Vec<AgentPair>> {
+    check_current_time(input)?;
     let id = &input.scenario_id;
     let to_predict = &input.tracks_to_predict;
     if to_predict.is_empty() {
