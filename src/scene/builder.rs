@@ -7,8 +7,8 @@
 //!     let scenario = scenario?;
 //!     let builder = SceneBuilder::new(&scenario)?;
 //!     for (pair, built) in builder.build_all(PairMode::Training)? {
-//!         match built {
-//!             Ok(arrays) => println!("{}: ok", arrays.name),
+//!         match built.and_then(|arrays| arrays.to_scene()) {
+//!             Ok(scene) => println!("{:?}: ready", scene.meta.name),
 //!             Err(e) => eprintln!("{}: {e}", pair.file_stem(&scenario.scenario_id)),
 //!         }
 //!     }
@@ -19,13 +19,33 @@
 //! Per pair, as the reference does it: both target agents' histories (raw), the 32 nearest
 //! other agents, each target agent's lanes and crosswalks (searched around that agent), the
 //! futures; then everything is normalized into agent 0's frame at the current step, with the
-//! reference's imputation of invalid history steps and its zero-value masks.
+//! reference's imputation of invalid history steps and its zero-value masks
+//! (`../shared/womd/README.md` describes each rule). The per-scenario [`MapIndex`] is built once
+//! in [`SceneBuilder::new`] and shared by all pairs.
 //!
-//! Where the reference crashes or its output would be meaningless, the builder returns an
-//! error instead, for the pair or the scenario it concerns (see [`select_pairs`] and
-//! [`SceneBuilder::build`]); every other pair is still built. The per-scenario [`MapIndex`] is
-//! built once in [`SceneBuilder::new`] and shared by all pairs.
-
+//! # Where we differ from the reference
+//!
+//! Valid WOMD input gives the reference's arrays (the golden tests check every shared reference
+//! file). Where the reference crashes or would write meaningless arrays we return an error for
+//! what is affected and build everything else:
+//! - scenario errors ([`select_pairs`]): a current step other than 10, no tracks_to_predict, a
+//!   tracks_to_predict index outside the tracks, an object of interest missing from
+//!   tracks_to_predict (KeyError in the reference), a test-mode tracks_to_predict list that is
+//!   neither 2 entries nor a vehicle first with ≥ 2 entries (IndexError in the reference);
+//! - pair errors ([`SceneBuilder::build`]): a target agent with no valid state at the current
+//!   step, or x exactly 0 there (IndexError in the reference's imputer), a non-terminating lane
+//!   graph search (RecursionError), and whatever [`Scene::new`] rejects in
+//!   [`PairArrays::to_scene`] (non-finite values, an object type outside 0..4, ...).
+//!
+//! Where the reference would raise on a dangling reference we treat the referenced feature as
+//! absent: exit lanes, neighbour lanes and boundaries that are not in the map are skipped, and
+//! a signal on a lane that is not in the map still marks that lane id (it has no entry lanes to
+//! copy onto). Crosswalk polygons of fewer than 3 vertices (the reference raises) and
+//! degenerate ones (non-finite, or a densified ring of over 100 000 points) are skipped. A
+//! scenario without signal states at the current step has no signals.
+//!
+//! Arithmetic: the imputer runs in float32 (numpy ≥ 2; numpy 1.x rounds a float64 result,
+//! identical on the shared files); the crosswalk detection trapezoid is placed in float64.
 use super::agents::{NEIGHBOR_SLOTS, future, history, impute, nearest_neighbors, neighbor_type};
 use super::geometry::Frame;
 use super::input::ScenarioInput;
@@ -106,6 +126,11 @@ impl<'a> SceneBuilder<'a> {
             .into_iter()
             .map(|pair| (pair, self.build(pair, mode)))
             .collect())
+    }
+
+    /// Builds one pair and turns it into the model input (see [`PairArrays::to_scene`]).
+    pub fn scene(&self, pair: AgentPair, mode: PairMode) -> Result<Scene> {
+        self.build(pair, mode)?.to_scene()
     }
 
     /// Builds one pair; with ground truth in [`PairMode::Training`].
@@ -286,11 +311,6 @@ impl PairArrays {
             }),
             _ => None,
         };
-        debug_assert!(
-            ground_truth
-                .as_ref()
-                .is_none_or(|g| g.states.len() == PREDICTED * FUTURE * GT_DIM)
-        );
         let meta = SceneMeta {
             name: Some(self.name.clone()),
             scenario_id: Some(self.scenario_id.clone()),
