@@ -2,6 +2,7 @@
 
 mod export;
 mod metrics;
+mod preprocess;
 mod render;
 
 use clap::{Parser, Subcommand};
@@ -23,6 +24,8 @@ enum Command {
     Metrics(metrics::MetricsArgs),
     /// Draw scenes and their joint modes as PNG/SVG pictures.
     Render(render::Args),
+    /// Build the reference preprocessing's per-pair `.npz` files from a WOMD scenario TFRecord.
+    Preprocess(preprocess::Args),
 }
 
 fn main() -> ExitCode {
@@ -30,6 +33,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::ExportWeights(args) => export::run(args),
         Command::Metrics(args) => metrics::run(args),
+        Command::Preprocess(args) => preprocess::run(args),
         Command::Render(args) => render::run(args),
     };
     match result {
