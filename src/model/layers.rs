@@ -429,9 +429,8 @@ impl SelfTransformer {
     pub fn forward(&self, x: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
         let attn = self.self_attention.self_attention(x, bias)?;
         let attn = self.norm_1.forward(&(attn + x)?)?;
-        Ok(self
-            .norm_2
-            .forward(&(ffn_forward(&self.ffn, &attn)? + attn)?)?)
+        self.norm_2
+            .forward(&(ffn_forward(&self.ffn, &attn)? + attn)?)
     }
 }
 
@@ -460,9 +459,8 @@ impl CrossTransformer {
     pub fn forward(&self, query: &Tensor, kv: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
         let attn = self.cross_attention.cross_attention(query, kv, bias)?;
         let attn = self.norm_1.forward(&attn)?;
-        Ok(self
-            .norm_2
-            .forward(&(ffn_forward(&self.ffn, &attn)? + attn)?)?)
+        self.norm_2
+            .forward(&(ffn_forward(&self.ffn, &attn)? + attn)?)
     }
 }
 
@@ -491,6 +489,6 @@ impl TransformerEncoderLayer {
         let x = self
             .norm1
             .forward(&(x + self.self_attn.self_attention(x, bias)?)?)?;
-        Ok(self.norm2.forward(&(&x + ffn_forward(&self.ffn, &x)?)?)?)
+        self.norm2.forward(&(&x + ffn_forward(&self.ffn, &x)?)?)
     }
 }
