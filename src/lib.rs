@@ -17,6 +17,7 @@ pub mod error;
 pub mod metrics;
 pub mod model;
 pub mod modes;
+pub mod pipeline;
 pub mod predictor;
 pub mod render;
 pub mod scene;

@@ -2,6 +2,7 @@
 
 mod export;
 mod metrics;
+mod predict;
 mod preprocess;
 mod render;
 
@@ -22,6 +23,8 @@ enum Command {
     /// Waymo's interaction metrics (minADE, minFDE, miss rate, overlap rate, mAP, soft mAP)
     /// of the predictions in a JSON case file.
     Metrics(metrics::MetricsArgs),
+    /// Predict the joint modes of scenario pairs or reference .npz pair files.
+    Predict(predict::Args),
     /// Draw scenes and their joint modes as PNG/SVG pictures.
     Render(render::Args),
     /// Build the reference preprocessing's per-pair `.npz` files from a WOMD scenario TFRecord.
@@ -33,6 +36,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::ExportWeights(args) => export::run(args),
         Command::Metrics(args) => metrics::run(args),
+        Command::Predict(args) => predict::run(args),
         Command::Preprocess(args) => preprocess::run(args),
         Command::Render(args) => render::run(args),
     };

@@ -1,0 +1,155 @@
+//! `jam predict`: scenario TFRecords or reference `.npz` pair files → joint modes.
+
+use jam::pipeline::{
+    PairFailure, PairPrediction, PredictionFile, scenario_pairs, write_raw_outputs,
+};
+use jam::scene::PairMode;
+use jam::{Error, JointModes, Predictor, Result, Scene};
+use std::path::PathBuf;
+
+/// The weights used when `--weights` is not given.
+pub const DEFAULT_WEIGHTS: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/weights/jam_paper_f16.safetensors"
+);
+
+/// Scenes predicted per network call.
+const BATCH: usize = 8;
+
+/// Arguments of `jam predict`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// WOMD Scenario TFRecord: predict every pair `jam preprocess` would write.
+    #[arg(long, conflicts_with = "npz", required_unless_present = "npz")]
+    pub scenario: Option<PathBuf>,
+    /// Reference-preprocessed pair files.
+    #[arg(long, num_args = 1..)]
+    pub npz: Vec<PathBuf>,
+    /// Weights (safetensors or reference .pth); default: the shipped test weights.
+    #[arg(long, default_value = DEFAULT_WEIGHTS)]
+    pub weights: PathBuf,
+    /// With --scenario: the test-style pair only.
+    #[arg(long)]
+    pub test_mode: bool,
+    /// Write the joint modes (global frame) as JSON here; default: print them to stdout.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Write the raw decoder tensors (reference names, one batch row per pair) here.
+    #[arg(long)]
+    pub raw_out: Option<PathBuf>,
+}
+
+/// Predicts `scenes` in batches, appending to `done` or `file.errors`.
+fn predict_all(
+    predictor: &Predictor,
+    scenes: Vec<(String, Scene)>,
+    done: &mut Vec<(String, Scene, JointModes)>,
+    file: &mut PredictionFile,
+) {
+    for chunk in scenes.chunks(BATCH) {
+        let batch: Vec<Scene> = chunk.iter().map(|(_, s)| s.clone()).collect();
+        match predictor.predict_batch(&batch) {
+            Ok(modes) => {
+                for ((name, scene), m) in chunk.iter().zip(modes) {
+                    done.push((name.clone(), scene.clone(), m));
+                }
+            }
+            Err(e) => file
+                .errors
+                .extend(chunk.iter().map(|(name, _)| PairFailure {
+                    pair: name.clone(),
+                    error: e.to_string(),
+                })),
+        }
+    }
+}
+
+/// Runs `jam predict`.
+pub fn run(args: Args) -> Result<()> {
+    let predictor = Predictor::load(&args.weights, &candle_core::Device::Cpu)?;
+    let mut file = PredictionFile::default();
+    let mut done = Vec::new();
+    if let Some(path) = &args.scenario {
+        let mode = if args.test_mode {
+            PairMode::Test
+        } else {
+            PairMode::Training
+        };
+        for scenario in jam::womd::read_scenarios(path)? {
+            let pairs = scenario.and_then(|s| scenario_pairs(&s, mode));
+            let pairs = match pairs {
+                Ok(p) => p,
+                Err(e) => {
+                    file.errors.push(PairFailure {
+                        pair: path.display().to_string(),
+                        error: e.to_string(),
+                    });
+                    continue;
+                }
+            };
+            let mut scenes = Vec::new();
+            for pair in pairs {
+                match pair.scene {
+                    Ok(s) => scenes.push((pair.name, s)),
+                    Err(e) => file.errors.push(PairFailure {
+                        pair: pair.name,
+                        error: e.to_string(),
+                    }),
+                }
+            }
+            predict_all(&predictor, scenes, &mut done, &mut file);
+        }
+        done.sort_by(|a, b| a.0.cmp(&b.0));
+    } else {
+        let mut scenes = Vec::new();
+        for path in &args.npz {
+            let name = path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| path.display().to_string());
+            match Scene::from_npz(path) {
+                Ok(s) => scenes.push((name, s)),
+                Err(e) => file.errors.push(PairFailure {
+                    pair: name,
+                    error: e.to_string(),
+                }),
+            }
+        }
+        predict_all(&predictor, scenes, &mut done, &mut file);
+    }
+    file.predictions = done
+        .iter()
+        .map(|(name, scene, modes)| PairPrediction::new(name, scene, modes))
+        .collect();
+    if let Some(raw) = &args.raw_out {
+        let rows: Vec<(String, JointModes)> = done
+            .iter()
+            .map(|(n, _, m)| (n.clone(), m.clone()))
+            .collect();
+        write_raw_outputs(raw, &rows)?;
+        eprintln!("raw outputs of {} pairs: {}", rows.len(), raw.display());
+    }
+    let json = serde_json::to_string(&file)?;
+    match &args.out {
+        Some(out) => {
+            std::fs::write(out, json).map_err(|e| Error::io(out, e))?;
+            eprintln!(
+                "joint modes of {} pairs: {}",
+                file.predictions.len(),
+                out.display()
+            );
+        }
+        None => println!("{json}"),
+    }
+    for failure in &file.errors {
+        eprintln!("error: {}: {}", failure.pair, failure.error);
+    }
+    if !file.errors.is_empty() {
+        return Err(Error::Invalid(format!(
+            "{} pair(s) or scenario(s) could not be predicted; {} were",
+            file.errors.len(),
+            file.predictions.len()
+        )));
+    }
+    Ok(())
+}
