@@ -5,6 +5,7 @@
 use super::layers::Activation;
 use crate::error::Result;
 use candle_core::{DType, Storage, Tensor};
+use rayon::prelude::*;
 
 /// Borrows a contiguous CPU tensor's elements, or `None`.
 fn with_slice<T: candle_core::WithDType, R>(t: &Tensor, f: impl FnOnce(&[T]) -> R) -> Option<R> {
@@ -61,6 +62,19 @@ impl Act for f64 {
     }
 }
 
+/// Runs `f` on every element of `data`, split over `threads` rayon workers when it is large
+/// enough to pay for them (an activation after a GEMM is otherwise the serial tail of a layer).
+fn apply_parallel<T: Send>(data: &mut [T], threads: usize, f: impl Fn(&mut T) + Sync) {
+    const MIN_PARALLEL: usize = 1 << 14;
+    if threads > 1 && data.len() >= MIN_PARALLEL {
+        let chunk = data.len().div_ceil(threads);
+        data.par_chunks_mut(chunk)
+            .for_each(|part| part.iter_mut().for_each(&f));
+    } else {
+        data.iter_mut().for_each(f);
+    }
+}
+
 fn linear_typed<T: candle_core::WithDType + Act>(
     x: &Tensor,
     weight_t: &Tensor,
@@ -112,9 +126,7 @@ fn linear_typed<T: candle_core::WithDType + Act>(
         })
     })??;
     if let Some(act) = act {
-        for v in dst.iter_mut() {
-            *v = v.apply(act);
-        }
+        apply_parallel(&mut dst, threads, |v| *v = v.apply(act));
     }
     let mut dims = x.dims().to_vec();
     *dims.last_mut()? = out;
@@ -179,6 +191,123 @@ pub fn layer_norm(x: &Tensor, weight: &Tensor, bias: &Tensor, eps: f64) -> Resul
     Ok(match x.dtype() {
         DType::F32 => layer_norm_typed::<f32>(x, weight, bias, eps),
         DType::F64 => layer_norm_typed::<f64>(x, weight, bias, eps),
+        _ => None,
+    })
+}
+
+/// The element functions an LSTM cell needs.
+trait Gate: candle_core::WithDType + Act {
+    fn sigmoid(self) -> Self;
+    fn tanh(self) -> Self;
+}
+
+impl Gate for f32 {
+    fn sigmoid(self) -> f32 {
+        1.0 / (1.0 + (-self).exp())
+    }
+    fn tanh(self) -> f32 {
+        f32::tanh(self)
+    }
+}
+
+impl Gate for f64 {
+    fn sigmoid(self) -> f64 {
+        1.0 / (1.0 + (-self).exp())
+    }
+    fn tanh(self) -> f64 {
+        f64::tanh(self)
+    }
+}
+
+fn lstm_recurrence_typed<T: Gate>(gates: &Tensor, hidden_t: &Tensor) -> Option<Tensor> {
+    let (n, t, four_h) = gates.dims3().ok()?;
+    let hs = four_h / 4;
+    let mut gates: Vec<T> = with_slice::<T, _>(gates, |g| g.to_vec())?;
+    let mut h = vec![T::zero(); n * hs];
+    let mut c = vec![T::zero(); n * hs];
+    let mut out = vec![T::zero(); n * t * hs];
+    let threads = candle_core::utils::get_num_threads();
+    let parallelism = if threads > 1 {
+        gemm::Parallelism::Rayon(threads)
+    } else {
+        gemm::Parallelism::None
+    };
+    with_slice::<T, _>(hidden_t, |w| {
+        for step in 0..t {
+            if step > 0 {
+                // gates[:, step] += h @ W_hhᵀ, written in place in the strided step rows.
+                // SAFETY: the destination rows start at `step * 4H` with a row stride of
+                // `T * 4H` inside `gates` (n × T × 4H); h is n × H and w is H × 4H, both
+                // row-major and contiguous.
+                unsafe {
+                    gemm::gemm(
+                        n,
+                        four_h,
+                        hs,
+                        gates.as_mut_ptr().add(step * four_h),
+                        1,
+                        (t * four_h) as isize,
+                        true,
+                        h.as_ptr(),
+                        1,
+                        hs as isize,
+                        w.as_ptr(),
+                        1,
+                        four_h as isize,
+                        T::from_f64(1.0),
+                        T::from_f64(1.0),
+                        false,
+                        false,
+                        false,
+                        parallelism,
+                    )
+                };
+            }
+            // The cell, one sequence per task: gate order i, f, g, o as PyTorch's.
+            let cell = |(r, (h_r, c_r)): (usize, (&mut [T], &mut [T]))| {
+                let g = &gates[(r * t + step) * four_h..(r * t + step + 1) * four_h];
+                for j in 0..hs {
+                    let i = (g[j]).sigmoid();
+                    let f = (g[hs + j]).sigmoid();
+                    let cand = Gate::tanh(g[2 * hs + j]);
+                    let o = (g[3 * hs + j]).sigmoid();
+                    let cell = f * c_r[j] + i * cand;
+                    c_r[j] = cell;
+                    h_r[j] = o * Gate::tanh(cell);
+                }
+            };
+            if threads > 1 && n >= 8 {
+                h.par_chunks_mut(hs)
+                    .zip(c.par_chunks_mut(hs))
+                    .enumerate()
+                    .for_each(cell);
+            } else {
+                h.chunks_mut(hs)
+                    .zip(c.chunks_mut(hs))
+                    .enumerate()
+                    .for_each(cell);
+            }
+            for r in 0..n {
+                out[(r * t + step) * hs..(r * t + step + 1) * hs]
+                    .copy_from_slice(&h[r * hs..(r + 1) * hs]);
+            }
+        }
+    })?;
+    Tensor::from_vec(out, (n, t, hs), hidden_t.device()).ok()
+}
+
+/// The recurrence of one LSTM layer on the CPU: `gates` [N, T, 4H] holds every step's input
+/// projection with both biases, `hidden_t` [H, 4H] is `W_hhᵀ`; returns h at every step
+/// [N, T, H]. Per step one GEMM adds `h @ W_hhᵀ` into that step's gate rows in place, then the
+/// cells update. `None` for other devices or dtypes than CPU f32/f64.
+pub fn lstm_recurrence(gates: &Tensor, hidden_t: &Tensor) -> Result<Option<Tensor>> {
+    if !gates.device().is_cpu() || gates.dtype() != hidden_t.dtype() {
+        return Ok(None);
+    }
+    let gates = gates.contiguous()?;
+    Ok(match gates.dtype() {
+        DType::F32 => lstm_recurrence_typed::<f32>(&gates, hidden_t),
+        DType::F64 => lstm_recurrence_typed::<f64>(&gates, hidden_t),
         _ => None,
     })
 }

@@ -4,7 +4,7 @@
 
 use super::weights::Weights;
 use crate::error::Result;
-use candle_core::{D, Tensor};
+use candle_core::{D, IndexOp, Tensor};
 
 /// Model width of every attention block.
 pub const D_MODEL: usize = 256;
@@ -256,51 +256,37 @@ impl Lstm {
     }
 }
 
-fn sigmoid(v: f32) -> f32 {
-    1.0 / (1.0 + (-v).exp())
-}
-
 impl LstmLayer {
     fn forward(&self, seq: &Tensor) -> Result<Tensor> {
-        let (n, t, _) = seq.dims3()?;
-        let hs = self.hidden;
-        let gates_x = self
-            .input
-            .forward(seq)?
-            .to_dtype(candle_core::DType::F32)?
-            .flatten_all()?
-            .to_vec1::<f32>()?; // [N, T, 4H]
-        let mut h = vec![0f32; n * hs];
-        let mut c = vec![0f32; n * hs];
-        let mut out = vec![0f32; n * t * hs];
-        for step in 0..t {
-            let hw = if step == 0 {
-                vec![0f32; n * 4 * hs]
-            } else {
-                Tensor::from_slice(&h, (n, hs), seq.device())?
-                    .to_dtype(self.hidden_t.dtype())?
-                    .matmul(&self.hidden_t)?
-                    .to_dtype(candle_core::DType::F32)?
-                    .flatten_all()?
-                    .to_vec1::<f32>()?
-            };
-            for r in 0..n {
-                let gx = &gates_x[(r * t + step) * 4 * hs..(r * t + step + 1) * 4 * hs];
-                let gh = &hw[r * 4 * hs..(r + 1) * 4 * hs];
-                for j in 0..hs {
-                    let i = sigmoid(gx[j] + gh[j]);
-                    let f = sigmoid(gx[hs + j] + gh[hs + j]);
-                    let g = (gx[2 * hs + j] + gh[2 * hs + j]).tanh();
-                    let o = sigmoid(gx[3 * hs + j] + gh[3 * hs + j]);
-                    let cell = f * c[r * hs + j] + i * g;
-                    c[r * hs + j] = cell;
-                    h[r * hs + j] = o * cell.tanh();
-                }
-                out[(r * t + step) * hs..(r * t + step + 1) * hs]
-                    .copy_from_slice(&h[r * hs..(r + 1) * hs]);
-            }
+        let gates = self.input.forward(seq)?; // [N, T, 4H], both biases in
+        if let Some(out) = super::kernels::lstm_recurrence(&gates, &self.hidden_t)? {
+            return Ok(out);
         }
-        Ok(Tensor::from_vec(out, (n, t, hs), seq.device())?.to_dtype(seq.dtype())?)
+        self.forward_generic(&gates)
+    }
+
+    /// The recurrence with candle ops, for devices and dtypes without a CPU kernel.
+    fn forward_generic(&self, gates: &Tensor) -> Result<Tensor> {
+        let (n, t, _) = gates.dims3()?;
+        let hs = self.hidden;
+        let mut h = Tensor::zeros((n, hs), gates.dtype(), gates.device())?;
+        let mut c = h.clone();
+        let mut out = Vec::with_capacity(t);
+        for step in 0..t {
+            let mut g = gates.i((.., step))?;
+            if step > 0 {
+                g = (g + h.matmul(&self.hidden_t)?)?;
+            }
+            let gate = |k: usize| g.narrow(D::Minus1, k * hs, hs);
+            let i = candle_nn::ops::sigmoid(&gate(0)?)?;
+            let f = candle_nn::ops::sigmoid(&gate(1)?)?;
+            let cand = gate(2)?.tanh()?;
+            let o = candle_nn::ops::sigmoid(&gate(3)?)?;
+            c = (f.mul(&c)? + i.mul(&cand)?)?;
+            h = o.mul(&c.tanh()?)?;
+            out.push(h.clone());
+        }
+        Ok(Tensor::stack(&out, 1)?)
     }
 }
 
@@ -490,5 +476,46 @@ impl TransformerEncoderLayer {
             .norm1
             .forward(&(x + self.self_attn.self_attention(x, bias)?)?)?;
         self.norm2.forward(&(&x + ffn_forward(&self.ffn, &x)?)?)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use candle_core::{DType, Device};
+    use std::collections::HashMap;
+
+    /// The CPU kernel and the candle-ops recurrence are two implementations of the same
+    /// equations: they must agree (the kernel serves f32/f64 on the CPU, the other the rest).
+    #[test]
+    fn lstm_kernel_matches_the_generic_recurrence() -> Result<()> {
+        let dev = Device::Cpu;
+        let (inp, hs, n, t) = (8, 16, 12, 7);
+        let mut tensors = HashMap::new();
+        for (k, name, shape) in [
+            (1.0, "weight_ih_l0", vec![4 * hs, inp]),
+            (2.0, "weight_hh_l0", vec![4 * hs, hs]),
+            (3.0, "bias_ih_l0", vec![4 * hs]),
+            (4.0, "bias_hh_l0", vec![4 * hs]),
+        ] {
+            let len: usize = shape.iter().product();
+            let values: Vec<f32> = (0..len)
+                .map(|j| ((j as f32 * 0.37 + k).sin()) * 0.4)
+                .collect();
+            tensors.insert(name.to_string(), Tensor::from_vec(values, shape, &dev)?);
+        }
+        let w = Weights::from_tensors(tensors, DType::F32, &dev)?;
+        let lstm = Lstm::new(&w, inp, hs, 1)?;
+        let x: Vec<f32> = (0..n * t * inp)
+            .map(|j| (j as f32 * 0.11).cos() * 2.0)
+            .collect();
+        let x = Tensor::from_vec(x, (n, t, inp), &dev)?;
+        let layer = &lstm.layers[0];
+        let gates = layer.input.forward(&x)?;
+        let fast = layer.forward(&x)?;
+        let generic = layer.forward_generic(&gates)?;
+        let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
+        assert!(diff < 1e-6, "kernel and generic LSTM differ by {diff}");
+        Ok(())
     }
 }
