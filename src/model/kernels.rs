@@ -311,3 +311,276 @@ pub fn lstm_recurrence(gates: &Tensor, hidden_t: &Tensor) -> Result<Option<Tenso
         _ => None,
     })
 }
+
+/// One head's rows of a projection: element (row i, column d) of head `h` of batch `b` is at
+/// `data[(b * len + i) * row_stride + h * head_dim + d]`.
+#[derive(Clone, Copy)]
+struct HeadView<'a, T> {
+    data: &'a [T],
+    len: usize,
+    row_stride: usize,
+}
+
+impl<T> HeadView<'_, T> {
+    fn ptr(&self, b: usize, h: usize, head_dim: usize) -> *const T {
+        // In bounds: b < batch, h < heads, checked by the caller against the data length.
+        self.data[(b * self.len) * self.row_stride + h * head_dim..].as_ptr()
+    }
+}
+
+/// `softmax(q kᵀ · scale + bias) v` for one (batch, head): `scores` is scratch [lq, lk], the
+/// result [lq, head_dim] goes to `out`.
+#[allow(clippy::too_many_arguments)]
+fn attend_head<T: num_like::Float + 'static>(
+    q: HeadView<'_, T>,
+    k: HeadView<'_, T>,
+    v: HeadView<'_, T>,
+    bias: Option<&[T]>,
+    (b, h, head_dim): (usize, usize, usize),
+    scale: T,
+    scores: &mut [T],
+    out: &mut [T],
+) {
+    let (lq, lk) = (q.len, k.len);
+    // SAFETY: scores is lq × lk; q's rows (stride q.row_stride) hold head_dim columns from
+    // the head's offset; kᵀ is read as head_dim × lk through k's strides; all in bounds.
+    unsafe {
+        gemm::gemm(
+            lq,
+            lk,
+            head_dim,
+            scores.as_mut_ptr(),
+            1,
+            lk as isize,
+            false,
+            q.ptr(b, h, head_dim),
+            1,
+            q.row_stride as isize,
+            k.ptr(b, h, head_dim),
+            k.row_stride as isize,
+            1,
+            <T as num_like::Float>::zero(),
+            scale,
+            false,
+            false,
+            false,
+            gemm::Parallelism::None,
+        )
+    };
+    for row in scores.chunks_exact_mut(lk) {
+        if let Some(bias) = bias {
+            row.iter_mut().zip(bias).for_each(|(s, b)| *s += *b);
+        }
+        let max = row.iter().fold(T::neg_infinity(), |m, &s| m.max(s));
+        let mut sum = <T as num_like::Float>::zero();
+        for s in row.iter_mut() {
+            *s = (*s - max).exp();
+            sum += *s;
+        }
+        row.iter_mut().for_each(|s| *s /= sum);
+    }
+    // SAFETY: out is lq × head_dim; scores lq × lk; v's rows hold head_dim columns.
+    unsafe {
+        gemm::gemm(
+            lq,
+            head_dim,
+            lk,
+            out.as_mut_ptr(),
+            1,
+            head_dim as isize,
+            false,
+            scores.as_ptr(),
+            1,
+            lk as isize,
+            v.ptr(b, h, head_dim),
+            1,
+            v.row_stride as isize,
+            <T as num_like::Float>::zero(),
+            <T as num_like::Float>::one(),
+            false,
+            false,
+            false,
+            gemm::Parallelism::None,
+        )
+    };
+}
+
+/// Minimal float operations the attention kernel needs, for f32 and f64.
+mod num_like {
+    pub trait Float:
+        Copy
+        + PartialOrd
+        + std::ops::AddAssign
+        + std::ops::DivAssign
+        + std::ops::Sub<Output = Self>
+        + Send
+        + Sync
+    {
+        fn zero() -> Self;
+        fn one() -> Self;
+        fn neg_infinity() -> Self;
+        fn exp(self) -> Self;
+        fn max(self, other: Self) -> Self;
+    }
+    macro_rules! float {
+        ($t:ty) => {
+            impl Float for $t {
+                fn zero() -> Self {
+                    0.0
+                }
+                fn one() -> Self {
+                    1.0
+                }
+                fn neg_infinity() -> Self {
+                    <$t>::NEG_INFINITY
+                }
+                fn exp(self) -> Self {
+                    <$t>::exp(self)
+                }
+                fn max(self, other: Self) -> Self {
+                    <$t>::max(self, other)
+                }
+            }
+        };
+    }
+    float!(f32);
+    float!(f64);
+}
+
+/// The rows of a rank-3 CPU tensor whose last dimension is contiguous and whose rows are
+/// evenly spaced (a contiguous tensor, or a column range of one): its data from the first
+/// element on and the row stride.
+fn with_rows<T: candle_core::WithDType, R>(
+    t: &Tensor,
+    f: impl FnOnce(&[T], usize) -> R,
+) -> Option<R> {
+    let (storage, layout) = t.storage_and_layout();
+    let Storage::Cpu(cpu) = &*storage else {
+        return None;
+    };
+    let (_, l, d) = t.dims3().ok()?;
+    let stride = layout.stride();
+    let row_stride = if l == 1 { stride[0].max(d) } else { stride[1] };
+    if stride[2] != 1 || (l > 1 && stride[0] != l * row_stride) {
+        return None;
+    }
+    let data = cpu.as_slice::<T>().ok()?;
+    Some(f(data.get(layout.start_offset()..)?, row_stride))
+}
+
+fn attention_typed<T: candle_core::WithDType + num_like::Float>(
+    q: &Tensor,
+    k: &Tensor,
+    v: &Tensor,
+    bias: Option<&Tensor>,
+    heads: usize,
+) -> Option<Tensor> {
+    let (b, lq, d) = q.dims3().ok()?;
+    let (_, lk, _) = k.dims3().ok()?;
+    let head_dim = d / heads;
+    let scale = T::from_f64(1.0 / (head_dim as f64).sqrt());
+    let bias: Option<Vec<T>> = match bias {
+        Some(bias) => {
+            let bias = bias.to_dtype(T::DTYPE).ok()?.contiguous().ok()?;
+            if bias.elem_count() != bias.dim(0).ok()? * lk {
+                return None;
+            }
+            Some(with_slice::<T, _>(&bias, |s| s.to_vec())?)
+        }
+        None => None,
+    };
+    let bias_rows = bias.as_ref().map_or(0, |s| s.len() / lk.max(1));
+    if bias.is_some() && bias_rows != b && bias_rows != 1 {
+        return None;
+    }
+    let threads = candle_core::utils::get_num_threads();
+    let heads_out: Vec<Vec<T>> = with_rows::<T, _>(q, |qd, q_rs| {
+        with_rows::<T, _>(k, |kd, k_rs| {
+            with_rows::<T, _>(v, |vd, v_rs| {
+                let fits = |data: &[T], len: usize, rs: usize| {
+                    b == 0 || data.len() >= ((b - 1) * len + len - 1) * rs + d
+                };
+                if !fits(qd, lq, q_rs) || !fits(kd, lk, k_rs) || !fits(vd, lk, v_rs) {
+                    return None;
+                }
+                let qv = HeadView {
+                    data: qd,
+                    len: lq,
+                    row_stride: q_rs,
+                };
+                let kv = HeadView {
+                    data: kd,
+                    len: lk,
+                    row_stride: k_rs,
+                };
+                let vv = HeadView {
+                    data: vd,
+                    len: lk,
+                    row_stride: v_rs,
+                };
+                let task = |bh: usize| {
+                    let (bi, h) = (bh / heads, bh % heads);
+                    let bias = bias
+                        .as_ref()
+                        .map(|s| &s[(bi % bias_rows.max(1)) * lk..][..lk]);
+                    let mut scores = vec![<T as num_like::Float>::zero(); lq * lk];
+                    let mut out = vec![<T as num_like::Float>::zero(); lq * head_dim];
+                    attend_head(
+                        qv,
+                        kv,
+                        vv,
+                        bias,
+                        (bi, h, head_dim),
+                        scale,
+                        &mut scores,
+                        &mut out,
+                    );
+                    out
+                };
+                Some(if threads > 1 && b * heads > 1 {
+                    (0..b * heads).into_par_iter().map(task).collect()
+                } else {
+                    (0..b * heads).map(task).collect()
+                })
+            })
+        })
+    })????;
+    // Heads back side by side: [B, Lq, heads · head_dim].
+    let mut out = vec![<T as num_like::Float>::zero(); b * lq * d];
+    for (bh, head) in heads_out.iter().enumerate() {
+        let (bi, h) = (bh / heads, bh % heads);
+        for (i, row) in head.chunks_exact(head_dim).enumerate() {
+            let at = (bi * lq + i) * d + h * head_dim;
+            out[at..at + head_dim].copy_from_slice(row);
+        }
+    }
+    Tensor::from_vec(out, (b, lq, d), q.device()).ok()
+}
+
+/// Scaled dot-product attention over `heads` heads as `nn.MultiheadAttention` computes it
+/// between its projections: `q` [B, Lq, D], `k`, `v` [B, Lk, D] (column ranges of a packed
+/// projection are fine), `bias` [B or 1, 1, 1, Lk] added to the scores (0 or −∞). Returns the
+/// heads concatenated, [B, Lq, D], before the output projection. Per (batch, head) one GEMM
+/// for the scores and one for the values, the heads in parallel. `None` for other devices or
+/// dtypes than CPU f32/f64, or layouts it does not take.
+pub fn attention(
+    q: &Tensor,
+    k: &Tensor,
+    v: &Tensor,
+    bias: Option<&Tensor>,
+    heads: usize,
+) -> Result<Option<Tensor>> {
+    if !q.device().is_cpu() || q.dtype() != k.dtype() || q.dtype() != v.dtype() {
+        return Ok(None);
+    }
+    let (b, _, d) = q.dims3()?;
+    let (bk, _, dk) = k.dims3()?;
+    if bk != b || dk != d || v.dims() != k.dims() || heads == 0 || d % heads != 0 {
+        return Ok(None);
+    }
+    Ok(match q.dtype() {
+        DType::F32 => attention_typed::<f32>(q, k, v, bias, heads),
+        DType::F64 => attention_typed::<f64>(q, k, v, bias, heads),
+        _ => None,
+    })
+}

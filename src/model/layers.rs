@@ -340,6 +340,14 @@ impl MultiheadAttention {
     }
 
     fn attend(&self, q: &Tensor, k: &Tensor, v: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
+        if let Some(out) = super::kernels::attention(q, k, v, bias, HEADS)? {
+            return self.out_proj.forward(&out);
+        }
+        self.out_proj.forward(&Self::attend_generic(q, k, v, bias)?)
+    }
+
+    /// The heads' attention with candle ops, for devices and dtypes without a CPU kernel.
+    fn attend_generic(q: &Tensor, k: &Tensor, v: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
         let (b, lq, _) = q.dims3()?;
         let scale = 1.0 / ((D_MODEL / HEADS) as f64).sqrt();
         let (q, k, v) = (Self::heads(q)?, Self::heads(k)?, Self::heads(v)?);
@@ -348,11 +356,10 @@ impl MultiheadAttention {
             scores = scores.broadcast_add(&bias.to_dtype(scores.dtype())?)?;
         }
         let attn = candle_nn::ops::softmax_last_dim(&scores)?;
-        let out = attn
+        Ok(attn
             .matmul(&v)?
             .transpose(1, 2)?
-            .reshape((b, lq, D_MODEL))?;
-        self.out_proj.forward(&out)
+            .reshape((b, lq, D_MODEL))?)
     }
 
     /// Self-attention of `x` [B, L, 256]; `bias` from [`key_padding_bias`].
@@ -516,6 +523,35 @@ mod tests {
         let generic = layer.forward_generic(&gates)?;
         let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
         assert!(diff < 1e-6, "kernel and generic LSTM differ by {diff}");
+        Ok(())
+    }
+
+    /// The attention kernel against the candle-ops path, on column views of a packed
+    /// projection (as self-attention passes them) with a padded key.
+    #[test]
+    fn attention_kernel_matches_the_generic_attention() -> Result<()> {
+        let dev = Device::Cpu;
+        let (b, l) = (3, 9);
+        let values: Vec<f32> = (0..b * l * 3 * D_MODEL)
+            .map(|j| (j as f32 * 0.013).sin())
+            .collect();
+        let qkv = Tensor::from_vec(values, (b, l, 3 * D_MODEL), &dev)?;
+        let q = qkv.narrow(D::Minus1, 0, D_MODEL)?;
+        let k = qkv.narrow(D::Minus1, D_MODEL, D_MODEL)?;
+        let v = qkv.narrow(D::Minus1, 2 * D_MODEL, D_MODEL)?;
+        let mut mask = vec![0f32; b * l];
+        mask[l - 1] = 1.0;
+        mask[2 * l + 3] = 1.0;
+        let bias = key_padding_bias(&Tensor::from_vec(mask, (b, l), &dev)?)?;
+        for bias in [None, Some(&bias)] {
+            let fast = super::super::kernels::attention(&q, &k, &v, bias, HEADS)?;
+            let Some(fast) = fast else {
+                panic!("the kernel declined a CPU f32 attention");
+            };
+            let generic = MultiheadAttention::attend_generic(&q, &k, &v, bias)?;
+            let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
+            assert!(diff < 1e-6, "kernel and generic attention differ by {diff}");
+        }
         Ok(())
     }
 }
