@@ -14,6 +14,7 @@
 //! ```
 
 pub mod error;
+pub mod eval;
 pub mod metrics;
 pub mod model;
 pub mod modes;
