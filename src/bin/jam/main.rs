@@ -1,5 +1,6 @@
 //! `jam`: command-line front end of the jam crate.
 
+mod eval;
 mod export;
 mod metrics;
 mod predict;
@@ -18,6 +19,9 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Predict and score (Waymo's interaction metrics) the test-style pair of every scenario
+    /// in WOMD Scenario TFRecord files.
+    Eval(eval::Args),
     /// Convert a reference checkpoint (.pth) to safetensors.
     ExportWeights(export::Args),
     /// Waymo's interaction metrics (minADE, minFDE, miss rate, overlap rate, mAP, soft mAP)
@@ -34,6 +38,7 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Eval(args) => eval::run(args),
         Command::ExportWeights(args) => export::run(args),
         Command::Metrics(args) => metrics::run(args),
         Command::Predict(args) => predict::run(args),
