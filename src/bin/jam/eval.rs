@@ -78,7 +78,7 @@ pub fn run(args: Args) -> Result<()> {
     let progress = Mutex::new(Progress::default());
     let show = |p: &Progress| {
         bar.set_message(format!(
-            "file {}/{files}: {} scenarios done, {} pairs scored, {} skipped",
+            "reading file {}/{files}; {} scenarios done, {} pairs scored, {} skipped",
             p.file, p.records, p.pairs, p.skipped
         ));
     };
