@@ -68,13 +68,13 @@ pub struct MarginalProposal {
 /// The raw decoder outputs of one scene, flat row-major, under the reference's names.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RawOutputs {
-    /// [2, M, T, 4]: mean x, mean y (scene frame), raw scale x, raw scale y.
+    /// `[2, M, T, 4]`: mean x, mean y (scene frame), raw scale x, raw scale y.
     pub marginal_interactions: Vec<f32>,
-    /// [2, M] marginal mode logits.
+    /// `[2, M]` marginal mode logits.
     pub marginal_scores: Vec<f32>,
-    /// [2, K, T, 4], channels as above.
+    /// `[2, K, T, 4]`, channels as above.
     pub joint_interactions: Vec<f32>,
-    /// [2, K] joint mode logits per agent.
+    /// `[2, K]` joint mode logits per agent.
     pub joint_scores: Vec<f32>,
     /// M: marginal proposals per agent.
     pub marginal_modes: usize,

@@ -45,7 +45,7 @@ impl GmmPredictor {
         })
     }
 
-    /// `x` [N, M, 256] → (trajectories [N, M, T, 4], scores [N, M]).
+    /// `x` `[N, M, 256]` → (trajectories `[N, M, T, 4]`, scores `[N, M]`).
     pub fn forward(&self, x: &Tensor) -> Result<(Tensor, Tensor)> {
         let (n, m, _) = x.dims3()?;
         let res = self
@@ -59,7 +59,7 @@ impl GmmPredictor {
 }
 
 /// The decoders' post-processing: means rotated by +heading and moved to the agent's current
-/// position (scene frame); scale channels untouched. `gmm` [N, M, T, 4], `state` [N, 9].
+/// position (scene frame); scale channels untouched. `gmm` `[N, M, T, 4]`, `state` `[N, 9]`.
 fn to_scene_frame(gmm: &Tensor, state: &Tensor) -> Result<Tensor> {
     let n = state.dim(0)?;
     let yaw = state.narrow(1, 2, 1)?.reshape((n, 1, 1, 1))?;
@@ -68,7 +68,7 @@ fn to_scene_frame(gmm: &Tensor, state: &Tensor) -> Result<Tensor> {
     Ok(Tensor::cat(&[xy, gmm.narrow(D::Minus1, 2, 2)?], D::Minus1)?)
 }
 
-/// Token `i` of target agent `i`'s encoding, for every `i`: [B, N, S, 256] → [B, N, 256].
+/// Token `i` of target agent `i`'s encoding, for every `i`: `[B, N, S, 256]` → `[B, N, 256]`.
 fn own_tokens(encodings: &Tensor) -> Result<Tensor> {
     let n = encodings.dim(1)?;
     let tokens = (0..n)
@@ -88,15 +88,15 @@ pub struct MarginalInitialDecoder {
 
 /// Stage-1 outputs, target agents as a batch dimension.
 pub struct MarginalOutput {
-    /// [B, N, M, 256]: `after_mode2mode` content.
+    /// `[B, N, M, 256]`: `after_mode2mode` content.
     pub content: Tensor,
-    /// [B, N, M, T, 4]: proposals in the scene frame.
+    /// `[B, N, M, T, 4]`: proposals in the scene frame.
     pub interactions: Tensor,
-    /// [B, N, M]
+    /// `[B, N, M]`
     pub scores: Tensor,
-    /// [B, N, M, 256]
+    /// `[B, N, M, 256]`
     pub mode2scene: Tensor,
-    /// [B, N, M, T, 4]: the GMM head's raw output.
+    /// `[B, N, M, T, 4]`: the GMM head's raw output.
     pub local_gmm: Tensor,
 }
 
@@ -116,7 +116,7 @@ impl MarginalInitialDecoder {
         })
     }
 
-    /// Decodes every target agent's proposals. `current` [B, N, 9].
+    /// Decodes every target agent's proposals. `current` `[B, N, 9]`.
     pub fn forward(&self, enc: &EncoderOutput, current: &Tensor) -> Result<MarginalOutput> {
         let (b, n, s, d) = enc.encodings.dims4()?;
         let modal = self.multi_modal_query_embedding.table();
@@ -146,7 +146,7 @@ impl MarginalInitialDecoder {
     }
 }
 
-/// `Decoder.gmm_state_process`: proposals [B, N, M, T, 4] → [B, N, M, T, 10] with
+/// `Decoder.gmm_state_process`: proposals `[B, N, M, T, 4]` → `[B, N, M, T, 10]` with
 /// (mu_x, mu_y, ls_x, ls_y, theta, vx, vy, L, W, H): theta = atan2(dy, max(dx, 1e-3)),
 /// v = step difference / 0.1 (the first step against the current position), sizes from the
 /// current state.
@@ -169,7 +169,7 @@ pub fn gmm_state_process(gmm: &Tensor, current: &Tensor) -> Result<Tensor> {
 }
 
 /// `Decoder.find_keypoint`: (x, y, vx, vy) of every proposal at [`KEYPOINT_STEPS`].
-/// [B, N, M, T, 10] → [B, N, M, 3, 4].
+/// `[B, N, M, T, 10]` → `[B, N, M, 3, 4]`.
 pub fn find_keypoints(traj: &Tensor) -> Result<Tensor> {
     let states = Tensor::cat(
         &[traj.narrow(D::Minus1, 0, 2)?, traj.narrow(D::Minus1, 5, 2)?],
@@ -202,7 +202,7 @@ impl GmmFutureEncoder {
         })
     }
 
-    /// `traj` [B, N, M, T, 10], `current` [B, N, 9] → [B, N, M, 256].
+    /// `traj` `[B, N, M, T, 10]`, `current` `[B, N, 9]` → `[B, N, M, 256]`.
     pub fn forward(&self, traj: &Tensor, current: &Tensor) -> Result<Tensor> {
         let (b, n, _, _, _) = traj.dims5()?;
         let h0 = current.narrow(D::Minus1, 2, 1)?.reshape((b, n, 1, 1, 1))?;
@@ -253,7 +253,7 @@ impl KeyPointEncoder {
         })
     }
 
-    /// `keypoints` [B, N, M, K, 4], `current` [B, N, 9] → [B, N, M, 256].
+    /// `keypoints` `[B, N, M, K, 4]`, `current` `[B, N, 9]` → `[B, N, M, 256]`.
     pub fn forward(&self, keypoints: &Tensor, current: &Tensor) -> Result<Tensor> {
         let pos = self.pre_mlp.forward(&sine_embed(keypoints)?)?.mean(3)?;
         let type_feature =
@@ -278,23 +278,23 @@ pub struct JointInitialDecoder {
 
 /// Stage-2 outputs and intermediates.
 pub struct JointOutput {
-    /// [B, N, K, T, 4]: joint modes in the scene frame.
+    /// `[B, N, K, T, 4]`: joint modes in the scene frame.
     pub interactions: Tensor,
-    /// [B, N, K]
+    /// `[B, N, K]`
     pub scores: Tensor,
-    /// [B, N, K, T, 4]: the GMM head's raw output.
+    /// `[B, N, K, T, 4]`: the GMM head's raw output.
     pub local_gmm: Tensor,
-    /// [B, N, M, 256]
+    /// `[B, N, M, 256]`
     pub future_encoder: Tensor,
-    /// [B, N, M, 256]
+    /// `[B, N, M, 256]`
     pub keypoint_encoder: Tensor,
-    /// [B, N·M, 256]
+    /// `[B, N·M, 256]`
     pub before_mode2mode: Tensor,
-    /// [B, N, 256]
+    /// `[B, N, 256]`
     pub agent2agent: Tensor,
-    /// [B, N, K, 256]
+    /// `[B, N, K, 256]`
     pub mode2scene: Tensor,
-    /// [B, N, K, 256]
+    /// `[B, N, K, 256]`
     pub content: Tensor,
 }
 
@@ -328,8 +328,8 @@ impl JointInitialDecoder {
         })
     }
 
-    /// Decodes the joint modes. `current` [B, N, 9], `traj` [B, N, M, T, 10] from
-    /// [`gmm_state_process`], `keypoints` [B, N, M, 3, 4].
+    /// Decodes the joint modes. `current` `[B, N, 9]`, `traj` `[B, N, M, T, 10]` from
+    /// [`gmm_state_process`], `keypoints` `[B, N, M, 3, 4]`.
     pub fn forward(
         &self,
         enc: &EncoderOutput,
@@ -425,9 +425,9 @@ pub struct Decoder {
 pub struct DecoderOutput {
     /// Stage 1.
     pub marginal: MarginalOutput,
-    /// [B, N, M, T, 10]
+    /// `[B, N, M, T, 10]`
     pub last_level_traj: Tensor,
-    /// [B, N, M, 3, 4]
+    /// `[B, N, M, 3, 4]`
     pub keypoints: Tensor,
     /// Stage 2.
     pub joint: JointOutput,

@@ -71,7 +71,7 @@ impl AgentEncoder {
         })
     }
 
-    /// `traj` [N, T, 9] → (features [N, 256], cur_pos [N, 256]).
+    /// `traj` `[N, T, 9]` → (features `[N, 256]`, cur_pos `[N, 256]`).
     pub fn forward(&self, traj: &Tensor) -> Result<(Tensor, Tensor)> {
         let t = traj.dim(1)?;
         let current = traj.narrow(1, t - 1, 1)?; // [N, 1, 9]
@@ -129,7 +129,7 @@ impl LaneEncoder {
         })
     }
 
-    /// `lanes` [L, P, 17] → (features [L, P, 256], cur_pos [L, 256]).
+    /// `lanes` `[L, P, 17]` → (features `[L, P, 256]`, cur_pos `[L, 256]`).
     pub fn forward(&self, lanes: &Tensor) -> Result<(Tensor, Tensor)> {
         let first = lanes.narrow(1, 0, 1)?; // [L, 1, 17]
         let h0 = first.narrow(D::Minus1, 2, 1)?;
@@ -176,7 +176,7 @@ impl CrosswalkEncoder {
         })
     }
 
-    /// `crosswalks` [C, P, 3] → (features [C, P, 256], cur_pos [C, 256]).
+    /// `crosswalks` `[C, P, 3]` → (features `[C, P, 256]`, cur_pos `[C, 256]`).
     pub fn forward(&self, crosswalks: &Tensor) -> Result<(Tensor, Tensor)> {
         let first = crosswalks.narrow(1, 0, 1)?;
         let h0 = first.narrow(D::Minus1, 2, 1)?;
@@ -189,7 +189,7 @@ impl CrosswalkEncoder {
 
 /// `Encoder.segment_map`: zero the features of padding points (x exactly 0), max-pool each
 /// run of 10 points; a segment is padding when all its points are.
-/// `map` [N, E, P, F], `features` [N, E, P, 256] → ([N, E·P/10, 256], mask [N, E·P/10]).
+/// `map` `[N, E, P, F]`, `features` `[N, E, P, 256]` → (`[N, E·P/10, 256]`, mask `[N, E·P/10]`).
 pub fn segment_map(map: &Tensor, features: &Tensor) -> Result<(Tensor, Tensor)> {
     let (n, e, p, _) = map.dims4()?;
     let d = features.dim(D::Minus1)?;
@@ -206,11 +206,11 @@ pub fn segment_map(map: &Tensor, features: &Tensor) -> Result<(Tensor, Tensor)> 
 
 /// What the encoder hands to the decoder.
 pub struct EncoderOutput {
-    /// [B, A, T, 9]: ego then neighbours, as given.
+    /// `[B, A, T, 9]`: ego then neighbours, as given.
     pub agents: Tensor,
-    /// [B, 2, S, 256]: the scene transformer's output per target agent.
+    /// `[B, 2, S, 256]`: the scene transformer's output per target agent.
     pub encodings: Tensor,
-    /// [B, 2, S]: 1.0 where a token is padding.
+    /// `[B, 2, S]`: 1.0 where a token is padding.
     pub masks: Tensor,
     /// Intermediates, for golden tests and inspection.
     pub trace: EncoderTrace,
@@ -218,25 +218,25 @@ pub struct EncoderOutput {
 
 /// The encoder's intermediates, named as in the golden files' `mid.*`.
 pub struct EncoderTrace {
-    /// [B, A, 256]
+    /// `[B, A, 256]`
     pub agent_features: Tensor,
-    /// [B, A, 256]
+    /// `[B, A, 256]`
     pub agent_cur_pos: Tensor,
-    /// [B, A]
+    /// `[B, A]`
     pub agent_mask: Tensor,
-    /// [B, A, 256]
+    /// `[B, A, 256]`
     pub agent2agent: Tensor,
-    /// [B, 2, 6, 100, 256]
+    /// `[B, 2, 6, 100, 256]`
     pub lane_features: Tensor,
-    /// [B, 2, 6, 256]
+    /// `[B, 2, 6, 256]`
     pub lane_cur_pos: Tensor,
-    /// [B, 2, 4, 50, 256]
+    /// `[B, 2, 4, 50, 256]`
     pub crosswalk_features: Tensor,
-    /// [B, 2, 4, 256]
+    /// `[B, 2, 4, 256]`
     pub crosswalk_cur_pos: Tensor,
-    /// [B, 2, S, 256]
+    /// `[B, 2, S, 256]`
     pub fusion_input: Tensor,
-    /// Each scene-transformer layer's output, [B, 2, S, 256].
+    /// Each scene-transformer layer's output, `[B, 2, S, 256]`.
     pub agent2map_layers: Vec<Tensor>,
 }
 
@@ -263,8 +263,8 @@ impl Encoder {
         })
     }
 
-    /// Encodes a batch. `ego` [B, T, 9], `neighbors` [B, A−1, T, 9], `lanes` [B, 2, E, P, 17],
-    /// `crosswalks` [B, 2, C, Q, 3].
+    /// Encodes a batch. `ego` `[B, T, 9]`, `neighbors` `[B, A−1, T, 9]`, `lanes` `[B, 2, E, P, 17]`,
+    /// `crosswalks` `[B, 2, C, Q, 3]`.
     pub fn forward(
         &self,
         ego: &Tensor,

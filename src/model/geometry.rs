@@ -35,8 +35,8 @@ pub fn sine_embed(pos: &Tensor) -> Result<Tensor> {
     Ok(Tensor::from_vec(out, out_dims, pos.device())?.to_dtype(pos.dtype())?)
 }
 
-/// `inverse_rotate_by_yaw`: `R(−yaw)·(x, y)` for `xy` [..., 2] and `yaw` broadcastable to
-/// [..., 1] — a rotation about the origin, without translation.
+/// `inverse_rotate_by_yaw`: `R(−yaw)·(x, y)` for `xy` `[..., 2]` and `yaw` broadcastable to
+/// `[..., 1]` — a rotation about the origin, without translation.
 pub fn inverse_rotate(xy: &Tensor, yaw: &Tensor) -> Result<Tensor> {
     let x = xy.narrow(D::Minus1, 0, 1)?;
     let y = xy.narrow(D::Minus1, 1, 1)?;
@@ -46,7 +46,7 @@ pub fn inverse_rotate(xy: &Tensor, yaw: &Tensor) -> Result<Tensor> {
     Ok(Tensor::cat(&[xr, yr], D::Minus1)?)
 }
 
-/// `rotate_refinement_traj_by_yaw`: `R(+yaw)·(x, y)` for `xy` [..., 2].
+/// `rotate_refinement_traj_by_yaw`: `R(+yaw)·(x, y)` for `xy` `[..., 2]`.
 pub fn rotate(xy: &Tensor, yaw: &Tensor) -> Result<Tensor> {
     let x = xy.narrow(D::Minus1, 0, 1)?;
     let y = xy.narrow(D::Minus1, 1, 1)?;

@@ -296,9 +296,9 @@ fn lstm_recurrence_typed<T: Gate>(gates: &Tensor, hidden_t: &Tensor) -> Option<T
     Tensor::from_vec(out, (n, t, hs), hidden_t.device()).ok()
 }
 
-/// The recurrence of one LSTM layer on the CPU: `gates` [N, T, 4H] holds every step's input
-/// projection with both biases, `hidden_t` [H, 4H] is `W_hhᵀ`; returns h at every step
-/// [N, T, H]. Per step one GEMM adds `h @ W_hhᵀ` into that step's gate rows in place, then the
+/// The recurrence of one LSTM layer on the CPU: `gates` `[N, T, 4H]` holds every step's input
+/// projection with both biases, `hidden_t` `[H, 4H]` is `W_hhᵀ`; returns h at every step
+/// `[N, T, H]`. Per step one GEMM adds `h @ W_hhᵀ` into that step's gate rows in place, then the
 /// cells update. `None` for other devices or dtypes than CPU f32/f64.
 pub fn lstm_recurrence(gates: &Tensor, hidden_t: &Tensor) -> Result<Option<Tensor>> {
     if !gates.device().is_cpu() || gates.dtype() != hidden_t.dtype() {
@@ -328,8 +328,8 @@ impl<T> HeadView<'_, T> {
     }
 }
 
-/// `softmax(q kᵀ · scale + bias) v` for one (batch, head): `scores` is scratch [lq, lk], the
-/// result [lq, head_dim] goes to `out`.
+/// `softmax(q kᵀ · scale + bias) v` for one (batch, head): `scores` is scratch `[lq, lk]`, the
+/// result `[lq, head_dim]` goes to `out`.
 #[allow(clippy::too_many_arguments)]
 fn attend_head<T: num_like::Float + 'static>(
     q: HeadView<'_, T>,
@@ -558,9 +558,9 @@ fn attention_typed<T: candle_core::WithDType + num_like::Float>(
 }
 
 /// Scaled dot-product attention over `heads` heads as `nn.MultiheadAttention` computes it
-/// between its projections: `q` [B, Lq, D], `k`, `v` [B, Lk, D] (column ranges of a packed
-/// projection are fine), `bias` [B or 1, 1, 1, Lk] added to the scores (0 or −∞). Returns the
-/// heads concatenated, [B, Lq, D], before the output projection. Per (batch, head) one GEMM
+/// between its projections: `q` `[B, Lq, D]`, `k`, `v` `[B, Lk, D]` (column ranges of a packed
+/// projection are fine), `bias` `[B or 1, 1, 1, Lk]` added to the scores (0 or −∞). Returns the
+/// heads concatenated, `[B, Lq, D]`, before the output projection. Per (batch, head) one GEMM
 /// for the scores and one for the values, the heads in parallel. `None` for other devices or
 /// dtypes than CPU f32/f64, or layouts it does not take.
 pub fn attention(

@@ -24,7 +24,7 @@ pub struct Linear {
 }
 
 impl Linear {
-    /// Loads `weight` [out, in] and `bias` [out] under `w`.
+    /// Loads `weight` `[out, in]` and `bias` `[out]` under `w`.
     pub fn new(w: &Weights, inp: usize, out: usize) -> Result<Self> {
         let weight_t = w.get("weight", &[out, inp])?.t()?.contiguous()?;
         let bias = w.get("bias", &[out])?;
@@ -35,7 +35,7 @@ impl Linear {
         })
     }
 
-    /// From an explicit weight [out, in] and bias [out] (slices of a packed projection).
+    /// From an explicit weight `[out, in]` and bias `[out]` (slices of a packed projection).
     pub fn from_parts(weight: &Tensor, bias: &Tensor) -> Result<Self> {
         let out = weight.dim(0)?;
         Ok(Linear {
@@ -153,19 +153,19 @@ pub struct Embedding {
 }
 
 impl Embedding {
-    /// Loads `weight` [n, dim].
+    /// Loads `weight` `[n, dim]`.
     pub fn new(w: &Weights, n: usize, dim: usize) -> Result<Self> {
         Ok(Embedding {
             weight: w.get("weight", &[n, dim])?,
         })
     }
 
-    /// The whole table [n, dim].
+    /// The whole table `[n, dim]`.
     pub fn table(&self) -> &Tensor {
         &self.weight
     }
 
-    /// Looks up u32 `indices` of any shape → [..., dim].
+    /// Looks up u32 `indices` of any shape → `[..., dim]`.
     pub fn forward(&self, indices: &Tensor) -> Result<Tensor> {
         let mut dims = indices.dims().to_vec();
         dims.push(self.weight.dim(1)?);
@@ -184,7 +184,7 @@ pub struct LayerNorm {
 }
 
 impl LayerNorm {
-    /// Loads `weight` and `bias` [256].
+    /// Loads `weight` and `bias` `[256]`.
     pub fn new(w: &Weights) -> Result<Self> {
         Ok(LayerNorm {
             weight: w.get("weight", &[D_MODEL])?,
@@ -243,7 +243,7 @@ impl Lstm {
         Ok(Lstm { layers })
     }
 
-    /// `x` [N, T, in] → the last layer's output at every step [N, T, hidden].
+    /// `x` `[N, T, in]` → the last layer's output at every step `[N, T, hidden]`.
     ///
     /// Each layer projects every step's input in one GEMM, then steps the recurrence: one GEMM
     /// for `h @ W_hhᵀ` per step and the gate arithmetic in one pass over the batch.
@@ -291,7 +291,7 @@ impl LstmLayer {
 }
 
 /// An additive key-padding bias from a mask (1 = padding): 0 for valid keys, −∞ for padding,
-/// as PyTorch turns a boolean `key_padding_mask` into. [B, L] → [B, 1, 1, L].
+/// as PyTorch turns a boolean `key_padding_mask` into. `[B, L]` → `[B, 1, 1, L]`.
 pub fn key_padding_bias(mask: &Tensor) -> Result<Tensor> {
     let (b, l) = mask.dims2()?;
     let zeros = Tensor::zeros((b, l), candle_core::DType::F32, mask.device())?;
@@ -313,7 +313,7 @@ pub struct MultiheadAttention {
 }
 
 impl MultiheadAttention {
-    /// Loads `in_proj_weight` [768, 256], `in_proj_bias` [768] and `out_proj`.
+    /// Loads `in_proj_weight` `[768, 256]`, `in_proj_bias` `[768]` and `out_proj`.
     pub fn new(w: &Weights) -> Result<Self> {
         let in_w = w.get("in_proj_weight", &[3 * D_MODEL, D_MODEL])?;
         let in_b = w.get("in_proj_bias", &[3 * D_MODEL])?;
@@ -362,7 +362,7 @@ impl MultiheadAttention {
             .reshape((b, lq, D_MODEL))?)
     }
 
-    /// Self-attention of `x` [B, L, 256]; `bias` from [`key_padding_bias`].
+    /// Self-attention of `x` `[B, L, 256]`; `bias` from [`key_padding_bias`].
     pub fn self_attention(&self, x: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
         let qkv = self.qkv.forward(x)?;
         let q = qkv.narrow(D::Minus1, 0, D_MODEL)?;
@@ -371,7 +371,7 @@ impl MultiheadAttention {
         self.attend(&q, &k, &v, bias)
     }
 
-    /// Attention of `query` [B, Lq, 256] over `kv` [B, Lk, 256] (key = value = `kv`).
+    /// Attention of `query` `[B, Lq, 256]` over `kv` `[B, Lk, 256]` (key = value = `kv`).
     pub fn cross_attention(
         &self,
         query: &Tensor,
@@ -418,7 +418,7 @@ impl SelfTransformer {
         })
     }
 
-    /// `x` [B, L, 256], `bias` from [`key_padding_bias`].
+    /// `x` `[B, L, 256]`, `bias` from [`key_padding_bias`].
     pub fn forward(&self, x: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
         let attn = self.self_attention.self_attention(x, bias)?;
         let attn = self.norm_1.forward(&(attn + x)?)?;
@@ -448,7 +448,7 @@ impl CrossTransformer {
         })
     }
 
-    /// `query` [B, Lq, 256] over `kv` [B, Lk, 256].
+    /// `query` `[B, Lq, 256]` over `kv` `[B, Lk, 256]`.
     pub fn forward(&self, query: &Tensor, kv: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
         let attn = self.cross_attention.cross_attention(query, kv, bias)?;
         let attn = self.norm_1.forward(&attn)?;
@@ -477,7 +477,7 @@ impl TransformerEncoderLayer {
         })
     }
 
-    /// `x` [B, L, 256], `bias` from [`key_padding_bias`].
+    /// `x` `[B, L, 256]`, `bias` from [`key_padding_bias`].
     pub fn forward(&self, x: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
         let x = self
             .norm1

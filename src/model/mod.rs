@@ -98,13 +98,13 @@ impl JamConfig {
 
 /// A batch of model inputs as tensors (shapes as [`crate::scene`], with a batch dimension).
 pub struct Inputs {
-    /// [B, 11, 9]
+    /// `[B, 11, 9]`
     pub ego_state: Tensor,
-    /// [B, 33, 11, 9]
+    /// `[B, 33, 11, 9]`
     pub neighbors_state: Tensor,
-    /// [B, 2, 6, 100, 17]
+    /// `[B, 2, 6, 100, 17]`
     pub map_lanes: Tensor,
-    /// [B, 2, 4, 50, 3]
+    /// `[B, 2, 4, 50, 3]`
     pub map_crosswalks: Tensor,
 }
 
@@ -155,19 +155,19 @@ pub struct Outputs {
 }
 
 impl Outputs {
-    /// `marginal_interactions` [B, 2, M, T, 4]
+    /// `marginal_interactions` `[B, 2, M, T, 4]`
     pub fn marginal_interactions(&self) -> &Tensor {
         &self.decoder.marginal.interactions
     }
-    /// `marginal_scores` [B, 2, M]
+    /// `marginal_scores` `[B, 2, M]`
     pub fn marginal_scores(&self) -> &Tensor {
         &self.decoder.marginal.scores
     }
-    /// `joint_interactions` [B, 2, K, T, 4]
+    /// `joint_interactions` `[B, 2, K, T, 4]`
     pub fn joint_interactions(&self) -> &Tensor {
         &self.decoder.joint.interactions
     }
-    /// `joint_scores` [B, 2, K]
+    /// `joint_scores` `[B, 2, K]`
     pub fn joint_scores(&self) -> &Tensor {
         &self.decoder.joint.scores
     }

@@ -55,7 +55,7 @@ fn agents_from_scene(scene: &Scene) -> Vec<RenderAgent> {
         .collect()
 }
 
-/// One agent from its [11, 9] rows; `None` for padding (current row summing to 0).
+/// One agent from its `[11, 9]` rows; `None` for padding (current row summing to 0).
 fn agent_from_rows(rows: &[f32], role: AgentRole) -> Option<RenderAgent> {
     let row = |t: usize| &rows[t * STATE_DIM..(t + 1) * STATE_DIM];
     let current = row(HISTORY - 1);

@@ -25,7 +25,7 @@ fn state_row(s: &TrackState, object_type: f32) -> [f32; STATE_DIM] {
     ]
 }
 
-/// The [11 × 9] history of `track` (steps `current-10 ..= current`): valid steps filled, invalid
+/// The `[11 × 9]` history of `track` (steps `current-10 ..= current`): valid steps filled, invalid
 /// steps all zero. `object_type` is written into the type column of valid steps.
 pub fn history(input: &ScenarioInput, track: usize, object_type: f32) -> Vec<f32> {
     let first = input.current_time_index + 1 - HISTORY;
@@ -39,7 +39,7 @@ pub fn history(input: &ScenarioInput, track: usize, object_type: f32) -> Vec<f32
     rows
 }
 
-/// The [80 × 5] future of `track` (x, y, heading, vx, vy), copied whether or not a step is
+/// The `[80 × 5]` future of `track` (x, y, heading, vx, vy), copied whether or not a step is
 /// valid, and each step's validity.
 pub fn future(input: &ScenarioInput, track: usize) -> (Vec<f32>, Vec<bool>) {
     let first = input.current_time_index + 1;
@@ -90,7 +90,7 @@ pub fn neighbor_type(object_type: i32) -> f32 {
     }
 }
 
-/// The reference's imputer on an [11 × 9] history, in place, float32: walking back from the
+/// The reference's imputer on an `[11 × 9]` history, in place, float32: walking back from the
 /// current step, every step whose x is exactly 0 takes the next step's velocity and heading and
 /// the position one velocity step (0.1 s) before it. The current step must have x ≠ 0.
 pub fn impute(rows: &mut [f32]) {

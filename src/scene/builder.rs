@@ -72,13 +72,13 @@ pub struct PairArrays {
     pub scenario_id: String,
     /// The pair.
     pub pair: AgentPair,
-    /// `ego` [2, 11, 9]: agents 0 and 1.
+    /// `ego` `[2, 11, 9]`: agents 0 and 1.
     pub ego: Vec<f32>,
-    /// `neighbors` [32, 11, 9].
+    /// `neighbors` `[32, 11, 9]`.
     pub neighbors: Vec<f32>,
-    /// `map_lanes` [2, 6, 300, 17].
+    /// `map_lanes` `[2, 6, 300, 17]`.
     pub map_lanes: Vec<f32>,
-    /// `map_crosswalks` [2, 4, 100, 3].
+    /// `map_crosswalks` `[2, 4, 100, 3]`.
     pub map_crosswalks: Vec<f32>,
     /// `object_type`: raw WOMD types of agents 0 and 1.
     pub object_type: [i64; 2],
@@ -86,9 +86,9 @@ pub struct PairArrays {
     pub object_index: [i64; 2],
     /// `current_state`: agent 0's raw global x, y, z, heading at the current step.
     pub current_state: [f64; 4],
-    /// `gt_future_states` [2, 80, 5] (training mode only).
+    /// `gt_future_states` `[2, 80, 5]` (training mode only).
     pub gt_future_states: Option<Vec<f32>>,
-    /// [2, 80]: whether each future state is valid in the scenario (training mode only).
+    /// `[2, 80]`: whether each future state is valid in the scenario (training mode only).
     pub gt_valid: Option<Vec<bool>>,
 }
 
@@ -337,7 +337,7 @@ impl PairArrays {
 
     /// Writes the reference's `.npz` (uncompressed; keys, shapes and dtypes as `np.savez` in
     /// the reference: float32 arrays, int64 `object_type`/`object_index`, float64
-    /// `current_state` and the all-zero `region_6` [6, 2]; `gt_future_states` only in training
+    /// `current_state` and the all-zero `region_6` `[6, 2]`; `gt_future_states` only in training
     /// mode).
     pub fn write_npz(&self, path: impl AsRef<Path>) -> Result<()> {
         let path = path.as_ref();

@@ -30,13 +30,13 @@ type Rows = Vec<Vec<f32>>;
 /// The serde form of a [`Scene`]; see the module documentation for the schema.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct SceneJson {
-    /// [11][9]
+    /// `[11][9]`
     pub ego_state: Rows,
-    /// [≤33][11][9]
+    /// `[≤33][11][9]`
     pub neighbors_state: Vec<Rows>,
-    /// [2][≤6][100][17]
+    /// `[2][≤6][100][17]`
     pub map_lanes: Vec<Vec<Rows>>,
-    /// [2][≤4][50][3]
+    /// `[2][≤4][50][3]`
     pub map_crosswalks: Vec<Vec<Rows>>,
     /// Optional metadata.
     #[serde(flatten)]

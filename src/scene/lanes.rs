@@ -207,7 +207,7 @@ fn remove_overlapping(sequences: Vec<Vec<usize>>) -> Vec<Vec<usize>> {
         .collect()
 }
 
-/// `map_lanes[agent]` before normalization: [6 × 300 × 17] flat, float32.
+/// `map_lanes[agent]` before normalization: `[6 × 300 × 17]` flat, float32.
 pub fn agent_lanes(map: &MapIndex, agent: &AgentPose) -> Result<Vec<f32>> {
     let mut starts = reference_lanes(map, agent);
     let mut sequences = Vec::new();
@@ -271,7 +271,7 @@ fn detection_region(agent: &AgentPose) -> [[f64; 2]; 4] {
     })
 }
 
-/// `map_crosswalks[agent]` before normalization: [4 × 100 × 3] flat, float32 — the first 4
+/// `map_crosswalks[agent]` before normalization: `[4 × 100 × 3]` flat, float32 — the first 4
 /// crosswalks (map order) meeting the detection region.
 pub fn agent_crosswalks(map: &MapIndex, agent: &AgentPose) -> Vec<f32> {
     let region = detection_region(agent);

@@ -5,10 +5,10 @@
 //!
 //! | array | shape | content |
 //! |---|---|---|
-//! | `ego_state` | [11, 9] | target agent 0: x, y, heading, vx, vy, length, width, height, type |
-//! | `neighbors_state` | [33, 11, 9] | row 0 target agent 1, rows 1..32 the nearest other agents |
-//! | `map_lanes` | [2, 6, 100, 17] | per target agent, 6 lanes × 100 points (columns in `DESIGN.md`) |
-//! | `map_crosswalks` | [2, 4, 50, 3] | per target agent, 4 crosswalks × 50 points: x, y, heading |
+//! | `ego_state` | `[11, 9]` | target agent 0: x, y, heading, vx, vy, length, width, height, type |
+//! | `neighbors_state` | `[33, 11, 9]` | row 0 target agent 1, rows 1..32 the nearest other agents |
+//! | `map_lanes` | `[2, 6, 100, 17]` | per target agent, 6 lanes × 100 points (columns in `DESIGN.md`) |
+//! | `map_crosswalks` | `[2, 4, 50, 3]` | per target agent, 4 crosswalks × 50 points: x, y, heading |
 //!
 //! Agent types: 0 padding, 1 vehicle, 2 pedestrian, 3 cyclist. An agent whose last-step row
 //! sums to 0 is padding; a map point whose x is exactly 0 is padding.
@@ -97,9 +97,9 @@ impl Pose {
 /// Ground-truth futures of the two target agents, in the scene frame.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GroundTruth {
-    /// [2, 80, 5] flat: x, y, heading, vx, vy per future step (t = 11..=90).
+    /// `[2, 80, 5]` flat: x, y, heading, vx, vy per future step (t = 11..=90).
     pub states: Vec<f32>,
-    /// [2, 80] flat: whether each state is valid.
+    /// `[2, 80]` flat: whether each state is valid.
     pub valid: Vec<bool>,
 }
 
@@ -129,13 +129,13 @@ pub struct SceneMeta {
 /// The four model input arrays, flat, row-major, before validation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SceneArrays {
-    /// [11, 9]
+    /// `[11, 9]`
     pub ego_state: Vec<f32>,
-    /// [33, 11, 9]
+    /// `[33, 11, 9]`
     pub neighbors_state: Vec<f32>,
-    /// [2, 6, 100, 17]
+    /// `[2, 6, 100, 17]`
     pub map_lanes: Vec<f32>,
-    /// [2, 4, 50, 3]
+    /// `[2, 4, 50, 3]`
     pub map_crosswalks: Vec<f32>,
 }
 
@@ -269,27 +269,27 @@ impl Scene {
         &self.arrays
     }
 
-    /// `ego_state`, [11, 9] flat.
+    /// `ego_state`, `[11, 9]` flat.
     pub fn ego_state(&self) -> &[f32] {
         &self.arrays.ego_state
     }
 
-    /// `neighbors_state`, [33, 11, 9] flat.
+    /// `neighbors_state`, `[33, 11, 9]` flat.
     pub fn neighbors_state(&self) -> &[f32] {
         &self.arrays.neighbors_state
     }
 
-    /// `map_lanes`, [2, 6, 100, 17] flat.
+    /// `map_lanes`, `[2, 6, 100, 17]` flat.
     pub fn map_lanes(&self) -> &[f32] {
         &self.arrays.map_lanes
     }
 
-    /// `map_crosswalks`, [2, 4, 50, 3] flat.
+    /// `map_crosswalks`, `[2, 4, 50, 3]` flat.
     pub fn map_crosswalks(&self) -> &[f32] {
         &self.arrays.map_crosswalks
     }
 
-    /// The [11, 9] history of agent `a` (0 = ego, 1 = target agent 1, 2.. neighbours).
+    /// The `[11, 9]` history of agent `a` (0 = ego, 1 = target agent 1, 2.. neighbours).
     pub fn agent_history(&self, a: usize) -> Option<&[f32]> {
         let n = HISTORY * STATE_DIM;
         match a {
