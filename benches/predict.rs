@@ -1,6 +1,11 @@
 //! Latency of the network: end to end at batch 1 and 8, and each stage alone.
 //!
 //! `cargo bench --bench predict` (uses the shipped weights and example scene; no fixtures).
+//!
+//! With the shared fixtures present (`JAM_FIXTURES`, else `../shared`), the group `womd` also
+//! times the network on the golden real WOMD batch with the f32 golden weights — row 0 at
+//! batch 1, all 8 rows at batch 8 — the same inputs the reference PyTorch and ONNX Runtime
+//! timings in BENCHMARKS.md use.
 
 use candle_core::{Device, IndexOp};
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -99,5 +104,45 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// The golden WOMD batch and weights, when the fixtures are there.
+fn womd_fixture() -> Option<(std::path::PathBuf, std::path::PathBuf)> {
+    let root = match std::env::var_os("JAM_FIXTURES") {
+        Some(p) => std::path::PathBuf::from(p),
+        None => std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared"),
+    };
+    let weights = root.join("golden/jam_paper.safetensors");
+    let batch = root.join("golden/womd_ee519cf571686d19.safetensors");
+    if weights.exists() && batch.exists() {
+        Some((weights, batch))
+    } else {
+        eprintln!("womd group skipped: no fixtures under {}", root.display());
+        None
+    }
+}
+
+fn bench_womd(c: &mut Criterion) {
+    let Some((weights, batch)) = womd_fixture() else {
+        return;
+    };
+    let device = Device::Cpu;
+    let jam = Jam::from_safetensors(&weights, &device, candle_core::DType::F32).expect("weights");
+    let tensors = candle_core::safetensors::load(&batch, &device).expect("batch");
+    let rows = |n: usize| Inputs {
+        ego_state: tensors["ego_state"].narrow(0, 0, n).expect("ego"),
+        neighbors_state: tensors["neighbors_state"].narrow(0, 0, n).expect("neighbors"),
+        map_lanes: tensors["map_lanes"].narrow(0, 0, n).expect("lanes"),
+        map_crosswalks: tensors["map_crosswalks"].narrow(0, 0, n).expect("crosswalks"),
+    };
+    let mut g = c.benchmark_group("womd");
+    g.sample_size(20);
+    for n in [1, 8] {
+        let inputs = rows(n);
+        g.bench_function(format!("forward_b{n}"), |b| {
+            b.iter(|| black_box(jam.forward(&inputs).expect("forward")))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench, bench_womd);
 criterion_main!(benches);
