@@ -18,6 +18,8 @@ const TEXT_SIZE: f64 = 15.0;
 const LINE: i32 = 20;
 /// Smallest drawn box side (px), so that pedestrians stay visible: other agents, targets.
 const MIN_BOX_PX: [f32; 2] = [4.0, 8.0];
+/// The largest radius of a stop-sign or signal mark (px).
+const MARK_RADIUS_PX: f32 = 7.0;
 
 type Px = (i32, i32);
 
@@ -174,11 +176,17 @@ fn draw_map<DB: DrawingBackend>(
         ))
         .map_err(render_error)?;
     }
+    // Marks are drawn when their centre is in the picture, or near enough for their rim.
+    let mark_margin = MARK_RADIUS_PX / view.scale;
     for &p in &input.map.stop_signs {
-        draw_stop_sign(area, view.px(p))?;
+        if view.sees(&[p], mark_margin) {
+            draw_stop_sign(area, view.px(p))?;
+        }
     }
     for s in &input.map.signals {
-        draw_signal(area, view.px(s.position), s.state)?;
+        if view.sees(&[s.position], mark_margin) {
+            draw_signal(area, view.px(s.position), s.state)?;
+        }
     }
     Ok(())
 }

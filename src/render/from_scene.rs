@@ -78,7 +78,7 @@ fn agent_from_rows(rows: &[f32], role: AgentRole) -> Option<RenderAgent> {
     })
 }
 
-fn modes_from_prediction(prediction: &JointModes) -> Vec<RenderMode> {
+pub(super) fn modes_from_prediction(prediction: &JointModes) -> Vec<RenderMode> {
     prediction
         .modes
         .iter()

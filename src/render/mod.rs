@@ -1,9 +1,11 @@
 //! Pictures of a scene and its prediction, as SVG or PNG.
 //!
 //! The flow: a source fills a [`RenderInput`] (the drawing model, all in the scene frame) —
-//! [`RenderInput::from_scene`] does so from a [`crate::Scene`]'s own arrays and an optional
-//! [`crate::JointModes`] — and [`render_svg`], [`render_png`] or [`save`] draw it with
-//! plotters at a fixed metre scale, centred on the predicted pair.
+//! [`RenderInput::from_scene`] from a [`crate::Scene`]'s own arrays (the map crop the model
+//! sees), [`RenderInput::from_scenario`] from the scenario the scene was built from (its whole
+//! map and every agent), each with an optional [`crate::JointModes`] — and [`render_svg`],
+//! [`render_png`] or [`save`] draw it with plotters at a fixed metre scale, centred on the
+//! predicted pair.
 //!
 //! ```no_run
 //! use jam::render::{self, RenderInput, RenderOptions};
@@ -23,17 +25,22 @@
 
 mod draw;
 mod font;
+mod from_scenario;
 mod from_scene;
 mod input;
 mod style;
 
+pub use from_scenario::MAP_RADIUS;
 /// The point type of the drawing model (re-exported so that sources need no `glam` of their own).
 pub use glam::Vec2;
 pub use input::{
     AgentKind, AgentRole, FeatureKind, MapFeature, MapLayer, RenderAgent, RenderInput, RenderMode,
     RoadLineKind, SignalMark, SignalState,
 };
-pub use style::{AGENT_0, AGENT_1, AGENT_OTHER, MODE_PALETTE, RenderOptions, mode_colour};
+pub use style::{
+    AGENT_0, AGENT_1, AGENT_OTHER, CROSSWALK, MODE_PALETTE, RenderOptions, STOP_SIGN, mode_colour,
+    signal_colour,
+};
 
 use crate::error::{Error, Result};
 use plotters::prelude::{BitMapBackend, IntoDrawingArea, SVGBackend};

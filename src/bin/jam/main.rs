@@ -25,7 +25,7 @@ enum Command {
     Metrics(metrics::MetricsArgs),
     /// Predict the joint modes of scenario pairs or reference .npz pair files.
     Predict(predict::Args),
-    /// Draw scenes and their joint modes as PNG/SVG pictures.
+    /// Draw scenario pairs or scenes and their joint modes as PNG/SVG pictures.
     Render(render::Args),
     /// Build the reference preprocessing's per-pair `.npz` files from a WOMD scenario TFRecord.
     Preprocess(preprocess::Args),

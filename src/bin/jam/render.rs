@@ -1,32 +1,43 @@
 //! `jam render`: pictures of scenes and their predictions, one per agent pair.
+//!
+//! Every input is drawn on its own: a scenario, pair or file that fails is reported on stderr
+//! with its reason, the others are still drawn, and the command fails at the end.
 
+use crate::predict::DEFAULT_WEIGHTS;
 use candle_core::Device;
 use clap::ValueEnum;
+use jam::pipeline::scenario_pairs;
 use jam::render::{self, RenderInput, RenderOptions};
-use jam::{Error, Predictor, Scene};
+use jam::scene::{PairMode, ScenarioInput};
+use jam::{Error, Predictor, Result, Scene};
 use std::path::{Path, PathBuf};
 
 /// Draw scenes (map, agents, joint modes) as PNG and/or SVG pictures.
 #[derive(clap::Args, Debug)]
 #[command(group = clap::ArgGroup::new("input").required(true).multiple(true))]
 pub struct Args {
-    /// Scene JSON files (as written by `Scene::to_json`).
+    /// WOMD Scenario TFRecords: one picture per pair `jam preprocess` would write, named
+    /// after the pair, with the scenario's whole map and every agent.
+    #[arg(long, num_args = 1.., group = "input")]
+    scenario: Vec<PathBuf>,
+    /// With --scenario: the test-style pair only.
+    #[arg(long, requires = "scenario")]
+    test_mode: bool,
+    /// Scene JSON files (as written by `Scene::to_json`); the map is the scene's own lanes.
     #[arg(long, num_args = 1.., group = "input")]
     scene: Vec<PathBuf>,
-    /// Agent-pair `.npz` files written by the reference preprocessing.
+    /// Agent-pair `.npz` files written by the reference preprocessing; the map is the pair's
+    /// own lanes.
     #[arg(long, num_args = 1.., group = "input")]
     npz: Vec<PathBuf>,
-    /// Model weights (`.safetensors`, or a reference `.pth` checkpoint) to predict with.
-    #[arg(
-        long,
-        required_unless_present = "no_predict",
-        conflicts_with = "no_predict"
-    )]
-    weights: Option<PathBuf>,
+    /// Model weights (`.safetensors`, or a reference `.pth` checkpoint) to predict with;
+    /// default: the shipped untrained test weights.
+    #[arg(long, default_value = DEFAULT_WEIGHTS, conflicts_with = "no_predict")]
+    weights: PathBuf,
     /// Draw the scenes alone, without a prediction.
     #[arg(long)]
     no_predict: bool,
-    /// Folder for the pictures (created if missing); each is named after its scene.
+    /// Folder for the pictures (created if missing); each is named after its pair or scene.
     #[arg(long)]
     out: PathBuf,
     /// Picture format.
@@ -67,11 +78,94 @@ impl Format {
     }
 }
 
-/// Reads every scene, predicts it unless `--no-predict`, and writes its pictures to `--out`.
-pub fn run(args: Args) -> jam::Result<()> {
-    let predictor = match &args.weights {
-        Some(weights) if !args.no_predict => Some(Predictor::load(weights, &Device::Cpu)?),
-        _ => None,
+/// What one run needs to draw a picture: the predictor (unless `--no-predict`), the options,
+/// the output folder and format, and the tally of pictures and failures.
+struct Painter {
+    predictor: Option<Predictor>,
+    options: RenderOptions,
+    out: PathBuf,
+    format: Format,
+    drawn: usize,
+    failed: usize,
+}
+
+impl Painter {
+    /// The prediction of `scene`, or none under `--no-predict`.
+    fn predict(&self, scene: &Scene) -> Result<Option<jam::JointModes>> {
+        self.predictor
+            .as_ref()
+            .map(|p| p.predict(scene))
+            .transpose()
+    }
+
+    /// Writes `picture` in every requested format as `<stem>.<extension>`, printing each path.
+    fn write(&mut self, picture: &RenderInput, stem: &str) -> Result<()> {
+        for extension in self.format.extensions() {
+            let file = self.out.join(format!("{}.{extension}", safe_stem(stem)));
+            render::save(picture, &self.options, &file)?;
+            println!("{}", file.display());
+        }
+        self.drawn += 1;
+        Ok(())
+    }
+
+    /// Reports a failure of `what` on stderr.
+    fn fail(&mut self, what: &str, error: &Error) {
+        eprintln!("error: {what}: {error}");
+        self.failed += 1;
+    }
+
+    /// One picture per pair of every scenario in the TFRecord `path`.
+    fn scenario_file(&mut self, path: &Path, mode: PairMode) {
+        let scenarios = match jam::womd::read_scenarios(path) {
+            Ok(s) => s,
+            Err(e) => return self.fail(&path.display().to_string(), &e),
+        };
+        for scenario in scenarios {
+            match scenario {
+                Ok(scenario) => self.scenario(&scenario, mode),
+                Err(e) => self.fail(&path.display().to_string(), &e),
+            }
+        }
+    }
+
+    /// One picture per pair of `scenario`, as [`scenario_pairs`] gives them.
+    fn scenario(&mut self, scenario: &ScenarioInput, mode: PairMode) {
+        let pairs = match scenario_pairs(scenario, mode) {
+            Ok(p) => p,
+            Err(e) => return self.fail(&format!("scenario {}", scenario.scenario_id), &e),
+        };
+        for pair in pairs {
+            let result = pair.scene.and_then(|scene| {
+                let prediction = self.predict(&scene)?;
+                let picture = RenderInput::from_scenario(scenario, &scene, prediction.as_ref())?;
+                self.write(&picture, &pair.name)
+            });
+            if let Err(e) = result {
+                self.fail(&pair.name, &e);
+            }
+        }
+    }
+
+    /// The picture of one scene file, with the scene's own map.
+    fn scene_file(&mut self, path: &Path, source: Source) {
+        let result = source.read(path).and_then(|scene| {
+            let prediction = self.predict(&scene)?;
+            let picture = RenderInput::from_scene(&scene, prediction.as_ref());
+            self.write(&picture, &picture_stem(&scene, path))
+        });
+        if let Err(e) = result {
+            self.fail(&path.display().to_string(), &e);
+        }
+    }
+}
+
+/// Draws every scenario pair and scene file (predicted unless `--no-predict`) to `--out`.
+pub fn run(args: Args) -> Result<()> {
+    let predictor = if args.no_predict {
+        None
+    } else {
+        Some(Predictor::load(&args.weights, &Device::Cpu)?)
     };
     let options = RenderOptions {
         width: args.width,
@@ -81,25 +175,34 @@ pub fn run(args: Args) -> jam::Result<()> {
         ..RenderOptions::default()
     };
     std::fs::create_dir_all(&args.out).map_err(|e| Error::io(&args.out, e))?;
+    let mut painter = Painter {
+        predictor,
+        options,
+        out: args.out.clone(),
+        format: args.format,
+        drawn: 0,
+        failed: 0,
+    };
 
-    let sources = args
-        .scene
-        .iter()
-        .map(|p| (p, Source::Json))
-        .chain(args.npz.iter().map(|p| (p, Source::Npz)));
-    for (path, source) in sources {
-        let scene = source.read(path)?;
-        let prediction = match &predictor {
-            Some(p) => Some(p.predict(&scene)?),
-            None => None,
-        };
-        let picture = RenderInput::from_scene(&scene, prediction.as_ref());
-        let stem = picture_stem(&scene, path);
-        for extension in args.format.extensions() {
-            let file = args.out.join(format!("{stem}.{extension}"));
-            render::save(&picture, &options, &file)?;
-            println!("{}", file.display());
-        }
+    let mode = if args.test_mode {
+        PairMode::Test
+    } else {
+        PairMode::Training
+    };
+    for path in &args.scenario {
+        painter.scenario_file(path, mode);
+    }
+    for path in &args.scene {
+        painter.scene_file(path, Source::Json);
+    }
+    for path in &args.npz {
+        painter.scene_file(path, Source::Npz);
+    }
+    if painter.failed > 0 {
+        return Err(Error::Invalid(format!(
+            "{} scenario(s), pair(s) or file(s) could not be drawn (see above); {} were",
+            painter.failed, painter.drawn
+        )));
     }
     Ok(())
 }
@@ -111,7 +214,7 @@ enum Source {
 }
 
 impl Source {
-    fn read(self, path: &Path) -> jam::Result<Scene> {
+    fn read(self, path: &Path) -> Result<Scene> {
         match self {
             Source::Json => Scene::from_json(path),
             Source::Npz => Scene::from_npz(path),
@@ -119,13 +222,18 @@ impl Source {
     }
 }
 
-/// The scene's name, else the input file's stem, made safe as a file name.
+/// The scene's name, else the input file's stem.
 fn picture_stem(scene: &Scene, path: &Path) -> String {
-    let name = scene.meta.name.clone().unwrap_or_else(|| {
+    scene.meta.name.clone().unwrap_or_else(|| {
         path.file_stem()
             .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "scene".into())
-    });
+            .unwrap_or_default()
+    })
+}
+
+/// `name` made safe as a file name: characters other than ASCII letters, digits and `-_.`
+/// become `_`; an empty name becomes `scene`.
+fn safe_stem(name: &str) -> String {
     let safe: String = name
         .chars()
         .map(|c| {
