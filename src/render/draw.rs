@@ -17,7 +17,12 @@ const TEXT_SIZE: f64 = 15.0;
 /// Legend line height (px).
 const LINE: i32 = 20;
 /// Smallest drawn box side (px), so that pedestrians stay visible: other agents, targets.
-const MIN_BOX_PX: [f32; 2] = [4.0, 8.0];
+const MIN_BOX_PX: [f32; 2] = [4.0, 10.0];
+/// Width of the white halo around a target agent's box (px), which keeps it readable on top
+/// of its own modes.
+const HALO_PX: f32 = 2.0;
+/// Space kept between the legend and a target agent (px).
+const LEGEND_CLEARANCE: i32 = 12;
 /// The largest radius of a stop-sign or signal mark (px).
 const MARK_RADIUS_PX: f32 = 7.0;
 
@@ -120,7 +125,7 @@ pub(crate) fn draw<DB: DrawingBackend>(
     }
     if options.legend {
         draw_scale_bar(area, &view)?;
-        draw_legend(area, input)?;
+        draw_legend(area, &view, input)?;
     }
     area.present().map_err(render_error)
 }
@@ -252,7 +257,8 @@ fn draw_history<DB: DrawingBackend>(
     .map_err(render_error)
 }
 
-/// An oriented box with a lighter triangle in its front third showing the heading.
+/// An oriented box with a lighter triangle in its front third showing the heading; a target
+/// agent's box has a white halo.
 fn draw_box<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     view: &View,
@@ -272,6 +278,17 @@ fn draw_box<DB: DrawingBackend>(
         at(-half_l, -half_w),
         at(half_l, -half_w),
     ];
+    if agent.role != AgentRole::Other {
+        let h = HALO_PX / view.scale;
+        let halo = vec![
+            at(half_l + h, half_w + h),
+            at(-half_l - h, half_w + h),
+            at(-half_l - h, -half_w - h),
+            at(half_l + h, -half_w - h),
+        ];
+        area.draw(&Polygon::new(halo, fill(opaque(WHITE))))
+            .map_err(render_error)?;
+    }
     let colour = style::agent_colour(agent.role);
     area.draw(&Polygon::new(corners.clone(), fill(opaque(colour))))
         .map_err(render_error)?;
@@ -364,6 +381,19 @@ fn draw_scale_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, view: &View
         .unwrap_or(1.0);
     let length = (metres * view.scale).round() as i32;
     let (x0, y) = (16, view.size.y as i32 - 20);
+    let text = text_style().pos(Pos::new(HPos::Left, VPos::Center));
+    let label = format!("{metres} m");
+    let (label_w, _) = area
+        .estimate_text_size(&label, &text)
+        .map_err(render_error)?;
+    area.draw(&Rectangle::new(
+        [
+            (x0 - 6, y - 12),
+            (x0 + length + 8 + label_w as i32 + 6, y + 12),
+        ],
+        fill(style::with_alpha(WHITE, 0.85)),
+    ))
+    .map_err(render_error)?;
     let ink = stroke(opaque(style::TEXT), 2);
     area.draw(&PathElement::new(vec![(x0, y), (x0 + length, y)], ink))
         .map_err(render_error)?;
@@ -371,13 +401,8 @@ fn draw_scale_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, view: &View
         area.draw(&PathElement::new(vec![(x, y - 5), (x, y + 5)], ink))
             .map_err(render_error)?;
     }
-    let text = text_style().pos(Pos::new(HPos::Left, VPos::Center));
-    area.draw(&Text::new(
-        format!("{metres} m"),
-        (x0 + length + 8, y),
-        text,
-    ))
-    .map_err(render_error)
+    area.draw(&Text::new(label, (x0 + length + 8, y), text))
+        .map_err(render_error)
 }
 
 fn text_style() -> TextStyle<'static> {
@@ -397,9 +422,33 @@ enum Swatch {
     Mode(usize, f64),
 }
 
-/// Title, agent key and one row per joint mode with its probability, top left.
+/// Where a `size` legend goes in the picture: the first of the top-left, top-right and
+/// bottom-right corners whose box (grown by [`LEGEND_CLEARANCE`]) holds none of `keep_clear`
+/// (the target agents' pixels); top left when every corner does.
+fn legend_origin(size: (i32, i32), picture: (i32, i32), keep_clear: &[Px]) -> Px {
+    let margin = 10;
+    let corners = [
+        (margin, margin),
+        (picture.0 - size.0 - margin, margin),
+        (picture.0 - size.0 - margin, picture.1 - size.1 - margin),
+    ];
+    let clear = |&(x, y): &Px| {
+        let c = LEGEND_CLEARANCE;
+        !keep_clear.iter().any(|&(px, py)| {
+            (x - c..=x + size.0 + c).contains(&px) && (y - c..=y + size.1 + c).contains(&py)
+        })
+    };
+    corners
+        .into_iter()
+        .find(|corner| corner.0 >= 0 && corner.1 >= 0 && clear(corner))
+        .unwrap_or((margin, margin))
+}
+
+/// Title, agent key and one row per joint mode with its probability, in a corner clear of the
+/// target agents (see [`legend_origin`]).
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
+    view: &View,
     input: &RenderInput,
 ) -> Result<()> {
     let mut rows = Vec::new();
@@ -454,9 +503,16 @@ fn draw_legend<DB: DrawingBackend>(
             .map_err(render_error)?;
         text_w = text_w.max(w as i32);
     }
-    let (x0, y0) = (10, 10);
     let width = pad + swatch_w + 6 + text_w + pad;
     let height = pad + LINE * rows.len() as i32 + pad;
+    let targets: Vec<Px> = input
+        .agents
+        .iter()
+        .filter(|a| a.role != AgentRole::Other)
+        .map(|a| view.px(a.position))
+        .collect();
+    let picture = (view.size.x as i32, view.size.y as i32);
+    let (x0, y0) = legend_origin((width, height), picture, &targets);
     area.draw(&Rectangle::new(
         [(x0, y0), (x0 + width, y0 + height)],
         fill(style::with_alpha(WHITE, 0.88)),
@@ -528,6 +584,26 @@ mod tests {
         assert_eq!(v.px(Vec2::new(11.0, 5.0)), (104, 50));
         assert_eq!(v.px(Vec2::new(10.0, 6.0)), (100, 46));
         assert_eq!(v.px(Vec2::new(1.0e9, -1.0e9)), (1_000_000, 1_000_000));
+    }
+
+    #[test]
+    fn legend_avoids_the_target_agents() {
+        let (size, picture) = ((200, 100), (800, 600));
+        assert_eq!(legend_origin(size, picture, &[(400, 300)]), (10, 10));
+        // A target under the top-left corner's box, then under the top-right one's too.
+        assert_eq!(legend_origin(size, picture, &[(100, 50)]), (590, 10));
+        assert_eq!(
+            legend_origin(size, picture, &[(100, 50), (700, 100)]),
+            (590, 490)
+        );
+        // Within the clearance counts as under.
+        assert_eq!(legend_origin(size, picture, &[(215, 50)]), (590, 10));
+        assert_eq!(legend_origin(size, picture, &[(225, 50)]), (10, 10));
+        // Nowhere clear: top left.
+        let everywhere = [(100, 50), (700, 50), (700, 550)];
+        assert_eq!(legend_origin(size, picture, &everywhere), (10, 10));
+        // A legend wider than the picture stays top left.
+        assert_eq!(legend_origin((900, 100), picture, &[(100, 50)]), (10, 10));
     }
 
     #[test]

@@ -19,8 +19,8 @@
 //! dashed when broken), road edges, stop signs, traffic-light states; the other agents (grey
 //! boxes and histories); the ground truth (dashed); the joint modes, one hue per mode, agent 1
 //! in a darker shade of agent 0's hue, opacity following the mode's probability; the two
-//! target agents (agent 0 blue, agent 1 red) with their histories; a legend with the mode
-//! probabilities and a scale bar. Features wholly outside the picture are skipped, so a
+//! target agents (agent 0 blue, agent 1 red, with a white halo) with their histories; a legend
+//! with the mode probabilities (in a corner clear of the pair) and a scale bar. Features wholly outside the picture are skipped, so a
 //! source may hand over a whole scenario's map.
 
 mod draw;
