@@ -109,9 +109,12 @@ impl Painter {
         Ok(())
     }
 
-    /// Reports a failure of `what` on stderr.
-    fn fail(&mut self, what: &str, error: &Error) {
-        eprintln!("error: {what}: {error}");
+    /// Reports a failure of `what` (none when the error names it already) on stderr.
+    fn fail(&mut self, what: Option<&str>, error: &Error) {
+        match what {
+            Some(what) => eprintln!("error: {what}: {error}"),
+            None => eprintln!("error: {error}"),
+        }
         self.failed += 1;
     }
 
@@ -119,12 +122,12 @@ impl Painter {
     fn scenario_file(&mut self, path: &Path, mode: PairMode) {
         let scenarios = match jam::womd::read_scenarios(path) {
             Ok(s) => s,
-            Err(e) => return self.fail(&path.display().to_string(), &e),
+            Err(e) => return self.fail(None, &e),
         };
         for scenario in scenarios {
             match scenario {
                 Ok(scenario) => self.scenario(&scenario, mode),
-                Err(e) => self.fail(&path.display().to_string(), &e),
+                Err(e) => self.fail(None, &e),
             }
         }
     }
@@ -133,7 +136,7 @@ impl Painter {
     fn scenario(&mut self, scenario: &ScenarioInput, mode: PairMode) {
         let pairs = match scenario_pairs(scenario, mode) {
             Ok(p) => p,
-            Err(e) => return self.fail(&format!("scenario {}", scenario.scenario_id), &e),
+            Err(e) => return self.fail(None, &e),
         };
         for pair in pairs {
             let result = pair.scene.and_then(|scene| {
@@ -142,7 +145,7 @@ impl Painter {
                 self.write(&picture, &pair.name)
             });
             if let Err(e) = result {
-                self.fail(&pair.name, &e);
+                self.fail(Some(&pair.name), &e);
             }
         }
     }
@@ -155,7 +158,7 @@ impl Painter {
             self.write(&picture, &picture_stem(&scene, path))
         });
         if let Err(e) = result {
-            self.fail(&path.display().to_string(), &e);
+            self.fail(Some(&path.display().to_string()), &e);
         }
     }
 }
@@ -200,7 +203,7 @@ pub fn run(args: Args) -> Result<()> {
     }
     if painter.failed > 0 {
         return Err(Error::Invalid(format!(
-            "{} scenario(s), pair(s) or file(s) could not be drawn (see above); {} were",
+            "{} scenario(s), pair(s) or file(s) could not be drawn (see above); {} were drawn",
             painter.failed, painter.drawn
         )));
     }
