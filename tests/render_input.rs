@@ -3,7 +3,9 @@
 mod render_support;
 
 use glam::Vec2;
-use jam::render::{AgentKind, AgentRole, FeatureKind, RenderInput, RoadLineKind, SignalState};
+use jam::render::{
+    AgentKind, AgentRole, FeatureKind, RenderInput, RoadEdgeKind, RoadLineKind, SignalState,
+};
 use render_support::{AGENT_1_AT, MODES, NEIGHBOUR_AT, prediction, scene};
 
 fn count(input: &RenderInput, kind: FeatureKind) -> usize {
@@ -36,7 +38,10 @@ fn agents_come_from_the_current_step_and_padding_is_skipped() {
 fn map_features_come_from_the_lanes_and_crosswalks() {
     let input = RenderInput::from_scene(&scene(false, true, false), None);
     assert_eq!(count(&input, FeatureKind::LaneCentre), 2);
-    assert_eq!(count(&input, FeatureKind::RoadEdge), 2);
+    assert_eq!(
+        count(&input, FeatureKind::RoadEdge(RoadEdgeKind::Boundary)),
+        2
+    );
     assert_eq!(
         count(
             &input,

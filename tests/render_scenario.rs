@@ -10,7 +10,7 @@ use glam::Vec2;
 use jam::pipeline::scenario_pairs;
 use jam::render::{
     self, AGENT_0, AGENT_1, AgentRole, CROSSWALK, FeatureKind, MAP_RADIUS, RenderInput,
-    RenderOptions, RoadLineKind, STOP_SIGN, SignalState, signal_colour,
+    RenderOptions, RoadEdgeKind, RoadLineKind, STOP_SIGN, SignalState, signal_colour,
 };
 use jam::scene::input::{ScenarioInput, Track, TrackState};
 use jam::scene::{FUTURE, PairMode, Pose};
@@ -144,18 +144,21 @@ fn agents_and_ground_truth_come_from_the_scenario() {
 
 #[test]
 fn the_map_is_the_scenarios_around_the_pair() {
-    let Some(scenario) = scenario(EE519) else {
+    let (Some(ee519), Some(f637)) = (scenario(EE519), scenario(F637)) else {
         return;
     };
-    let t = scenario.current_time_index;
-    assert!(
-        scenario.traffic_signals.get(t).is_none_or(Vec::is_empty),
-        "the fixture has no signal states at the current step"
-    );
-    for (name, scene) in scenes(&scenario).into_iter().take(2) {
-        let input = RenderInput::from_scenario(&scenario, &scene, None).unwrap();
+    // Medians occur in the second fixture only; signal states are tested below.
+    assert!(f637.road_edges.iter().any(|e| e.edge_type == 2));
+    let pairs = scenes(&ee519)
+        .into_iter()
+        .take(2)
+        .map(|p| (&ee519, p))
+        .chain(scenes(&f637).into_iter().take(2).map(|p| (&f637, p)));
+    for (scenario, (name, scene)) in pairs {
+        let scenario: &ScenarioInput = scenario;
+        let input = RenderInput::from_scenario(scenario, &scene, None).unwrap();
         let pose = scene.meta.pose.unwrap();
-        let [at0, at1] = targets(&scenario, &scene);
+        let [at0, at1] = targets(scenario, &scene);
         let focus = (at0 + at1) / 2.0;
         let any_near = |points: &[jam::scene::input::MapPoint]| {
             points
@@ -183,12 +186,20 @@ fn the_map_is_the_scenarios_around_the_pair() {
             .filter(|l| l.polyline.len() >= 2 && any_near(&l.polyline))
             .count();
         assert_eq!(count(&|k| k == FeatureKind::LaneCentre), lanes, "{name}");
-        let edges = scenario
-            .road_edges
-            .iter()
-            .filter(|e| e.polyline.len() >= 2 && any_near(&e.polyline))
-            .count();
-        assert_eq!(count(&|k| k == FeatureKind::RoadEdge), edges, "{name}");
+        for edge_type in 0..=2 {
+            let kind = RoadEdgeKind::from_womd(edge_type);
+            let edges = scenario
+                .road_edges
+                .iter()
+                .filter(|e| e.edge_type == edge_type)
+                .filter(|e| e.polyline.len() >= 2 && any_near(&e.polyline))
+                .count();
+            assert_eq!(
+                count(&|k| k == FeatureKind::RoadEdge(kind)),
+                edges,
+                "{name}: road edges of type {edge_type}"
+            );
+        }
         for line_type in 0..=8 {
             let kind = RoadLineKind::from_womd(line_type);
             let lines = scenario
@@ -211,7 +222,10 @@ fn the_map_is_the_scenarios_around_the_pair() {
             .collect();
         assert!(!stop_signs.is_empty());
         assert_eq!(input.map.stop_signs, stop_signs, "{name}");
-        assert!(input.map.signals.is_empty());
+        let t = scenario.current_time_index;
+        if scenario.traffic_signals.get(t).is_none_or(Vec::is_empty) {
+            assert!(input.map.signals.is_empty(), "{name}");
+        }
 
         // The lanes the model sees lie on the scenario's lane centre lines.
         let centre_points: Vec<Vec2> = input
@@ -354,15 +368,24 @@ fn filled(doc: &roxmltree::Document, tag: &str, c: RGBColor, opacity: Option<&st
         .count()
 }
 
-/// A picture wide enough to show everything within [`MAP_RADIUS`] of the pair.
+/// A picture wide enough to show everything within [`MAP_RADIUS`] of the pair, without the
+/// legend (whose swatches repeat the marks).
 fn wide() -> RenderOptions {
     let side = 1000;
     RenderOptions {
         width: side,
         height: side,
         pixels_per_metre: side as f32 / (2.0 * MAP_RADIUS + 100.0),
+        legend: false,
         ..RenderOptions::default()
     }
+}
+
+fn texts(doc: &roxmltree::Document) -> Vec<String> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text().map(|t| t.trim().to_string()))
+        .collect()
 }
 
 #[test]
@@ -425,6 +448,50 @@ fn svg_parses_and_has_the_crosswalks_stop_signs_and_signals() {
             }
             if scenario.scenario_id == f637.scenario_id {
                 assert!(!states.is_empty(), "{name}: the fixture has signal states");
+            }
+
+            // The default picture's legend names the pair, and the marks it shows: those well
+            // inside the picture (the half-width less a margin) surely, none beyond it plus one.
+            let options = RenderOptions::default();
+            let svg = render::render_svg(&input, &options).unwrap();
+            let doc = roxmltree::Document::parse(&svg).expect("well-formed SVG");
+            let texts = texts(&doc);
+            for row in [name.as_str(), "agent 0", "agent 1", "ground truth"] {
+                assert!(
+                    texts.iter().any(|t| t == row),
+                    "{name}: {row:?} in {texts:?}"
+                );
+            }
+            let half = options.width as f32 / 2.0 / options.pixels_per_metre;
+            let within = |x: f64, y: f64, m: f32| {
+                let d = to_scene(&pose, x, y) - focus;
+                d.x.abs() < half + m && d.y.abs() < half + m
+            };
+            let rows = [
+                (
+                    "stop sign",
+                    scenario
+                        .stop_signs
+                        .iter()
+                        .map(|s| (s.position.x, s.position.y))
+                        .collect::<Vec<_>>(),
+                ),
+                (
+                    "light: stop/caution/go",
+                    signals
+                        .iter()
+                        .map(|s| (s.stop_point.x, s.stop_point.y))
+                        .collect(),
+                ),
+            ];
+            for (row, at) in rows {
+                let listed = texts.iter().any(|t| t == row);
+                if at.iter().any(|&(x, y)| within(x, y, -2.0)) {
+                    assert!(listed, "{name}: {row:?} in {texts:?}");
+                }
+                if !at.iter().any(|&(x, y)| within(x, y, 2.0)) {
+                    assert!(!listed, "{name}: {row:?} not in {texts:?}");
+                }
             }
         }
     }

@@ -174,10 +174,13 @@ fn draw_map<DB: DrawingBackend>(
         }
         .map_err(render_error)?;
     }
-    for f in of_kind(|k| *k == FeatureKind::RoadEdge) {
+    for f in of_kind(|k| matches!(k, FeatureKind::RoadEdge(_))) {
+        let FeatureKind::RoadEdge(kind) = f.kind else {
+            continue;
+        };
         area.draw(&PathElement::new(
             view.pxs(&f.points),
-            stroke(opaque(style::ROAD_EDGE), 2),
+            stroke(opaque(style::road_edge_colour(kind)), 2),
         ))
         .map_err(render_error)?;
     }
@@ -420,6 +423,8 @@ enum Swatch {
     Box(RGBColor),
     Dashed(RGBColor),
     Mode(usize, f64),
+    StopSign,
+    Signals,
 }
 
 /// Where a `size` legend goes in the picture: the first of the top-left, top-right and
@@ -444,8 +449,8 @@ fn legend_origin(size: (i32, i32), picture: (i32, i32), keep_clear: &[Px]) -> Px
         .unwrap_or((margin, margin))
 }
 
-/// Title, agent key and one row per joint mode with its probability, in a corner clear of the
-/// target agents (see [`legend_origin`]).
+/// Title, agent key, the map marks shown and one row per joint mode with its probability, in a
+/// corner clear of the target agents (see [`legend_origin`]).
 fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     view: &View,
@@ -476,6 +481,21 @@ fn draw_legend<DB: DrawingBackend>(
         rows.push(Row {
             label: "ground truth".into(),
             swatch: Swatch::Dashed(style::GROUND_TRUTH),
+        });
+    }
+    // The map's marks, when the picture shows any.
+    let mark_margin = MARK_RADIUS_PX / view.scale;
+    let shown = |p: Vec2| view.sees(&[p], mark_margin);
+    if input.map.stop_signs.iter().any(|&p| shown(p)) {
+        rows.push(Row {
+            label: "stop sign".into(),
+            swatch: Swatch::StopSign,
+        });
+    }
+    if input.map.signals.iter().any(|s| shown(s.position)) {
+        rows.push(Row {
+            label: "light: stop/caution/go".into(),
+            swatch: Swatch::Signals,
         });
     }
     let p_max = input
@@ -543,6 +563,21 @@ fn draw_legend<DB: DrawingBackend>(
                     stroke(opaque(c), 2),
                 ))
                 .map_err(render_error)?,
+            Swatch::StopSign => draw_stop_sign(area, (sx + swatch_w / 2, y))?,
+            Swatch::Signals => {
+                let states = [SignalState::Stop, SignalState::Caution, SignalState::Go];
+                for (i, state) in states.into_iter().enumerate() {
+                    let at = (sx + 4 + 10 * i as i32, y);
+                    area.draw(&Circle::new(at, 5, fill(opaque(RGBColor(40, 40, 40)))))
+                        .map_err(render_error)?;
+                    area.draw(&Circle::new(
+                        at,
+                        3,
+                        fill(opaque(style::signal_colour(state))),
+                    ))
+                    .map_err(render_error)?;
+                }
+            }
             Swatch::Mode(rank, alpha) => {
                 // The mode's family: agent 0's shade above, agent 1's below.
                 for (a, dy) in [(0, -3), (1, 3)] {

@@ -9,7 +9,7 @@
 use super::from_scene::modes_from_prediction;
 use super::input::{
     AgentKind, AgentRole, FeatureKind, MapFeature, MapLayer, RenderAgent, RenderInput,
-    RoadLineKind, SignalMark, SignalState,
+    RoadEdgeKind, RoadLineKind, SignalMark, SignalState,
 };
 use crate::error::{Error, Result};
 use crate::modes::JointModes;
@@ -204,7 +204,8 @@ fn map_from_scenario(
         add(kind, &line.polyline, 2);
     }
     for edge in &scenario.road_edges {
-        add(FeatureKind::RoadEdge, &edge.polyline, 2);
+        let kind = FeatureKind::RoadEdge(RoadEdgeKind::from_womd(edge.edge_type));
+        add(kind, &edge.polyline, 2);
     }
 
     let stop_signs = scenario

@@ -8,7 +8,7 @@
 
 use super::input::{
     AgentKind, AgentRole, FeatureKind, MapFeature, MapLayer, RenderAgent, RenderInput, RenderMode,
-    RoadLineKind, SignalMark, SignalState,
+    RoadEdgeKind, RoadLineKind, SignalMark, SignalState,
 };
 use crate::modes::JointModes;
 use crate::scene::{
@@ -180,7 +180,8 @@ fn add_lane(map: &mut MapLayer, lane: &[f32]) {
 fn boundary_kind(t: f32) -> FeatureKind {
     match t.trunc() as i32 {
         t @ 0..=8 => FeatureKind::RoadLine(RoadLineKind::from_womd(t)),
-        _ => FeatureKind::RoadEdge,
+        // A road edge is written as its WOMD type + 8.
+        t => FeatureKind::RoadEdge(RoadEdgeKind::from_womd(t - 8)),
     }
 }
 

@@ -49,8 +49,8 @@ pub enum FeatureKind {
     LaneCentre,
     /// A painted road line.
     RoadLine(RoadLineKind),
-    /// A road edge (kerb or median).
-    RoadEdge,
+    /// A road edge (a road's boundary or a median's).
+    RoadEdge(RoadEdgeKind),
     /// A crosswalk polygon.
     Crosswalk,
 }
@@ -115,6 +115,29 @@ impl RoadLineKind {
             self,
             BrokenSingleWhite | BrokenSingleYellow | BrokenDoubleYellow
         )
+    }
+}
+
+/// Road-edge types, as WOMD's `RoadEdge.RoadEdgeType`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RoadEdgeKind {
+    /// Type not known.
+    Unknown,
+    /// The road's boundary (kerb).
+    Boundary,
+    /// A median's edge.
+    Median,
+}
+
+impl RoadEdgeKind {
+    /// The kind of WOMD road-edge type `t` (1 boundary, 2 median); other values read as
+    /// unknown.
+    pub fn from_womd(t: i32) -> Self {
+        match t {
+            1 => RoadEdgeKind::Boundary,
+            2 => RoadEdgeKind::Median,
+            _ => RoadEdgeKind::Unknown,
+        }
     }
 }
 

@@ -16,7 +16,7 @@
 //! ```
 //!
 //! What is drawn, back to front: crosswalks, lane centre lines, road lines (yellow or grey,
-//! dashed when broken), road edges, stop signs, traffic-light states; the other agents (grey
+//! dashed when broken), road edges (medians' brown-grey), stop signs, traffic-light states; the other agents (grey
 //! boxes and histories); the ground truth (dashed); the joint modes, one hue per mode, agent 1
 //! in a darker shade of agent 0's hue, opacity following the mode's probability; the two
 //! target agents (agent 0 blue, agent 1 red, with a white halo) with their histories; a legend
@@ -35,7 +35,7 @@ pub use from_scenario::MAP_RADIUS;
 pub use glam::Vec2;
 pub use input::{
     AgentKind, AgentRole, FeatureKind, MapFeature, MapLayer, RenderAgent, RenderInput, RenderMode,
-    RoadLineKind, SignalMark, SignalState,
+    RoadEdgeKind, RoadLineKind, SignalMark, SignalState,
 };
 pub use style::{
     AGENT_0, AGENT_1, AGENT_OTHER, CROSSWALK, MODE_PALETTE, RenderOptions, STOP_SIGN, mode_colour,

@@ -1,6 +1,6 @@
 //! Picture options and the colour scheme.
 
-use super::input::{AgentRole, RoadLineKind, SignalState};
+use super::input::{AgentRole, RoadEdgeKind, RoadLineKind, SignalState};
 use glam::Vec2;
 use plotters::style::{RGBAColor, RGBColor};
 
@@ -41,8 +41,10 @@ pub const LANE_CENTRE: RGBColor = RGBColor(185, 185, 185);
 pub const ROAD_LINE_WHITE: RGBColor = RGBColor(150, 150, 150);
 /// Yellow road lines.
 pub const ROAD_LINE_YELLOW: RGBColor = RGBColor(224, 168, 0);
-/// Road edges.
+/// Road edges (the road's boundary, or of unknown type).
 pub const ROAD_EDGE: RGBColor = RGBColor(70, 70, 70);
+/// Median edges.
+pub const MEDIAN_EDGE: RGBColor = RGBColor(125, 105, 80);
 /// Crosswalk outline; the fill is the same colour, mostly transparent.
 pub const CROSSWALK: RGBColor = RGBColor(120, 120, 170);
 /// Stop-sign marks.
@@ -113,6 +115,14 @@ pub fn road_line_colour(kind: RoadLineKind) -> RGBColor {
     }
 }
 
+/// The colour of a road edge.
+pub fn road_edge_colour(kind: RoadEdgeKind) -> RGBColor {
+    match kind {
+        RoadEdgeKind::Median => MEDIAN_EDGE,
+        RoadEdgeKind::Boundary | RoadEdgeKind::Unknown => ROAD_EDGE,
+    }
+}
+
 /// The colour of a traffic-light state.
 pub fn signal_colour(state: SignalState) -> RGBColor {
     use SignalState::*;
@@ -134,6 +144,14 @@ mod tests {
         assert_eq!(mode_opacity(0.0, 0.4), 0.25);
         assert!(mode_opacity(0.1, 0.4) < mode_opacity(0.2, 0.4));
         assert_eq!(mode_opacity(0.3, 0.0), 1.0);
+    }
+
+    #[test]
+    fn medians_are_told_from_road_boundaries() {
+        assert_eq!(road_edge_colour(RoadEdgeKind::from_womd(1)), ROAD_EDGE);
+        assert_eq!(road_edge_colour(RoadEdgeKind::from_womd(2)), MEDIAN_EDGE);
+        assert_eq!(road_edge_colour(RoadEdgeKind::from_womd(0)), ROAD_EDGE);
+        assert_ne!(MEDIAN_EDGE, ROAD_EDGE);
     }
 
     #[test]
