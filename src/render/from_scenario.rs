@@ -74,7 +74,7 @@ impl RenderInput {
             .filter_map(|t| frame.current(t))
             .map(|s| frame.point(s.x, s.y))
             .collect();
-        // The pair's midpoint (agent 0 alone sits at the origin).
+        // The pair's midpoint at the current step (the one valid target alone), as the view's.
         let focus = current.iter().sum::<Vec2>() / current.len().max(1) as f32;
         let near = |p: Vec2| p.distance(focus) <= MAP_RADIUS;
 
