@@ -129,9 +129,13 @@ fn bench_womd(c: &mut Criterion) {
     let tensors = candle_core::safetensors::load(&batch, &device).expect("batch");
     let rows = |n: usize| Inputs {
         ego_state: tensors["ego_state"].narrow(0, 0, n).expect("ego"),
-        neighbors_state: tensors["neighbors_state"].narrow(0, 0, n).expect("neighbors"),
+        neighbors_state: tensors["neighbors_state"]
+            .narrow(0, 0, n)
+            .expect("neighbors"),
         map_lanes: tensors["map_lanes"].narrow(0, 0, n).expect("lanes"),
-        map_crosswalks: tensors["map_crosswalks"].narrow(0, 0, n).expect("crosswalks"),
+        map_crosswalks: tensors["map_crosswalks"]
+            .narrow(0, 0, n)
+            .expect("crosswalks"),
     };
     let mut g = c.benchmark_group("womd");
     g.sample_size(20);

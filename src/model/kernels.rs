@@ -2,6 +2,7 @@
 //! of a matmul followed by two more passes over the output. `None` means "not applicable
 //! here" (another device or dtype), and the caller takes candle's general path.
 
+use super::fastmath::vectorized;
 use super::layers::Activation;
 use crate::error::Result;
 use candle_core::{DType, Storage, Tensor};
@@ -23,6 +24,7 @@ trait Act: Copy + Send + Sync + 'static {
 }
 
 impl Act for f32 {
+    #[inline(always)]
     fn apply(self, act: Activation) -> f32 {
         match act {
             Activation::Relu => self.max(0.0),
@@ -33,16 +35,13 @@ impl Act for f32 {
                     self.exp() - 1.0
                 }
             }
-            Activation::Gelu => {
-                (candle_core::cpu::erf::erf_f32(self * std::f32::consts::FRAC_1_SQRT_2) + 1.0)
-                    * 0.5
-                    * self
-            }
+            Activation::Gelu => super::fastmath::gelu(self),
         }
     }
 }
 
 impl Act for f64 {
+    #[inline(always)]
     fn apply(self, act: Activation) -> f64 {
         match act {
             Activation::Relu => self.max(0.0),
@@ -68,10 +67,26 @@ fn apply_parallel<T: Send>(data: &mut [T], threads: usize, f: impl Fn(&mut T) + 
     const MIN_PARALLEL: usize = 1 << 14;
     if threads > 1 && data.len() >= MIN_PARALLEL {
         let chunk = data.len().div_ceil(threads);
-        data.par_chunks_mut(chunk)
-            .for_each(|part| part.iter_mut().for_each(&f));
+        data.par_chunks_mut(chunk).for_each(|part| {
+            vectorized(
+                #[inline(always)]
+                || map_in_place(part, &f),
+            )
+        });
     } else {
-        data.iter_mut().for_each(f);
+        vectorized(
+            #[inline(always)]
+            || map_in_place(data, &f),
+        );
+    }
+}
+
+/// A plain loop (the iterator adaptors' `for_each` is not always inlined, and then does not
+/// get the vector instruction set of its caller).
+#[inline(always)]
+fn map_in_place<T>(data: &mut [T], f: &impl Fn(&mut T)) {
+    for v in data.iter_mut() {
+        f(v);
     }
 }
 
@@ -125,8 +140,27 @@ fn linear_typed<T: candle_core::WithDType + Act>(
             }
         })
     })??;
-    if let Some(act) = act {
-        apply_parallel(&mut dst, threads, |v| *v = v.apply(act));
+    match act {
+        // One loop per activation, so that each vectorises.
+        Some(Activation::Relu) => apply_parallel(
+            &mut dst,
+            threads,
+            #[inline(always)]
+            |v| *v = v.apply(Activation::Relu),
+        ),
+        Some(Activation::Gelu) => apply_parallel(
+            &mut dst,
+            threads,
+            #[inline(always)]
+            |v| *v = v.apply(Activation::Gelu),
+        ),
+        Some(Activation::Elu) => apply_parallel(
+            &mut dst,
+            threads,
+            #[inline(always)]
+            |v| *v = v.apply(Activation::Elu),
+        ),
+        None => {}
     }
     let mut dims = x.dims().to_vec();
     *dims.last_mut()? = out;
@@ -202,11 +236,13 @@ trait Gate: candle_core::WithDType + Act {
 }
 
 impl Gate for f32 {
+    #[inline(always)]
     fn sigmoid(self) -> f32 {
-        1.0 / (1.0 + (-self).exp())
+        super::fastmath::sigmoid(self)
     }
+    #[inline(always)]
     fn tanh(self) -> f32 {
-        f32::tanh(self)
+        super::fastmath::tanh(self)
     }
 }
 
@@ -266,15 +302,22 @@ fn lstm_recurrence_typed<T: Gate>(gates: &Tensor, hidden_t: &Tensor) -> Option<T
             // The cell, one sequence per task: gate order i, f, g, o as PyTorch's.
             let cell = |(r, (h_r, c_r)): (usize, (&mut [T], &mut [T]))| {
                 let g = &gates[(r * t + step) * four_h..(r * t + step + 1) * four_h];
-                for j in 0..hs {
-                    let i = (g[j]).sigmoid();
-                    let f = (g[hs + j]).sigmoid();
-                    let cand = Gate::tanh(g[2 * hs + j]);
-                    let o = (g[3 * hs + j]).sigmoid();
-                    let cell = f * c_r[j] + i * cand;
-                    c_r[j] = cell;
-                    h_r[j] = o * Gate::tanh(cell);
-                }
+                let (gi, rest) = g.split_at(hs);
+                let (gf, rest) = rest.split_at(hs);
+                let (gg, go) = rest.split_at(hs);
+                let gates = gi.iter().zip(gf).zip(gg.iter().zip(go));
+                vectorized(
+                    #[inline(always)]
+                    || {
+                        for ((h, c), ((&i, &f), (&g, &o))) in
+                            h_r.iter_mut().zip(c_r.iter_mut()).zip(gates)
+                        {
+                            let cell = f.sigmoid() * *c + i.sigmoid() * Gate::tanh(g);
+                            *c = cell;
+                            *h = o.sigmoid() * Gate::tanh(cell);
+                        }
+                    },
+                )
             };
             if threads > 1 && n >= 8 {
                 h.par_chunks_mut(hs)
@@ -367,18 +410,32 @@ fn attend_head<T: num_like::Float + 'static>(
             gemm::Parallelism::None,
         )
     };
-    for row in scores.chunks_exact_mut(lk) {
-        if let Some(bias) = bias {
-            row.iter_mut().zip(bias).for_each(|(s, b)| *s += *b);
-        }
-        let max = row.iter().fold(T::neg_infinity(), |m, &s| m.max(s));
-        let mut sum = <T as num_like::Float>::zero();
-        for s in row.iter_mut() {
-            *s = (*s - max).exp();
-            sum += *s;
-        }
-        row.iter_mut().for_each(|s| *s /= sum);
-    }
+    vectorized(
+        #[inline(always)]
+        || {
+            for row in scores.chunks_exact_mut(lk) {
+                if let Some(bias) = bias {
+                    for (s, &b) in row.iter_mut().zip(bias) {
+                        *s = *s + b;
+                    }
+                }
+                let mut max = T::neg_infinity();
+                for &s in row.iter() {
+                    max = max.max(s);
+                }
+                for s in row.iter_mut() {
+                    *s = (*s - max).exp();
+                }
+                let mut sum = <T as num_like::Float>::zero();
+                for &s in row.iter() {
+                    sum = sum + s;
+                }
+                for s in row.iter_mut() {
+                    *s /= sum;
+                }
+            }
+        },
+    );
     // SAFETY: out is lq × head_dim; scores lq × lk; v's rows hold head_dim columns.
     unsafe {
         gemm::gemm(
@@ -410,7 +467,7 @@ mod num_like {
     pub trait Float:
         Copy
         + PartialOrd
-        + std::ops::AddAssign
+        + std::ops::Add<Output = Self>
         + std::ops::DivAssign
         + std::ops::Sub<Output = Self>
         + Send
@@ -423,7 +480,7 @@ mod num_like {
         fn max(self, other: Self) -> Self;
     }
     macro_rules! float {
-        ($t:ty) => {
+        ($t:ty, $exp:path) => {
             impl Float for $t {
                 fn zero() -> Self {
                     0.0
@@ -434,8 +491,9 @@ mod num_like {
                 fn neg_infinity() -> Self {
                     <$t>::NEG_INFINITY
                 }
+                #[inline(always)]
                 fn exp(self) -> Self {
-                    <$t>::exp(self)
+                    $exp(self)
                 }
                 fn max(self, other: Self) -> Self {
                     <$t>::max(self, other)
@@ -443,8 +501,8 @@ mod num_like {
             }
         };
     }
-    float!(f32);
-    float!(f64);
+    float!(f32, crate::model::fastmath::exp);
+    float!(f64, f64::exp);
 }
 
 /// The rows of a rank-3 CPU tensor whose last dimension is contiguous and whose rows are

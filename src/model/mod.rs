@@ -5,6 +5,7 @@
 
 pub mod decoder;
 pub mod encoder;
+mod fastmath;
 pub mod geometry;
 mod kernels;
 pub mod layers;
