@@ -148,5 +148,10 @@ fn bench_womd(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench, bench_womd);
+criterion_group! {
+    name = benches;
+    // No plots: criterion's plotting back end needs system fonts a bare machine lacks.
+    config = Criterion::default().without_plots();
+    targets = bench, bench_womd
+}
 criterion_main!(benches);
