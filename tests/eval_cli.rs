@@ -10,7 +10,7 @@ use jam::metrics::{EvalScenario, MetricsAccumulator, MotionMetricsConfig};
 use jam::pipeline::scenario_pairs;
 use jam::scene::PairMode;
 use jam::{JointModes, RawOutputs};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Command, Output};
 
 /// The test-style pair of `ee519cf571686d19` (the reference's `--test` output).
@@ -120,18 +120,6 @@ fn flat(t: &Tensor) -> Vec<f32> {
     t.flatten_all().unwrap().to_vec1::<f32>().unwrap()
 }
 
-/// The golden file's pair order (its `source_files` metadata).
-fn golden_pairs(path: &Path) -> Vec<String> {
-    let bytes = std::fs::read(path).unwrap();
-    let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).unwrap();
-    let meta = header.metadata().as_ref().unwrap();
-    let files: Vec<String> = serde_json::from_str(&meta["source_files"]).unwrap();
-    files
-        .iter()
-        .map(|f| f.trim_end_matches(".npz").to_string())
-        .collect()
-}
-
 /// The numbers `jam eval` reports for the interest pair of `ee519cf571686d19` are what the
 /// metrics give for the *reference model's* outputs for that pair (the golden batch row), fed
 /// through the same path: JointModes in the scene's pose, every track of the scenario.
@@ -149,7 +137,7 @@ fn eval_numbers_match_the_metrics_of_the_reference_outputs() {
     ) else {
         return;
     };
-    let row = golden_pairs(&golden)
+    let row = common::golden_pairs(&golden)
         .iter()
         .position(|p| p == INTEREST_PAIR)
         .expect("the interest pair is in the golden batch");

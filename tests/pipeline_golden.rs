@@ -23,18 +23,6 @@ fn max_diff(a: &[f32], b: &[f32]) -> f32 {
         .fold(0.0, f32::max)
 }
 
-/// The golden file's pair order (its `source_files` metadata).
-fn golden_pairs(path: &std::path::Path) -> Vec<String> {
-    let bytes = std::fs::read(path).unwrap();
-    let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).unwrap();
-    let meta = header.metadata().as_ref().unwrap();
-    let files: Vec<String> = serde_json::from_str(&meta["source_files"]).unwrap();
-    files
-        .iter()
-        .map(|f| f.trim_end_matches(".npz").to_string())
-        .collect()
-}
-
 const OUTPUTS: [&str; 4] = [
     "marginal_interactions",
     "marginal_scores",
@@ -58,7 +46,7 @@ fn golden_tfrecord_to_predictions() {
         .unwrap();
     let pairs = scenario_pairs(&input, PairMode::Training).unwrap();
     let names: Vec<String> = pairs.iter().map(|p| p.name.clone()).collect();
-    assert_eq!(names, golden_pairs(&g), "pair list");
+    assert_eq!(names, common::golden_pairs(&g), "pair list");
     let scenes: Vec<_> = pairs.into_iter().map(|p| p.scene.unwrap()).collect();
     let predictor = Predictor::from_safetensors(&w, &Device::Cpu).unwrap();
     let modes = predictor.predict_batch(&scenes).unwrap();
@@ -104,7 +92,7 @@ fn golden_predict_cli_npz_raw_out() {
     ) else {
         return;
     };
-    let order = golden_pairs(&g);
+    let order = common::golden_pairs(&g);
     // Reverse order on the command line.
     let files: Vec<_> = order
         .iter()
@@ -185,7 +173,7 @@ fn golden_predict_cli_scenario() {
     let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).unwrap();
     let pairs: Vec<String> =
         serde_json::from_str(&header.metadata().as_ref().unwrap()["pairs"]).unwrap();
-    assert_eq!(pairs, golden_pairs(&g));
+    assert_eq!(pairs, common::golden_pairs(&g));
     let ours = load_tensors(&raw);
     let g = load_tensors(&g);
     for name in OUTPUTS {

@@ -61,6 +61,78 @@ impl Act for f64 {
     }
 }
 
+/// A matrix operand of [`matmul_into`]: its first element and the strides (in elements)
+/// between rows and between columns.
+#[derive(Clone, Copy)]
+struct Operand<T> {
+    ptr: *const T,
+    row_stride: usize,
+    col_stride: usize,
+}
+
+impl<T> Operand<T> {
+    /// A row-major matrix with `row_stride` elements from one row to the next.
+    fn rows(ptr: *const T, row_stride: usize) -> Self {
+        Operand {
+            ptr,
+            row_stride,
+            col_stride: 1,
+        }
+    }
+
+    /// The transpose of the row-major matrix at `ptr` (its columns read as rows).
+    fn transposed(ptr: *const T, row_stride: usize) -> Self {
+        Operand {
+            ptr,
+            row_stride: 1,
+            col_stride: row_stride,
+        }
+    }
+}
+
+/// `dst ← beta · lhs · rhs`, plus `dst` itself when `accumulate`: `dst` m × n row-major with
+/// `dst_row_stride`, `lhs` m × k, `rhs` k × n.
+///
+/// # Safety
+/// The operands must describe memory valid for those shapes and strides, `dst` writable and
+/// not overlapping the others.
+#[allow(clippy::too_many_arguments)]
+unsafe fn matmul_into<T: 'static>(
+    (m, n, k): (usize, usize, usize),
+    dst: *mut T,
+    dst_row_stride: usize,
+    accumulate: bool,
+    lhs: Operand<T>,
+    rhs: Operand<T>,
+    (one, beta): (T, T),
+    parallelism: gemm::Parallelism,
+) {
+    // SAFETY: forwarded from the caller's contract; gemm reads dst only when accumulating.
+    unsafe {
+        gemm::gemm(
+            m,
+            n,
+            k,
+            dst,
+            1,
+            dst_row_stride as isize,
+            accumulate,
+            lhs.ptr,
+            lhs.col_stride as isize,
+            lhs.row_stride as isize,
+            rhs.ptr,
+            rhs.col_stride as isize,
+            rhs.row_stride as isize,
+            one,
+            beta,
+            false,
+            false,
+            false,
+            parallelism,
+        )
+    }
+}
+
 /// Runs `f` on every element of `data`, split over `threads` rayon workers when it is large
 /// enough to pay for them (an activation after a GEMM is otherwise the serial tail of a layer).
 fn apply_parallel<T: Send>(data: &mut [T], threads: usize, f: impl Fn(&mut T) + Sync) {
@@ -116,25 +188,14 @@ fn linear_typed<T: candle_core::WithDType + Act>(
             // SAFETY: dst is rows × out, xs rows × inp, ws inp × out, all row-major and
             // contiguous; the strides below describe exactly those buffers.
             unsafe {
-                gemm::gemm(
-                    rows,
-                    out,
-                    inp,
+                matmul_into(
+                    (rows, out, inp),
                     dst.as_mut_ptr(),
-                    1,
-                    out as isize,
+                    out,
                     true,
-                    xs.as_ptr(),
-                    1,
-                    inp as isize,
-                    ws.as_ptr(),
-                    1,
-                    out as isize,
-                    T::from_f64(1.0),
-                    T::from_f64(1.0),
-                    false,
-                    false,
-                    false,
+                    Operand::rows(xs.as_ptr(), inp),
+                    Operand::rows(ws.as_ptr(), out),
+                    (T::from_f64(1.0), T::from_f64(1.0)),
                     parallelism,
                 )
             }
@@ -276,25 +337,14 @@ fn lstm_recurrence_typed<T: Gate>(gates: &Tensor, hidden_t: &Tensor) -> Option<T
                 // `T * 4H` inside `gates` (n × T × 4H); h is n × H and w is H × 4H, both
                 // row-major and contiguous.
                 unsafe {
-                    gemm::gemm(
-                        n,
-                        four_h,
-                        hs,
+                    matmul_into(
+                        (n, four_h, hs),
                         gates.as_mut_ptr().add(step * four_h),
-                        1,
-                        (t * four_h) as isize,
+                        t * four_h,
                         true,
-                        h.as_ptr(),
-                        1,
-                        hs as isize,
-                        w.as_ptr(),
-                        1,
-                        four_h as isize,
-                        T::from_f64(1.0),
-                        T::from_f64(1.0),
-                        false,
-                        false,
-                        false,
+                        Operand::rows(h.as_ptr(), hs),
+                        Operand::rows(w.as_ptr(), four_h),
+                        (T::from_f64(1.0), T::from_f64(1.0)),
                         parallelism,
                     )
                 };
@@ -388,25 +438,14 @@ fn attend_head<T: num_like::Float + 'static>(
     // SAFETY: scores is lq × lk; q's rows (stride q.row_stride) hold head_dim columns from
     // the head's offset; kᵀ is read as head_dim × lk through k's strides; all in bounds.
     unsafe {
-        gemm::gemm(
-            lq,
-            lk,
-            head_dim,
+        matmul_into(
+            (lq, lk, head_dim),
             scores.as_mut_ptr(),
-            1,
-            lk as isize,
+            lk,
             false,
-            q.ptr(b, h, head_dim),
-            1,
-            q.row_stride as isize,
-            k.ptr(b, h, head_dim),
-            k.row_stride as isize,
-            1,
-            <T as num_like::Float>::zero(),
-            scale,
-            false,
-            false,
-            false,
+            Operand::rows(q.ptr(b, h, head_dim), q.row_stride),
+            Operand::transposed(k.ptr(b, h, head_dim), k.row_stride),
+            (<T as num_like::Float>::one(), scale),
             gemm::Parallelism::None,
         )
     };
@@ -438,25 +477,14 @@ fn attend_head<T: num_like::Float + 'static>(
     );
     // SAFETY: out is lq × head_dim; scores lq × lk; v's rows hold head_dim columns.
     unsafe {
-        gemm::gemm(
-            lq,
-            head_dim,
-            lk,
+        matmul_into(
+            (lq, head_dim, lk),
             out.as_mut_ptr(),
-            1,
-            head_dim as isize,
+            head_dim,
             false,
-            scores.as_ptr(),
-            1,
-            lk as isize,
-            v.ptr(b, h, head_dim),
-            1,
-            v.row_stride as isize,
-            <T as num_like::Float>::zero(),
-            <T as num_like::Float>::one(),
-            false,
-            false,
-            false,
+            Operand::rows(scores.as_ptr(), lk),
+            Operand::rows(v.ptr(b, h, head_dim), v.row_stride),
+            (<T as num_like::Float>::one(), <T as num_like::Float>::one()),
             gemm::Parallelism::None,
         )
     };

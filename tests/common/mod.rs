@@ -111,3 +111,15 @@ pub fn max_abs_diff_rows(a: &Tensor, b: &Tensor, keep: &Tensor) -> f32 {
     }
     worst
 }
+
+/// A golden file's pair order: the stems of its `source_files` metadata.
+pub fn golden_pairs(path: &std::path::Path) -> Vec<String> {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).expect("safetensors header");
+    let meta = header.metadata().as_ref().expect("golden metadata");
+    let files: Vec<String> = serde_json::from_str(&meta["source_files"]).expect("source_files");
+    files
+        .iter()
+        .map(|f| f.trim_end_matches(".npz").to_string())
+        .collect()
+}
