@@ -5,6 +5,9 @@
 //! Set `JAM_RENDER_KEEP_DIR` to keep the PNGs for a look.
 
 mod common;
+mod render_support;
+
+use render_support::texts;
 
 use glam::Vec2;
 use jam::pipeline::scenario_pairs;
@@ -379,13 +382,6 @@ fn wide() -> RenderOptions {
         legend: false,
         ..RenderOptions::default()
     }
-}
-
-fn texts(doc: &roxmltree::Document) -> Vec<String> {
-    doc.descendants()
-        .filter(|n| n.has_tag_name("text"))
-        .filter_map(|n| n.text().map(|t| t.trim().to_string()))
-        .collect()
 }
 
 #[test]

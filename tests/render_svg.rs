@@ -3,14 +3,7 @@
 mod render_support;
 
 use jam::render::{self, RenderInput, RenderOptions};
-use render_support::{MODES, prediction, scene};
-
-fn texts(doc: &roxmltree::Document) -> Vec<String> {
-    doc.descendants()
-        .filter(|n| n.has_tag_name("text"))
-        .filter_map(|n| n.text().map(|t| t.trim().to_string()))
-        .collect()
-}
+use render_support::{MODES, prediction, scene, texts};
 
 #[test]
 fn svg_parses_and_has_the_legend() {

@@ -208,3 +208,11 @@ pub fn prediction(scene: &Scene) -> JointModes {
     };
     JointModes::from_raw(scene, raw)
 }
+
+/// The text of every `<text>` element of an SVG document, trimmed.
+pub fn texts(doc: &roxmltree::Document) -> Vec<String> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter_map(|n| n.text().map(|t| t.trim().to_string()))
+        .collect()
+}
