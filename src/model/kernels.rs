@@ -257,17 +257,31 @@ fn layer_norm_typed<T: candle_core::WithDType>(
     let d = weight.elem_count();
     let w: Vec<f64> = with_slice::<T, _>(weight, |w| w.iter().map(|v| v.to_f64()).collect())?;
     let b: Vec<f64> = with_slice::<T, _>(bias, |b| b.iter().map(|v| v.to_f64()).collect())?;
+    let norm_row = |row: &[T], out: &mut [T]| {
+        let mean = row.iter().map(|v| v.to_f64()).sum::<f64>() / d as f64;
+        let var = row.iter().map(|v| (v.to_f64() - mean).powi(2)).sum::<f64>() / d as f64;
+        let rstd = 1.0 / (var + eps).sqrt();
+        for (o, (v, (w, b))) in out.iter_mut().zip(row.iter().zip(w.iter().zip(&b))) {
+            *o = T::from_f64((v.to_f64() - mean) * rstd * w + b);
+        }
+    };
+    let threads = candle_core::utils::get_num_threads();
     let out = with_slice::<T, _>(x, |xs| {
-        let mut out = Vec::with_capacity(xs.len());
-        for row in xs.chunks_exact(d) {
-            let mean = row.iter().map(|v| v.to_f64()).sum::<f64>() / d as f64;
-            let var = row.iter().map(|v| (v.to_f64() - mean).powi(2)).sum::<f64>() / d as f64;
-            let rstd = 1.0 / (var + eps).sqrt();
-            out.extend(
-                row.iter()
-                    .zip(w.iter().zip(&b))
-                    .map(|(v, (w, b))| T::from_f64((v.to_f64() - mean) * rstd * w + b)),
-            );
+        let mut out = vec![T::zero(); xs.len()];
+        // Rows are independent: split them over the threads when there are enough.
+        if threads > 1 && xs.len() >= 1 << 14 && d > 0 {
+            let rows_per_task = (xs.len() / d).div_ceil(threads) * d;
+            out.par_chunks_mut(rows_per_task)
+                .zip(xs.par_chunks(rows_per_task))
+                .for_each(|(out, xs)| {
+                    for (o, row) in out.chunks_exact_mut(d).zip(xs.chunks_exact(d)) {
+                        norm_row(row, o);
+                    }
+                });
+        } else {
+            for (o, row) in out.chunks_exact_mut(d).zip(xs.chunks_exact(d)) {
+                norm_row(row, o);
+            }
         }
         out
     })?;
