@@ -558,10 +558,17 @@ fn with_rows<T: candle_core::WithDType, R>(
     let Storage::Cpu(cpu) = &*storage else {
         return None;
     };
-    let (_, l, d) = t.dims3().ok()?;
+    let (b, l, d) = t.dims3().ok()?;
     let stride = layout.stride();
-    let row_stride = if l == 1 { stride[0].max(d) } else { stride[1] };
-    if stride[2] != 1 || (l > 1 && stride[0] != l * row_stride) {
+    // One row per sequence: the row stride is the batch stride (any, when there is one row).
+    let row_stride = match (b, l) {
+        (1, 1) => d,
+        (_, 1) => stride[0],
+        _ => stride[1],
+    };
+    // Rows must not overlap (a broadcast view has stride 0) and batches must follow rows.
+    let batches_follow = l == 1 || b == 1 || stride[0] == l * row_stride;
+    if (d > 1 && stride[2] != 1) || row_stride < d || !batches_follow {
         return None;
     }
     let data = cpu.as_slice::<T>().ok()?;

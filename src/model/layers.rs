@@ -552,6 +552,33 @@ mod tests {
             let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
             assert!(diff < 1e-6, "kernel and generic attention differ by {diff}");
         }
+        // Views the kernel cannot read row by row (a batch broadcast, rows of a transpose)
+        // must be declined or computed right, never read as if they were laid out in rows.
+        let shared = qkv.narrow(0, 0, 1)?.narrow(D::Minus1, D_MODEL, D_MODEL)?;
+        let broadcast = shared.broadcast_as((b, l, D_MODEL))?;
+        let square = Tensor::from_vec(
+            (0..b * D_MODEL * D_MODEL)
+                .map(|j| (j as f32 * 0.007).cos())
+                .collect::<Vec<_>>(),
+            (b, D_MODEL, D_MODEL),
+            &dev,
+        )?;
+        let transposed = square.transpose(1, 2)?.narrow(1, 0, l)?;
+        for kv in [&broadcast, &transposed] {
+            let generic = MultiheadAttention::attend_generic(&q, kv, kv, Some(&bias))?;
+            if let Some(fast) = super::super::kernels::attention(&q, kv, kv, Some(&bias), HEADS)? {
+                let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
+                assert!(diff < 1e-6, "kernel misread a strided view: {diff}");
+            }
+        }
+        // One key per batch row, broadcast from a single row of a larger buffer.
+        let q1 = q.narrow(1, 0, 1)?;
+        let one = shared.narrow(1, 0, 1)?.broadcast_as((b, 1, D_MODEL))?;
+        let generic = MultiheadAttention::attend_generic(&q1, &one, &one, None)?;
+        if let Some(fast) = super::super::kernels::attention(&q1, &one, &one, None, HEADS)? {
+            let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
+            assert!(diff < 1e-6, "kernel misread a batch broadcast: {diff}");
+        }
         Ok(())
     }
 }
