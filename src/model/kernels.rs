@@ -97,14 +97,14 @@ impl<T> Operand<T> {
 /// The operands must describe memory valid for those shapes and strides, `dst` writable and
 /// not overlapping the others.
 #[allow(clippy::too_many_arguments)]
-unsafe fn matmul_into<T: 'static>(
+unsafe fn matmul_into<T: candle_core::WithDType>(
     (m, n, k): (usize, usize, usize),
     dst: *mut T,
     dst_row_stride: usize,
     accumulate: bool,
     lhs: Operand<T>,
     rhs: Operand<T>,
-    (one, beta): (T, T),
+    beta: T,
     parallelism: gemm::Parallelism,
 ) {
     // SAFETY: forwarded from the caller's contract; gemm reads dst only when accumulating.
@@ -123,7 +123,7 @@ unsafe fn matmul_into<T: 'static>(
             rhs.ptr,
             rhs.col_stride as isize,
             rhs.row_stride as isize,
-            one,
+            T::one(),
             beta,
             false,
             false,
@@ -195,7 +195,7 @@ fn linear_typed<T: candle_core::WithDType + Act>(
                     true,
                     Operand::rows(xs.as_ptr(), inp),
                     Operand::rows(ws.as_ptr(), out),
-                    (T::from_f64(1.0), T::from_f64(1.0)),
+                    T::one(),
                     parallelism,
                 )
             }
@@ -304,33 +304,50 @@ pub fn layer_norm(x: &Tensor, weight: &Tensor, bias: &Tensor, eps: f64) -> Resul
     })
 }
 
-/// The element functions an LSTM cell needs.
-trait Gate: candle_core::WithDType + Act {
-    fn sigmoid(self) -> Self;
+/// The element functions the LSTM and attention kernels apply: the vectorising versions of
+/// [`super::fastmath`] in f32, libm's in f64.
+trait Float: candle_core::WithDType + Act {
+    fn exp(self) -> Self;
     fn tanh(self) -> Self;
+    fn max(self, other: Self) -> Self;
+    #[inline(always)]
+    fn sigmoid(self) -> Self {
+        Self::one() / (Self::one() + Float::exp(Self::zero() - self))
+    }
 }
 
-impl Gate for f32 {
+impl Float for f32 {
     #[inline(always)]
-    fn sigmoid(self) -> f32 {
-        super::fastmath::sigmoid(self)
+    fn exp(self) -> f32 {
+        super::fastmath::exp(self)
     }
     #[inline(always)]
     fn tanh(self) -> f32 {
         super::fastmath::tanh(self)
     }
+    #[inline(always)]
+    fn sigmoid(self) -> f32 {
+        super::fastmath::sigmoid(self)
+    }
+    #[inline(always)]
+    fn max(self, other: f32) -> f32 {
+        f32::max(self, other)
+    }
 }
 
-impl Gate for f64 {
-    fn sigmoid(self) -> f64 {
-        1.0 / (1.0 + (-self).exp())
+impl Float for f64 {
+    fn exp(self) -> f64 {
+        f64::exp(self)
     }
     fn tanh(self) -> f64 {
         f64::tanh(self)
     }
+    fn max(self, other: f64) -> f64 {
+        f64::max(self, other)
+    }
 }
 
-fn lstm_recurrence_typed<T: Gate>(gates: &Tensor, hidden_t: &Tensor) -> Option<Tensor> {
+fn lstm_recurrence_typed<T: Float>(gates: &Tensor, hidden_t: &Tensor) -> Option<Tensor> {
     let (n, t, four_h) = gates.dims3().ok()?;
     let hs = four_h / 4;
     let mut gates: Vec<T> = with_slice::<T, _>(gates, |g| g.to_vec())?;
@@ -358,7 +375,7 @@ fn lstm_recurrence_typed<T: Gate>(gates: &Tensor, hidden_t: &Tensor) -> Option<T
                         true,
                         Operand::rows(h.as_ptr(), hs),
                         Operand::rows(w.as_ptr(), four_h),
-                        (T::from_f64(1.0), T::from_f64(1.0)),
+                        T::one(),
                         parallelism,
                     )
                 };
@@ -376,9 +393,9 @@ fn lstm_recurrence_typed<T: Gate>(gates: &Tensor, hidden_t: &Tensor) -> Option<T
                         for ((h, c), ((&i, &f), (&g, &o))) in
                             h_r.iter_mut().zip(c_r.iter_mut()).zip(gates)
                         {
-                            let cell = f.sigmoid() * *c + i.sigmoid() * Gate::tanh(g);
+                            let cell = f.sigmoid() * *c + i.sigmoid() * Float::tanh(g);
                             *c = cell;
-                            *h = o.sigmoid() * Gate::tanh(cell);
+                            *h = o.sigmoid() * Float::tanh(cell);
                         }
                     },
                 )
@@ -438,7 +455,7 @@ impl<T> HeadView<'_, T> {
 /// `softmax(q kᵀ · scale + bias) v` for one (batch, head): `scores` is scratch `[lq, lk]`, the
 /// result `[lq, head_dim]` goes to `out`.
 #[allow(clippy::too_many_arguments)]
-fn attend_head<T: num_like::Float + 'static>(
+fn attend_head<T: Float>(
     q: HeadView<'_, T>,
     k: HeadView<'_, T>,
     v: HeadView<'_, T>,
@@ -459,7 +476,7 @@ fn attend_head<T: num_like::Float + 'static>(
             false,
             Operand::rows(q.ptr(b, h, head_dim), q.row_stride),
             Operand::transposed(k.ptr(b, h, head_dim), k.row_stride),
-            (<T as num_like::Float>::one(), scale),
+            scale,
             gemm::Parallelism::None,
         )
     };
@@ -469,19 +486,19 @@ fn attend_head<T: num_like::Float + 'static>(
             for row in scores.chunks_exact_mut(lk) {
                 if let Some(bias) = bias {
                     for (s, &b) in row.iter_mut().zip(bias) {
-                        *s = *s + b;
+                        *s += b;
                     }
                 }
-                let mut max = T::neg_infinity();
+                let mut max = T::from_f64(f64::NEG_INFINITY);
                 for &s in row.iter() {
-                    max = max.max(s);
+                    max = Float::max(max, s);
                 }
                 for s in row.iter_mut() {
-                    *s = (*s - max).exp();
+                    *s = Float::exp(*s - max);
                 }
-                let mut sum = <T as num_like::Float>::zero();
+                let mut sum = T::zero();
                 for &s in row.iter() {
-                    sum = sum + s;
+                    sum += s;
                 }
                 for s in row.iter_mut() {
                     *s /= sum;
@@ -498,53 +515,10 @@ fn attend_head<T: num_like::Float + 'static>(
             false,
             Operand::rows(scores.as_ptr(), lk),
             Operand::rows(v.ptr(b, h, head_dim), v.row_stride),
-            (<T as num_like::Float>::one(), <T as num_like::Float>::one()),
+            T::one(),
             gemm::Parallelism::None,
         )
     };
-}
-
-/// Minimal float operations the attention kernel needs, for f32 and f64.
-mod num_like {
-    pub trait Float:
-        Copy
-        + PartialOrd
-        + std::ops::Add<Output = Self>
-        + std::ops::DivAssign
-        + std::ops::Sub<Output = Self>
-        + Send
-        + Sync
-    {
-        fn zero() -> Self;
-        fn one() -> Self;
-        fn neg_infinity() -> Self;
-        fn exp(self) -> Self;
-        fn max(self, other: Self) -> Self;
-    }
-    macro_rules! float {
-        ($t:ty, $exp:path) => {
-            impl Float for $t {
-                fn zero() -> Self {
-                    0.0
-                }
-                fn one() -> Self {
-                    1.0
-                }
-                fn neg_infinity() -> Self {
-                    <$t>::NEG_INFINITY
-                }
-                #[inline(always)]
-                fn exp(self) -> Self {
-                    $exp(self)
-                }
-                fn max(self, other: Self) -> Self {
-                    <$t>::max(self, other)
-                }
-            }
-        };
-    }
-    float!(f32, crate::model::fastmath::exp);
-    float!(f64, f64::exp);
 }
 
 /// The rows of a rank-3 CPU tensor whose last dimension is contiguous and whose rows are
@@ -575,7 +549,7 @@ fn with_rows<T: candle_core::WithDType, R>(
     Some(f(data.get(layout.start_offset()..)?, row_stride))
 }
 
-fn attention_typed<T: candle_core::WithDType + num_like::Float>(
+fn attention_typed<T: Float>(
     q: &Tensor,
     k: &Tensor,
     v: &Tensor,
@@ -625,35 +599,31 @@ fn attention_typed<T: candle_core::WithDType + num_like::Float>(
                     len: lk,
                     row_stride: v_rs,
                 };
-                let task = |bh: usize| {
+                // `scores` is scratch, one buffer per worker.
+                let task = |scores: &mut Vec<T>, bh: usize| {
                     let (bi, h) = (bh / heads, bh % heads);
                     let bias = bias
                         .as_ref()
                         .map(|s| &s[(bi % bias_rows.max(1)) * lk..][..lk]);
-                    let mut scores = vec![<T as num_like::Float>::zero(); lq * lk];
-                    let mut out = vec![<T as num_like::Float>::zero(); lq * head_dim];
-                    attend_head(
-                        qv,
-                        kv,
-                        vv,
-                        bias,
-                        (bi, h, head_dim),
-                        scale,
-                        &mut scores,
-                        &mut out,
-                    );
+                    let mut out = vec![T::zero(); lq * head_dim];
+                    attend_head(qv, kv, vv, bias, (bi, h, head_dim), scale, scores, &mut out);
                     out
                 };
+                let scratch = || vec![T::zero(); lq * lk];
                 Some(if threads > 1 && b * heads > 1 {
-                    (0..b * heads).into_par_iter().map(task).collect()
+                    (0..b * heads)
+                        .into_par_iter()
+                        .map_init(scratch, task)
+                        .collect()
                 } else {
-                    (0..b * heads).map(task).collect()
+                    let mut scores = scratch();
+                    (0..b * heads).map(|bh| task(&mut scores, bh)).collect()
                 })
             })
         })
     })????;
     // Heads back side by side: [B, Lq, heads · head_dim].
-    let mut out = vec![<T as num_like::Float>::zero(); b * lq * d];
+    let mut out = vec![T::zero(); b * lq * d];
     for (bh, head) in heads_out.iter().enumerate() {
         let (bi, h) = (bh / heads, bh % heads);
         for (i, row) in head.chunks_exact(head_dim).enumerate() {
