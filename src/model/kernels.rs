@@ -447,7 +447,7 @@ struct HeadView<'a, T> {
 
 impl<T> HeadView<'_, T> {
     fn ptr(&self, b: usize, h: usize, head_dim: usize) -> *const T {
-        // In bounds: b < batch, h < heads, checked by the caller against the data length.
+        // In bounds for b < batch and h < heads: `with_rows` checked the data holds every row.
         self.data[(b * self.len) * self.row_stride + h * head_dim..].as_ptr()
     }
 }
@@ -521,12 +521,12 @@ fn attend_head<T: Float>(
     };
 }
 
-/// The rows of a rank-3 CPU tensor whose last dimension is contiguous and whose rows are
-/// evenly spaced (a contiguous tensor, or a column range of one): its data from the first
-/// element on and the row stride.
+/// A rank-3 CPU tensor `[B, L, D]` as a [`HeadView`], when its last dimension is contiguous
+/// and its rows are evenly spaced and do not overlap (a contiguous tensor, or a column range of
+/// one), and its storage holds every row.
 fn with_rows<T: candle_core::WithDType, R>(
     t: &Tensor,
-    f: impl FnOnce(&[T], usize) -> R,
+    f: impl FnOnce(HeadView<'_, T>) -> R,
 ) -> Option<R> {
     let (storage, layout) = t.storage_and_layout();
     let Storage::Cpu(cpu) = &*storage else {
@@ -545,8 +545,15 @@ fn with_rows<T: candle_core::WithDType, R>(
     if (d > 1 && stride[2] != 1) || row_stride < d || !batches_follow {
         return None;
     }
-    let data = cpu.as_slice::<T>().ok()?;
-    Some(f(data.get(layout.start_offset()..)?, row_stride))
+    let data = cpu.as_slice::<T>().ok()?.get(layout.start_offset()..)?;
+    if b > 0 && l > 0 && data.len() < (b * l - 1) * row_stride + d {
+        return None;
+    }
+    Some(f(HeadView {
+        data,
+        len: l,
+        row_stride,
+    }))
 }
 
 fn attention_typed<T: Float>(
@@ -575,30 +582,9 @@ fn attention_typed<T: Float>(
         return None;
     }
     let threads = candle_core::utils::get_num_threads();
-    let heads_out: Vec<Vec<T>> = with_rows::<T, _>(q, |qd, q_rs| {
-        with_rows::<T, _>(k, |kd, k_rs| {
-            with_rows::<T, _>(v, |vd, v_rs| {
-                let fits = |data: &[T], len: usize, rs: usize| {
-                    b == 0 || data.len() >= ((b - 1) * len + len - 1) * rs + d
-                };
-                if !fits(qd, lq, q_rs) || !fits(kd, lk, k_rs) || !fits(vd, lk, v_rs) {
-                    return None;
-                }
-                let qv = HeadView {
-                    data: qd,
-                    len: lq,
-                    row_stride: q_rs,
-                };
-                let kv = HeadView {
-                    data: kd,
-                    len: lk,
-                    row_stride: k_rs,
-                };
-                let vv = HeadView {
-                    data: vd,
-                    len: lk,
-                    row_stride: v_rs,
-                };
+    let heads_out: Vec<Vec<T>> = with_rows::<T, _>(q, |qv| {
+        with_rows::<T, _>(k, |kv| {
+            with_rows::<T, _>(v, |vv| {
                 // `scores` is scratch, one buffer per worker.
                 let task = |scores: &mut Vec<T>, bh: usize| {
                     let (bi, h) = (bh / heads, bh % heads);
@@ -610,7 +596,7 @@ fn attention_typed<T: Float>(
                     out
                 };
                 let scratch = || vec![T::zero(); lq * lk];
-                Some(if threads > 1 && b * heads > 1 {
+                if threads > 1 && b * heads > 1 {
                     (0..b * heads)
                         .into_par_iter()
                         .map_init(scratch, task)
@@ -618,10 +604,10 @@ fn attention_typed<T: Float>(
                 } else {
                     let mut scores = scratch();
                     (0..b * heads).map(|bh| task(&mut scores, bh)).collect()
-                })
+                }
             })
         })
-    })????;
+    })???;
     // Heads back side by side: [B, Lq, heads · head_dim].
     let mut out = vec![T::zero(); b * lq * d];
     for (bh, head) in heads_out.iter().enumerate() {
