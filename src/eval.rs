@@ -555,19 +555,19 @@ fn score_scenario(
             return 0;
         }
     };
-    let predictions = match predict(&scenes) {
-        Ok(p) if p.len() == scenes.len() => p,
-        Ok(p) => {
-            let e = Error::Invalid(format!(
+    let predictions = predict(&scenes).and_then(|p| {
+        if p.len() == scenes.len() {
+            Ok(p)
+        } else {
+            Err(Error::Invalid(format!(
                 "the predictor returned {} predictions for {} scenes",
                 p.len(),
                 scenes.len()
-            ));
-            names
-                .iter()
-                .for_each(|n| skip(Some(n), SkipStage::Predict, &e));
-            return 0;
+            )))
         }
+    });
+    let predictions = match predictions {
+        Ok(p) => p,
         Err(e) => {
             names
                 .iter()
