@@ -30,6 +30,20 @@ pub enum Error {
     /// Any other semantically invalid input (a padding target agent, an empty batch, ...).
     #[error("invalid input: {0}")]
     Invalid(String),
+    /// An input claims or needs more than one of the documented limits (`jam::limits`) allows.
+    #[error("{input}: {what} is {value}, over the limit of {limit} (jam::limits::{name})")]
+    Limit {
+        /// The limit's constant in `jam::limits`.
+        name: &'static str,
+        /// What was measured (a record length, a nesting depth, a number of tracks, ...).
+        what: String,
+        /// The input it concerns (a file, a scenario, a track).
+        input: String,
+        /// The value found or claimed.
+        value: u64,
+        /// The limit.
+        limit: u64,
+    },
     /// A weight is missing from the weight file.
     #[error("weight `{name}` is missing from the weight file")]
     MissingWeight { name: String },
