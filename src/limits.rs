@@ -6,6 +6,29 @@
 //! hundred tracks of 91 states, a few thousand map features) and far above the reference
 //! model's tensors, so no real input comes near them.
 
+use crate::error::{Error, Result};
+
+/// `Ok` when `value <= limit`, else [`Error::Limit`] naming the constant `name`, what was
+/// measured and the input it concerns. Call it before allocating or iterating `value` items.
+pub(crate) fn check(
+    name: &'static str,
+    limit: u64,
+    what: impl std::fmt::Display,
+    input: impl std::fmt::Display,
+    value: u64,
+) -> Result<()> {
+    if value <= limit {
+        return Ok(());
+    }
+    Err(Error::Limit {
+        name,
+        what: what.to_string(),
+        input: input.to_string(),
+        value,
+        limit,
+    })
+}
+
 // ---- File formats: weights (safetensors, .pth / pickle), npz / npy / zip, JSON, metrics config.
 
 // ---- WOMD: TFRecord framing, Scenario protos, preprocessing search budgets.
