@@ -26,11 +26,11 @@ pub mod scene;
 pub mod womd;
 
 pub use error::{Error, Result};
-pub use model::JamConfig;
+pub use model::{JamConfig, Kernels};
 pub use modes::{
     AgentTrajectory, JointMode, JointModes, MarginalProposal, RawOutputs, TrajectoryPoint,
 };
-pub use predictor::Predictor;
+pub use predictor::{Predictor, PredictorOptions};
 pub use scene::{
     AgentPair, PairArrays, PairMode, Pose, ScenarioInput, Scene, SceneArrays, SceneBuilder,
     SceneMeta,

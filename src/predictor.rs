@@ -1,11 +1,34 @@
 //! The public pipeline: weights in, [`JointModes`] out.
 
 use crate::error::Result;
-use crate::model::{Jam, JamConfig};
+use crate::model::{Jam, JamConfig, Kernels};
 use crate::modes::JointModes;
 use crate::scene::Scene;
 use candle_core::{DType, Device};
 use std::path::Path;
+
+/// How a [`Predictor`] computes: where, in which dtype, and with which layer implementations.
+#[derive(Clone, Debug)]
+pub struct PredictorOptions {
+    /// The candle device the network runs on (default: the CPU).
+    pub device: Device,
+    /// The dtype the network computes in (default f32, which reproduces the reference; f64
+    /// is slower and closer to exact; f16/bf16 are for accelerators).
+    pub dtype: DType,
+    /// [`Kernels::Auto`] (default): the fast CPU kernels where they apply;
+    /// [`Kernels::CandleOnly`]: plain candle ops everywhere, the path a GPU takes.
+    pub kernels: Kernels,
+}
+
+impl Default for PredictorOptions {
+    fn default() -> Self {
+        PredictorOptions {
+            device: Device::Cpu,
+            dtype: DType::F32,
+            kernels: Kernels::Auto,
+        }
+    }
+}
 
 /// A loaded JAM model, ready to predict.
 pub struct Predictor {
@@ -40,6 +63,26 @@ impl Predictor {
         })
     }
 
+    /// Loads `.pth`/`.pt`/`.ckpt`/`.bin` files as checkpoints and everything else as
+    /// safetensors, computing as `options` say.
+    pub fn load_with(path: impl AsRef<Path>, options: &PredictorOptions) -> Result<Self> {
+        let path = path.as_ref();
+        let PredictorOptions {
+            device,
+            dtype,
+            kernels,
+        } = options;
+        let model = if is_checkpoint(path) {
+            Jam::from_checkpoint_with(path, device, *dtype, *kernels)?
+        } else {
+            Jam::from_safetensors_with(path, device, *dtype, *kernels)?
+        };
+        Ok(Predictor {
+            model,
+            device: device.clone(),
+        })
+    }
+
     /// [`Predictor::from_checkpoint`], computing in `dtype`.
     pub fn from_checkpoint_in(
         path: impl AsRef<Path>,
@@ -56,11 +99,13 @@ impl Predictor {
     /// Loads `.pth`/`.pt`/`.ckpt`/`.bin` files as checkpoints and everything else as
     /// safetensors; computes in f32.
     pub fn load(path: impl AsRef<Path>, device: &Device) -> Result<Self> {
-        let path = path.as_ref();
-        match path.extension().and_then(|e| e.to_str()) {
-            Some("pth" | "pt" | "ckpt" | "bin") => Self::from_checkpoint(path, device),
-            _ => Self::from_safetensors(path, device),
-        }
+        Self::load_with(
+            path,
+            &PredictorOptions {
+                device: device.clone(),
+                ..PredictorOptions::default()
+            },
+        )
     }
 
     /// The configuration inferred from the weights.
@@ -89,4 +134,12 @@ impl Predictor {
             .map(|(s, r)| JointModes::from_raw(s, r))
             .collect())
     }
+}
+
+/// Whether `path` names a PyTorch checkpoint by its extension.
+fn is_checkpoint(path: &Path) -> bool {
+    matches!(
+        path.extension().and_then(|e| e.to_str()),
+        Some("pth" | "pt" | "ckpt" | "bin")
+    )
 }

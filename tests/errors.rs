@@ -153,6 +153,10 @@ fn golden_weights() -> Option<HashMap<String, Tensor>> {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn missing_weight_is_named() {
     let Some(mut w) = golden_weights() else {
         return;
@@ -168,6 +172,10 @@ fn missing_weight_is_named() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn misshapen_weight_is_named_with_both_shapes() {
     let Some(mut w) = golden_weights() else {
         return;
@@ -194,6 +202,10 @@ fn misshapen_weight_is_named_with_both_shapes() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn inconsistent_config_is_rejected() {
     let Some(mut w) = golden_weights() else {
         return;

@@ -41,6 +41,10 @@ fn shared_scenarios() -> Option<[PathBuf; 2]> {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn eval_prints_the_table_and_reports_the_skipped_pair() {
     let Some([ee519, f637]) = shared_scenarios() else {
         return;
@@ -94,6 +98,10 @@ fn eval_prints_the_table_and_reports_the_skipped_pair() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn jobs_do_not_change_the_report() {
     let Some([ee519, f637]) = shared_scenarios() else {
         return;
@@ -129,6 +137,10 @@ fn flat(t: &Tensor) -> Vec<f32> {
 /// minFDE may differ by that much. Miss and overlap rates and (soft) mAP are counts of
 /// thresholded events: a 1e-5 m change does not flip them here, so they must be equal.
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn eval_numbers_match_the_metrics_of_the_reference_outputs() {
     let (Some(tf), Some(weights), Some(golden)) = (
         fixture("womd/womd_scenario_input.tfrecord"),
@@ -219,6 +231,10 @@ fn eval_numbers_match_the_metrics_of_the_reference_outputs() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn missing_and_corrupt_files_are_clear_errors() {
     let tmp = tempfile::tempdir().unwrap();
     let missing = tmp.path().join("no_such.tfrecord");

@@ -5,7 +5,7 @@ mod common;
 use candle_core::{D, Device, IndexOp, Tensor};
 use common::{fixture, load_tensors, max_abs_diff, max_abs_diff_rows};
 use jam::model::decoder::{find_keypoints, gmm_state_process};
-use jam::model::{Inputs, Jam, Outputs};
+use jam::model::{Inputs, Jam, Kernels, Outputs};
 use std::collections::HashMap;
 
 /// Outputs, encodings and intermediates: 1e-4 absolute (issue #2).
@@ -13,10 +13,10 @@ const TOL: f32 = 1e-4;
 /// The proposal heading channel of `last_level_traj`, computed ill-conditioned by the reference.
 const TOL_THETA: f32 = 5e-3;
 
-fn model() -> Option<Jam> {
+fn model(kernels: Kernels) -> Option<Jam> {
     let path = fixture("golden/jam_paper.safetensors")?;
     Some(
-        Jam::from_safetensors(&path, &Device::Cpu, candle_core::DType::F32)
+        Jam::from_safetensors_with(&path, &Device::Cpu, candle_core::DType::F32, kernels)
             .expect("golden weights load"),
     )
 }
@@ -240,8 +240,8 @@ fn check_isolated(jam: &Jam, g: &HashMap<String, Tensor>) -> Vec<String> {
     failures
 }
 
-fn golden_batch(file: &str) {
-    let Some(jam) = model() else { return };
+fn golden_batch(file: &str, kernels: Kernels) {
+    let Some(jam) = model(kernels) else { return };
     let Some(path) = fixture(file) else { return };
     let g = load_tensors(&path);
     let out = jam.forward(&inputs(&g)).expect("forward");
@@ -251,8 +251,8 @@ fn golden_batch(file: &str) {
 }
 
 /// Each sample alone (batch size 1) against the batched reference.
-fn golden_single(file: &str) {
-    let Some(jam) = model() else { return };
+fn golden_single(file: &str, kernels: Kernels) {
+    let Some(jam) = model(kernels) else { return };
     let Some(path) = fixture(file) else { return };
     let g = load_tensors(&path);
     let b = g["ego_state"].dim(0).unwrap();
@@ -274,21 +274,65 @@ fn golden_single(file: &str) {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_synthetic_batch() {
-    golden_batch("golden/synthetic.safetensors");
+    golden_batch("golden/synthetic.safetensors", Kernels::Auto);
+}
+
+/// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
+#[test]
+#[cfg_attr(not(jam_fixtures), ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)")]
+fn golden_synthetic_batch_candle_only() {
+    golden_batch("golden/synthetic.safetensors", Kernels::CandleOnly);
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_synthetic_single() {
-    golden_single("golden/synthetic.safetensors");
+    golden_single("golden/synthetic.safetensors", Kernels::Auto);
+}
+
+/// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
+#[test]
+#[cfg_attr(not(jam_fixtures), ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)")]
+fn golden_synthetic_single_candle_only() {
+    golden_single("golden/synthetic.safetensors", Kernels::CandleOnly);
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_womd_batch() {
-    golden_batch("golden/womd_ee519cf571686d19.safetensors");
+    golden_batch("golden/womd_ee519cf571686d19.safetensors", Kernels::Auto);
+}
+
+/// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
+#[test]
+#[cfg_attr(not(jam_fixtures), ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)")]
+fn golden_womd_batch_candle_only() {
+    golden_batch("golden/womd_ee519cf571686d19.safetensors", Kernels::CandleOnly);
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_womd_single() {
-    golden_single("golden/womd_ee519cf571686d19.safetensors");
+    golden_single("golden/womd_ee519cf571686d19.safetensors", Kernels::Auto);
+}
+
+/// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
+#[test]
+#[cfg_attr(not(jam_fixtures), ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)")]
+fn golden_womd_single_candle_only() {
+    golden_single("golden/womd_ee519cf571686d19.safetensors", Kernels::CandleOnly);
 }

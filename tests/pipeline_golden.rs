@@ -31,6 +31,10 @@ const OUTPUTS: [&str; 4] = [
 ];
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_tfrecord_to_predictions() {
     let (Some(tf), Some(w), Some(g)) = (
         fixture("womd/womd_scenario_input.tfrecord"),
@@ -84,6 +88,10 @@ fn jam_bin() -> &'static str {
 /// `jam predict --npz` keeps argument order in `--raw-out`, names the pairs in its metadata,
 /// and its tensors are the reference's outputs.
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_predict_cli_npz_raw_out() {
     let (Some(w), Some(g), Some(dir)) = (
         fixture("golden/jam_paper.safetensors"),
@@ -146,6 +154,10 @@ fn golden_predict_cli_npz_raw_out() {
 /// `jam predict --scenario` predicts the pairs `jam preprocess` writes, sorted by name, and a
 /// scenario the reference cannot handle in test mode gives a clear error.
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_predict_cli_scenario() {
     let (Some(tf), Some(w), Some(g)) = (
         fixture("womd/womd_scenario_input.tfrecord"),

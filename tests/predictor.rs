@@ -93,6 +93,10 @@ fn check_predictor(predictor: &Predictor, file: &str) {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_predictor_synthetic() {
     let Some(w) = fixture("golden/jam_paper.safetensors") else {
         return;
@@ -102,6 +106,10 @@ fn golden_predictor_synthetic() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_predictor_womd() {
     let Some(w) = fixture("golden/jam_paper.safetensors") else {
         return;
@@ -112,6 +120,10 @@ fn golden_predictor_womd() {
 
 /// The reference training checkpoint loads and computes exactly what the safetensors file does.
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_checkpoint_matches_safetensors() {
     let (Some(st), Some(ckpt), Some(g)) = (
         fixture("golden/jam_paper.safetensors"),
@@ -139,6 +151,10 @@ fn golden_checkpoint_matches_safetensors() {
 /// `export_safetensors` (what `jam export-weights` runs) writes a file that loads back to the
 /// same outputs, with the configuration in its metadata.
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_exported_weights_match() {
     let (Some(ckpt), Some(g)) = (
         fixture("golden/jam_paper_ckpt.pth"),
@@ -162,6 +178,10 @@ fn golden_exported_weights_match() {
 
 /// The shipped default weights are the golden weights rounded to f16, and they predict.
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn default_weights_are_golden_in_f16() {
     let default = concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -247,6 +267,10 @@ fn global_frame_follows_the_pose() {
 /// Computing in f64 (weights converted on load) also reproduces the reference at the same
 /// tolerances: the float32 reference is within its own float32-vs-float64 spread of exact.
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_predictor_f64() {
     let Some(w) = fixture("golden/jam_paper.safetensors") else {
         return;

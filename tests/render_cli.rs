@@ -140,6 +140,10 @@ fn png_size(path: &std::path::Path) -> (u32, u32) {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn scenario_writes_one_picture_per_pair_with_and_without_prediction() {
     let (Some(scenario), Some(pairs)) = (
         common::fixture("womd/womd_scenario_input.tfrecord"),
@@ -175,6 +179,10 @@ fn scenario_writes_one_picture_per_pair_with_and_without_prediction() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn a_scenario_that_fails_is_reported_and_the_others_are_drawn() {
     let (Some(good), Some(bad)) = (
         common::fixture("womd/womd_scenario_input.tfrecord"),

@@ -73,6 +73,10 @@ fn near(p: Vec2, focus: Vec2) -> bool {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn agents_and_ground_truth_come_from_the_scenario() {
     let Some(scenario) = scenario(EE519) else {
         return;
@@ -146,6 +150,10 @@ fn agents_and_ground_truth_come_from_the_scenario() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn the_map_is_the_scenarios_around_the_pair() {
     let (Some(ee519), Some(f637)) = (scenario(EE519), scenario(F637)) else {
         return;
@@ -257,6 +265,10 @@ fn the_map_is_the_scenarios_around_the_pair() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn signal_states_are_the_current_steps() {
     let Some(scenario) = scenario(F637) else {
         return;
@@ -316,6 +328,10 @@ fn rgb(c: RGBColor) -> (u8, u8, u8) {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn predicted_pairs_render_to_png_with_the_pair_in_its_colours() {
     let Some(scenario) = scenario(EE519) else {
         return;
@@ -385,6 +401,10 @@ fn wide() -> RenderOptions {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn svg_parses_and_has_the_crosswalks_stop_signs_and_signals() {
     let (Some(ee519), Some(f637)) = (scenario(EE519), scenario(F637)) else {
         return;
@@ -494,6 +514,10 @@ fn svg_parses_and_has_the_crosswalks_stop_signs_and_signals() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn scenes_that_do_not_belong_to_the_scenario_are_errors() {
     let (Some(ee519), Some(f637)) = (scenario(EE519), scenario(F637)) else {
         return;

@@ -24,6 +24,10 @@ fn flat(
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn real_pairs_render_with_the_reference_prediction() {
     let Some(golden) = common::fixture("golden/womd_ee519cf571686d19.safetensors") else {
         return;

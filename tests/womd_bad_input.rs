@@ -33,6 +33,10 @@ fn message<T: std::fmt::Debug>(r: &jam::Result<T>) -> String {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn tfrecord_reads_the_fixture_record_with_valid_checksums() {
     let Some(bytes) = scenario_bytes() else {
         return;
@@ -46,6 +50,10 @@ fn tfrecord_reads_the_fixture_record_with_valid_checksums() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn truncated_file_names_file_and_record() {
     let Some(bytes) = scenario_bytes() else {
         return;
@@ -63,6 +71,10 @@ fn truncated_file_names_file_and_record() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn corrupted_data_checksum_is_reported() {
     let Some(mut bytes) = scenario_bytes() else {
         return;
@@ -78,6 +90,10 @@ fn corrupted_data_checksum_is_reported() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn corrupted_length_checksum_is_reported_and_stops_the_stream() {
     let Some(bytes) = scenario_bytes() else {
         return;
@@ -95,6 +111,10 @@ fn corrupted_length_checksum_is_reported_and_stops_the_stream() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn record_that_is_not_a_scenario_is_an_error_and_the_next_record_still_decodes() {
     let Some(bytes) = scenario_bytes() else {
         return;
@@ -122,6 +142,10 @@ fn record_that_is_not_a_scenario_is_an_error_and_the_next_record_still_decodes()
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn scenario_without_tracks_to_predict_is_an_error() {
     let Some(mut input) = scenario() else { return };
     input.tracks_to_predict.clear();
@@ -137,6 +161,10 @@ fn scenario_without_tracks_to_predict_is_an_error() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn object_of_interest_missing_from_tracks_to_predict_is_an_error() {
     let Some(mut input) = scenario() else { return };
     // Track 234 (id 2694) is an object of interest; drop it from tracks_to_predict.
@@ -153,6 +181,10 @@ fn object_of_interest_missing_from_tracks_to_predict_is_an_error() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn agent_without_valid_current_state_fails_only_its_pairs() {
     let Some(mut input) = scenario() else { return };
     // Track 229 loses its current state (positions kept, so the pair list is unchanged).
@@ -193,6 +225,10 @@ fn agent_without_valid_current_state_fails_only_its_pairs() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn test_mode_on_three_tracks_to_predict_is_an_error_not_a_crash() {
     let Some(path) = common::fixture("womd/motion_data_one_scenario.tfrecord") else {
         return;

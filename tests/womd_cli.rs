@@ -23,6 +23,10 @@ fn names(dir: &PathBuf) -> Vec<String> {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn preprocess_cli_writes_the_reference_files() {
     let (Some(input), Some(reference)) = (
         common::fixture("womd/womd_scenario_input.tfrecord"),
@@ -79,6 +83,10 @@ fn preprocess_cli_writes_the_reference_files() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn preprocess_cli_test_mode_writes_one_pair_and_fails_on_unusable_scenario() {
     let (Some(good), Some(bad)) = (
         common::fixture("womd/womd_scenario_input.tfrecord"),

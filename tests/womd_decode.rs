@@ -20,6 +20,10 @@ fn count_type(s: &ScenarioInput, t: i32) -> usize {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn decode_ee519cf571686d19_matches_readme_counts() {
     let Some(s) = load("womd/womd_scenario_input.tfrecord") else {
         return;
@@ -57,6 +61,10 @@ fn decode_ee519cf571686d19_matches_readme_counts() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn decode_637f20cafde22ff8_matches_readme_counts() {
     let Some(s) = load("womd/motion_data_one_scenario.tfrecord") else {
         return;
@@ -84,6 +92,10 @@ fn decode_637f20cafde22ff8_matches_readme_counts() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn scenario_input_round_trips_through_json() {
     let Some(s) = load("womd/womd_scenario_input.tfrecord") else {
         return;

@@ -141,6 +141,10 @@ fn check_pair(ours: &PairArrays, file: &Path, with_gt: bool) -> Vec<(&'static st
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_preprocess_pair_list_matches_reference() {
     let (Some(input), Some(files)) = (scenario(), reference_files()) else {
         return;
@@ -158,6 +162,10 @@ fn golden_preprocess_pair_list_matches_reference() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_preprocess_training_arrays_match_reference() {
     let (Some(input), Some(files)) = (scenario(), reference_files()) else {
         return;
@@ -186,6 +194,10 @@ fn golden_preprocess_training_arrays_match_reference() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_preprocess_test_mode_pair() {
     let (Some(input), Some(files)) = (scenario(), reference_files()) else {
         return;
@@ -204,6 +216,10 @@ fn golden_preprocess_test_mode_pair() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_preprocess_scene_matches_from_npz() {
     let (Some(input), Some(files)) = (scenario(), reference_files()) else {
         return;

@@ -23,6 +23,10 @@ fn stems(input: &ScenarioInput, mode: PairMode) -> Vec<String> {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn pairs_in_reference_order() {
     let Some(input) = scenario() else { return };
     // The order the reference emits them in, from the README's distances at t = 10: 229's
@@ -42,6 +46,10 @@ fn pairs_in_reference_order() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn single_track_to_predict_pairs_with_two_nearest_valid_tracks() {
     let Some(mut input) = scenario() else { return };
     input.tracks_to_predict = vec![18];
@@ -63,6 +71,10 @@ fn single_track_to_predict_pairs_with_two_nearest_valid_tracks() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn negative_budget_drops_candidates_from_the_end() {
     let Some(mut input) = scenario() else { return };
     // Four objects of interest and one other track to predict (track 0, valid or not: the
@@ -96,6 +108,10 @@ fn negative_budget_drops_candidates_from_the_end() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn test_mode_pair_order() {
     let Some(mut input) = scenario() else { return };
     // First entry a vehicle (18): (T[1], T[0]).

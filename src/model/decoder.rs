@@ -5,6 +5,7 @@
 //! joint stage's part that is identical for both (future and keypoint encodings,
 //! before-mode-to-mode and agent-to-agent attention) is computed once.
 
+use super::Stage;
 use super::encoder::{EncoderOutput, category};
 use super::geometry::{clamped_heading, inverse_rotate, rotate, sine_embed};
 use super::layers::{
@@ -471,14 +472,26 @@ impl Decoder {
 
     /// Decodes the encoder's output.
     pub fn forward(&self, enc: &EncoderOutput) -> Result<DecoderOutput> {
+        self.forward_with(enc, &mut |_| {})
+    }
+
+    /// [`Decoder::forward`], calling `lap` as each stage ends (for per-stage timing).
+    pub fn forward_with(
+        &self,
+        enc: &EncoderOutput,
+        lap: &mut dyn FnMut(Stage),
+    ) -> Result<DecoderOutput> {
         let t = enc.agents.dim(2)?;
         let current = enc.agents.i((.., ..self.agents, t - 1))?.contiguous()?; // [B, N, 9]
         let marginal = self.pre_initial_stage.forward(enc, &current)?;
+        lap(Stage::MarginalDecoder);
         let last_level_traj = gmm_state_process(&marginal.interactions, &current)?;
         let keypoints = find_keypoints(&last_level_traj)?;
+        lap(Stage::ProposalsKeypoints);
         let joint =
             self.initial_stage
                 .forward(enc, &current, &last_level_traj, &keypoints, &marginal)?;
+        lap(Stage::JointDecoder);
         Ok(DecoderOutput {
             marginal,
             last_level_traj,

@@ -8,6 +8,25 @@ use crate::error::Result;
 use candle_core::{DType, Storage, Tensor};
 use rayon::prelude::*;
 
+/// Which implementation the network's layers run.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Kernels {
+    /// The fast CPU kernels of this module wherever they apply (CPU tensors of matching dtype),
+    /// plain candle ops everywhere else: on CUDA or Metal this is the candle-only path.
+    #[default]
+    Auto,
+    /// Plain candle ops everywhere: the device-neutral path that every non-CPU device takes.
+    /// Slower on the CPU; it exists so that path can be checked against the reference here.
+    CandleOnly,
+}
+
+impl Kernels {
+    /// Whether the fast CPU kernels may be tried.
+    pub(crate) fn fast(self) -> bool {
+        self == Kernels::Auto
+    }
+}
+
 /// Borrows a contiguous CPU tensor's elements, or `None`.
 fn with_slice<T: candle_core::WithDType, R>(t: &Tensor, f: impl FnOnce(&[T]) -> R) -> Option<R> {
     let (storage, layout) = t.storage_and_layout();
@@ -177,7 +196,7 @@ fn linear_typed<T: candle_core::WithDType + Act>(
         }
         dst
     })?;
-    let threads = candle_core::utils::get_num_threads();
+    let threads = rayon::current_num_threads();
     let parallelism = if threads > 1 && rows * out * inp > 1 << 16 {
         gemm::Parallelism::Rayon(threads)
     } else {
@@ -265,7 +284,7 @@ fn layer_norm_typed<T: candle_core::WithDType>(
             *o = T::from_f64((v.to_f64() - mean) * rstd * w + b);
         }
     };
-    let threads = candle_core::utils::get_num_threads();
+    let threads = rayon::current_num_threads();
     let out = with_slice::<T, _>(x, |xs| {
         let mut out = vec![T::zero(); xs.len()];
         // Rows are independent: split them over the threads when there are enough.
@@ -354,7 +373,7 @@ fn lstm_recurrence_typed<T: Float>(gates: &Tensor, hidden_t: &Tensor) -> Option<
     let mut h = vec![T::zero(); n * hs];
     let mut c = vec![T::zero(); n * hs];
     let mut out = vec![T::zero(); n * t * hs];
-    let threads = candle_core::utils::get_num_threads();
+    let threads = rayon::current_num_threads();
     let parallelism = if threads > 1 {
         gemm::Parallelism::Rayon(threads)
     } else {
@@ -581,7 +600,7 @@ fn attention_typed<T: Float>(
     if bias.is_some() && bias_rows != b && bias_rows != 1 {
         return None;
     }
-    let threads = candle_core::utils::get_num_threads();
+    let threads = rayon::current_num_threads();
     let heads_out: Vec<Vec<T>> = with_rows::<T, _>(q, |qv| {
         with_rows::<T, _>(k, |kv| {
             with_rows::<T, _>(v, |vv| {

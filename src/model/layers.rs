@@ -2,6 +2,7 @@
 //! Embedding, LayerNorm, a two-layer LSTM, MultiheadAttention, and the reference's
 //! `SelfTransformer` / `CrossTransformer` / `nn.TransformerEncoderLayer` blocks.
 
+use super::kernels::Kernels;
 use super::weights::Weights;
 use crate::error::Result;
 use candle_core::{D, IndexOp, Tensor};
@@ -21,6 +22,7 @@ pub struct Linear {
     weight_t: Tensor,
     bias: Tensor,
     out: usize,
+    kernels: Kernels,
 }
 
 impl Linear {
@@ -32,16 +34,18 @@ impl Linear {
             weight_t,
             bias,
             out,
+            kernels: w.kernels(),
         })
     }
 
     /// From an explicit weight `[out, in]` and bias `[out]` (slices of a packed projection).
-    pub fn from_parts(weight: &Tensor, bias: &Tensor) -> Result<Self> {
+    pub fn from_parts(weight: &Tensor, bias: &Tensor, kernels: Kernels) -> Result<Self> {
         let out = weight.dim(0)?;
         Ok(Linear {
             weight_t: weight.t()?.contiguous()?,
             bias: bias.clone(),
             out,
+            kernels,
         })
     }
 
@@ -53,7 +57,9 @@ impl Linear {
     /// `act(x @ weightᵀ + bias)`: one fused GEMM on the CPU.
     pub fn forward_act(&self, x: &Tensor, act: Option<Activation>) -> Result<Tensor> {
         let x = x.contiguous()?;
-        if let Some(y) = super::kernels::linear(&x, &self.weight_t, &self.bias, act)? {
+        if self.kernels.fast()
+            && let Some(y) = super::kernels::linear(&x, &self.weight_t, &self.bias, act)?
+        {
             return Ok(y);
         }
         let y = self.forward_generic(&x)?;
@@ -126,6 +132,7 @@ impl Mlp {
                     weight_t: l.weight_t.to_dtype(dtype)?,
                     bias: l.bias.to_dtype(dtype)?,
                     out: l.out,
+                    kernels: l.kernels,
                 })
             })
             .collect::<Result<_>>()?;
@@ -181,6 +188,7 @@ impl Embedding {
 pub struct LayerNorm {
     weight: Tensor,
     bias: Tensor,
+    kernels: Kernels,
 }
 
 impl LayerNorm {
@@ -189,13 +197,16 @@ impl LayerNorm {
         Ok(LayerNorm {
             weight: w.get("weight", &[D_MODEL])?,
             bias: w.get("bias", &[D_MODEL])?,
+            kernels: w.kernels(),
         })
     }
 
     /// Normalises over the last dimension.
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
         let x = x.contiguous()?;
-        if let Some(y) = super::kernels::layer_norm(&x, &self.weight, &self.bias, LN_EPS)? {
+        if self.kernels.fast()
+            && let Some(y) = super::kernels::layer_norm(&x, &self.weight, &self.bias, LN_EPS)?
+        {
             return Ok(y);
         }
         let mean = x.mean_keepdim(D::Minus1)?;
@@ -234,7 +245,7 @@ impl Lstm {
                 let b_ih = w.get(&format!("bias_ih_l{k}"), &[4 * hidden])?;
                 let b_hh = w.get(&format!("bias_hh_l{k}"), &[4 * hidden])?;
                 Ok(LstmLayer {
-                    input: Linear::from_parts(&w_ih, &(b_ih + b_hh)?)?,
+                    input: Linear::from_parts(&w_ih, &(b_ih + b_hh)?, w.kernels())?,
                     hidden_t: w_hh.t()?.contiguous()?,
                     hidden,
                 })
@@ -259,7 +270,9 @@ impl Lstm {
 impl LstmLayer {
     fn forward(&self, seq: &Tensor) -> Result<Tensor> {
         let gates = self.input.forward(seq)?; // [N, T, 4H], both biases in
-        if let Some(out) = super::kernels::lstm_recurrence(&gates, &self.hidden_t)? {
+        if self.input.kernels.fast()
+            && let Some(out) = super::kernels::lstm_recurrence(&gates, &self.hidden_t)?
+        {
             return Ok(out);
         }
         self.forward_generic(&gates)
@@ -310,6 +323,7 @@ pub struct MultiheadAttention {
     v: Linear,
     qkv: Linear,
     out_proj: Linear,
+    kernels: Kernels,
 }
 
 impl MultiheadAttention {
@@ -321,14 +335,16 @@ impl MultiheadAttention {
             Linear::from_parts(
                 &in_w.narrow(0, i * D_MODEL, D_MODEL)?,
                 &in_b.narrow(0, i * D_MODEL, D_MODEL)?,
+                w.kernels(),
             )
         };
         Ok(MultiheadAttention {
             q: part(0)?,
             k: part(1)?,
             v: part(2)?,
-            qkv: Linear::from_parts(&in_w, &in_b)?,
+            qkv: Linear::from_parts(&in_w, &in_b, w.kernels())?,
             out_proj: Linear::new(&w.pp("out_proj"), D_MODEL, D_MODEL)?,
+            kernels: w.kernels(),
         })
     }
 
@@ -340,7 +356,9 @@ impl MultiheadAttention {
     }
 
     fn attend(&self, q: &Tensor, k: &Tensor, v: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
-        if let Some(out) = super::kernels::attention(q, k, v, bias, HEADS)? {
+        if self.kernels.fast()
+            && let Some(out) = super::kernels::attention(q, k, v, bias, HEADS)?
+        {
             return self.out_proj.forward(&out);
         }
         self.out_proj.forward(&Self::attend_generic(q, k, v, bias)?)

@@ -11,6 +11,8 @@ mod kernels;
 pub mod layers;
 pub mod weights;
 
+pub use kernels::Kernels;
+
 use crate::error::{Error, Result};
 use crate::modes::RawOutputs;
 use crate::scene::{
@@ -24,6 +26,39 @@ use layers::D_MODEL;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use weights::Weights;
+
+/// The stages of one forward pass, in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// The scene encoder (agents, lanes, crosswalks, their fusion).
+    Encoder,
+    /// Stage 1: the marginal decoder's proposals.
+    MarginalDecoder,
+    /// The proposals' states and keypoints.
+    ProposalsKeypoints,
+    /// Stage 2: the joint decoder.
+    JointDecoder,
+}
+
+impl Stage {
+    /// Every stage, in order.
+    pub const ALL: [Stage; 4] = [
+        Stage::Encoder,
+        Stage::MarginalDecoder,
+        Stage::ProposalsKeypoints,
+        Stage::JointDecoder,
+    ];
+
+    /// A short snake-case name (`encoder`, `marginal_decoder`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Encoder => "encoder",
+            Stage::MarginalDecoder => "marginal_decoder",
+            Stage::ProposalsKeypoints => "proposals_keypoints",
+            Stage::JointDecoder => "joint_decoder",
+        }
+    }
+}
 
 /// The configuration of a JAM model, inferred from its weights' shapes.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -211,13 +246,33 @@ impl Jam {
     /// Loads a safetensors file with the reference's key names (f32, f16 or bf16 weights),
     /// computing in `dtype` (f32 matches the reference; f64 is slower and closer to exact).
     pub fn from_safetensors(path: &Path, device: &Device, dtype: DType) -> Result<Self> {
-        Self::new(Weights::from_safetensors(path, dtype, device)?)
+        Self::from_safetensors_with(path, device, dtype, Kernels::Auto)
+    }
+
+    /// [`Jam::from_safetensors`], with the layers running `kernels`.
+    pub fn from_safetensors_with(
+        path: &Path,
+        device: &Device,
+        dtype: DType,
+        kernels: Kernels,
+    ) -> Result<Self> {
+        Self::new(Weights::from_safetensors(path, dtype, device)?.with_kernels(kernels))
     }
 
     /// Loads a reference training checkpoint (or a plain state dict) `.pth`, computing in
     /// `dtype`.
     pub fn from_checkpoint(path: &Path, device: &Device, dtype: DType) -> Result<Self> {
-        Self::new(Weights::from_checkpoint(path, dtype, device)?)
+        Self::from_checkpoint_with(path, device, dtype, Kernels::Auto)
+    }
+
+    /// [`Jam::from_checkpoint`], with the layers running `kernels`.
+    pub fn from_checkpoint_with(
+        path: &Path,
+        device: &Device,
+        dtype: DType,
+        kernels: Kernels,
+    ) -> Result<Self> {
+        Self::new(Weights::from_checkpoint(path, dtype, device)?.with_kernels(kernels))
     }
 
     /// The dtype the network computes in.
@@ -259,13 +314,19 @@ impl Jam {
 
     /// One forward pass over a batch, with every intermediate.
     pub fn forward(&self, inputs: &Inputs) -> Result<Outputs> {
+        self.forward_with(inputs, &mut |_| {})
+    }
+
+    /// [`Jam::forward`], calling `lap` as each [`Stage`] ends (for per-stage timing).
+    pub fn forward_with(&self, inputs: &Inputs, lap: &mut dyn FnMut(Stage)) -> Result<Outputs> {
         let encoder = self.encoder.forward(
             &inputs.ego_state,
             &inputs.neighbors_state,
             &inputs.map_lanes,
             &inputs.map_crosswalks,
         )?;
-        let decoder = self.decoder.forward(&encoder)?;
+        lap(Stage::Encoder);
+        let decoder = self.decoder.forward_with(&encoder, lap)?;
         Ok(Outputs { encoder, decoder })
     }
 

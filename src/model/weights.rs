@@ -1,6 +1,7 @@
 //! Loading weights: safetensors or a reference training checkpoint, into one name → tensor map
 //! that the modules read by their reference paths (`encoder.agent_encoder.pre_mlp...`).
 
+use super::kernels::Kernels;
 use crate::error::{Error, Result};
 use candle_core::{DType, Device, Tensor};
 use std::collections::HashMap;
@@ -13,6 +14,7 @@ pub struct Weights {
     tensors: Arc<HashMap<String, Tensor>>,
     prefix: String,
     device: Device,
+    kernels: Kernels,
 }
 
 /// The DDP prefix the reference's training script puts on every key.
@@ -40,6 +42,7 @@ impl Weights {
             tensors: Arc::new(map),
             prefix: String::new(),
             device: device.clone(),
+            kernels: Kernels::Auto,
         })
     }
 
@@ -84,7 +87,19 @@ impl Weights {
             tensors: self.tensors.clone(),
             prefix: self.key(&name.to_string()),
             device: self.device.clone(),
+            kernels: self.kernels,
         }
+    }
+
+    /// The same weights, for layers that run `kernels`.
+    pub fn with_kernels(mut self, kernels: Kernels) -> Self {
+        self.kernels = kernels;
+        self
+    }
+
+    /// Which implementation the layers built from these weights run.
+    pub fn kernels(&self) -> Kernels {
+        self.kernels
     }
 
     fn key(&self, name: &str) -> String {

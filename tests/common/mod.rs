@@ -11,24 +11,22 @@ pub fn fixtures_root() -> PathBuf {
     }
 }
 
-/// The path of fixture `rel` (e.g. `golden/synthetic.safetensors`), or `None` when it is
-/// absent outside CI — the caller then returns early, after this has said how to get it.
-/// Under CI (`CI=true`) a missing fixture fails the test.
+/// The path of fixture `rel` (e.g. `golden/synthetic.safetensors`); a missing fixture fails the
+/// test. (It returns `Some` whenever it returns, so that helpers can forward it with `?`.)
+///
+/// Tests that call this are marked
+/// `#[cfg_attr(not(jam_fixtures), ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)")]`:
+/// `build.rs` sets `jam_fixtures` when the fixtures are there or under CI (`CI=true`), so on a
+/// clone without them the runner lists these tests as ignored, never as passed.
 pub fn fixture(rel: &str) -> Option<PathBuf> {
     let path = fixtures_root().join(rel);
-    if path.exists() {
-        return Some(path);
-    }
-    let msg = format!(
+    assert!(
+        path.exists(),
         "fixture {} not found: set JAM_FIXTURES to the folder holding golden/ and womd/ \
          (the project's shared fixtures), or place it at ../shared beside the crate",
         path.display()
     );
-    if std::env::var("CI").is_ok_and(|v| v == "true") {
-        panic!("{msg}");
-    }
-    eprintln!("SKIPPED: {msg}");
-    None
+    Some(path)
 }
 
 use candle_core::{DType, Device, Tensor};

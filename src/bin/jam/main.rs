@@ -1,5 +1,6 @@
 //! `jam`: command-line front end of the jam crate.
 
+mod bench;
 mod eval;
 mod export;
 mod metrics;
@@ -19,6 +20,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Forward-pass latency (median, min, max, per stage) and peak RSS on one input.
+    Bench(bench::Args),
     /// Predict and score (Waymo's interaction metrics) the test-style pair of every scenario
     /// in WOMD Scenario TFRecord files.
     Eval(eval::Args),
@@ -38,6 +41,7 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Bench(args) => bench::run(args),
         Command::Eval(args) => eval::run(args),
         Command::ExportWeights(args) => export::run(args),
         Command::Metrics(args) => metrics::run(args),
