@@ -284,7 +284,10 @@ fn golden_synthetic_batch() {
 
 /// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
 #[test]
-#[cfg_attr(not(jam_fixtures), ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)")]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_synthetic_batch_candle_only() {
     golden_batch("golden/synthetic.safetensors", Kernels::CandleOnly);
 }
@@ -300,7 +303,10 @@ fn golden_synthetic_single() {
 
 /// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
 #[test]
-#[cfg_attr(not(jam_fixtures), ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)")]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_synthetic_single_candle_only() {
     golden_single("golden/synthetic.safetensors", Kernels::CandleOnly);
 }
@@ -316,9 +322,15 @@ fn golden_womd_batch() {
 
 /// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
 #[test]
-#[cfg_attr(not(jam_fixtures), ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)")]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_womd_batch_candle_only() {
-    golden_batch("golden/womd_ee519cf571686d19.safetensors", Kernels::CandleOnly);
+    golden_batch(
+        "golden/womd_ee519cf571686d19.safetensors",
+        Kernels::CandleOnly,
+    );
 }
 
 #[test]
@@ -332,7 +344,13 @@ fn golden_womd_single() {
 
 /// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
 #[test]
-#[cfg_attr(not(jam_fixtures), ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)")]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_womd_single_candle_only() {
-    golden_single("golden/womd_ee519cf571686d19.safetensors", Kernels::CandleOnly);
+    golden_single(
+        "golden/womd_ee519cf571686d19.safetensors",
+        Kernels::CandleOnly,
+    );
 }
