@@ -10,6 +10,7 @@ use super::layers::{
 use super::weights::Weights;
 use crate::error::Result;
 use candle_core::{D, DType, IndexOp, Tensor};
+use rayon::prelude::*;
 
 /// Points per map segment (`segment_map`'s stride).
 const SEGMENT: usize = 10;
@@ -263,6 +264,34 @@ impl Encoder {
         })
     }
 
+    /// The scene transformer's layers over one sequence `x` `[S, 256]` with padding `mask`
+    /// `[S]` (1 = padding): every layer's output `[S, 256]`.
+    ///
+    /// Only the valid tokens go through the layers. A padding token is never attended to, so
+    /// leaving it out changes no valid token's output beyond summation order (its softmax
+    /// weight is exactly 0), and its own output reaches no result: every later attention
+    /// masks it as a key, and nothing reads it as a query. Its rows are returned as zeros.
+    fn fuse_sequence(&self, x: &Tensor, mask: &Tensor) -> Result<Vec<Tensor>> {
+        let valid: Vec<u32> = mask
+            .to_dtype(DType::F32)?
+            .to_vec1::<f32>()?
+            .iter()
+            .enumerate()
+            .filter(|(_, m)| **m == 0.0)
+            .map(|(i, _)| i as u32)
+            .collect();
+        let index = Tensor::new(valid.as_slice(), x.device())?;
+        let zeros = x.zeros_like()?;
+        let mut tokens = x.index_select(&index, 0)?.unsqueeze(0)?;
+        self.agent2map_attn
+            .iter()
+            .map(|layer| {
+                tokens = layer.forward(&tokens, None)?;
+                Ok(zeros.index_add(&index, &tokens.squeeze(0)?, 0)?)
+            })
+            .collect()
+    }
+
     /// Encodes a batch. `ego` `[B, T, 9]`, `neighbors` `[B, A−1, T, 9]`, `lanes` `[B, 2, E, P, 17]`,
     /// `crosswalks` `[B, 2, C, Q, 3]`.
     pub fn forward(
@@ -317,17 +346,34 @@ impl Encoder {
         };
         let fusion_input = Tensor::cat(&[per_target(&agent2agent)?, lane_tokens, cw_tokens], 1)?;
         let fusion_mask = Tensor::cat(&[per_target(&agent_mask)?, lane_mask, cw_mask], 1)?;
-        let bias = key_padding_bias(&fusion_mask)?;
         let s = fusion_input.dim(1)?;
-        let mut x = fusion_input.clone();
-        let mut agent2map_layers = Vec::with_capacity(self.agent2map_attn.len());
-        for layer in &self.agent2map_attn {
-            x = layer.forward(&x, Some(&bias))?;
-            agent2map_layers.push(x.reshape((b, n, s, D_MODEL))?);
-        }
+        // Each (row, target agent) sequence on its own, in parallel, on its valid tokens only.
+        let fuse = |i: usize| {
+            super::kernels::serial(|| {
+                self.fuse_sequence(&fusion_input.get(i)?, &fusion_mask.get(i)?)
+            })
+        };
+        let sequences = if fusion_input.device().is_cpu() {
+            (0..b * n)
+                .into_par_iter()
+                .map(fuse)
+                .collect::<Result<Vec<_>>>()?
+        } else {
+            (0..b * n).map(fuse).collect::<Result<Vec<_>>>()?
+        };
+        let agent2map_layers = (0..self.agent2map_attn.len())
+            .map(|l| {
+                let layer: Vec<&Tensor> = sequences.iter().map(|seq| &seq[l]).collect();
+                Ok(Tensor::stack(&layer, 0)?.reshape((b, n, s, D_MODEL))?)
+            })
+            .collect::<Result<Vec<_>>>()?;
+        let x = match agent2map_layers.last() {
+            Some(last) => last.clone(),
+            None => fusion_input.reshape((b, n, s, D_MODEL))?,
+        };
         Ok(EncoderOutput {
             agents,
-            encodings: x.reshape((b, n, s, D_MODEL))?,
+            encodings: x,
             masks: fusion_mask.reshape((b, n, s))?,
             trace: EncoderTrace {
                 agent_features,

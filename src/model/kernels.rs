@@ -27,6 +27,35 @@ impl Kernels {
     }
 }
 
+thread_local! {
+    /// Set while this thread runs one task of a coarse parallel split (see [`serial`]).
+    static SERIAL: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+/// Runs `f` with this thread's kernels single-threaded: for work that is already split
+/// into one task per thread at a coarser grain, where nested splits would only add overhead.
+/// The thread count never changes a result (each kernel's parallel split only partitions
+/// independent outputs), so this changes speed alone.
+pub(crate) fn serial<R>(f: impl FnOnce() -> R) -> R {
+    struct Restore(bool);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            SERIAL.set(self.0);
+        }
+    }
+    let _restore = Restore(SERIAL.replace(true));
+    f()
+}
+
+/// The threads a kernel may split its work over: the rayon pool's, or 1 inside [`serial`].
+fn threads() -> usize {
+    if SERIAL.get() {
+        1
+    } else {
+        rayon::current_num_threads()
+    }
+}
+
 /// Borrows a contiguous CPU tensor's elements, or `None`.
 fn with_slice<T: candle_core::WithDType, R>(t: &Tensor, f: impl FnOnce(&[T]) -> R) -> Option<R> {
     let (storage, layout) = t.storage_and_layout();
@@ -196,7 +225,7 @@ fn linear_typed<T: candle_core::WithDType + Act>(
         }
         dst
     })?;
-    let threads = rayon::current_num_threads();
+    let threads = threads();
     let parallelism = if threads > 1 && rows * out * inp > 1 << 16 {
         gemm::Parallelism::Rayon(threads)
     } else {
@@ -284,7 +313,7 @@ fn layer_norm_typed<T: candle_core::WithDType>(
             *o = T::from_f64((v.to_f64() - mean) * rstd * w + b);
         }
     };
-    let threads = rayon::current_num_threads();
+    let threads = threads();
     let out = with_slice::<T, _>(x, |xs| {
         let mut out = vec![T::zero(); xs.len()];
         // Rows are independent: split them over the threads when there are enough.
@@ -373,7 +402,7 @@ fn lstm_recurrence_typed<T: Float>(gates: &Tensor, hidden_t: &Tensor) -> Option<
     let mut h = vec![T::zero(); n * hs];
     let mut c = vec![T::zero(); n * hs];
     let mut out = vec![T::zero(); n * t * hs];
-    let threads = rayon::current_num_threads();
+    let threads = threads();
     let parallelism = if threads > 1 {
         gemm::Parallelism::Rayon(threads)
     } else {
@@ -600,7 +629,7 @@ fn attention_typed<T: Float>(
     if bias.is_some() && bias_rows != b && bias_rows != 1 {
         return None;
     }
-    let threads = rayon::current_num_threads();
+    let threads = threads();
     let heads_out: Vec<Vec<T>> = with_rows::<T, _>(q, |qv| {
         with_rows::<T, _>(k, |kv| {
             with_rows::<T, _>(v, |vv| {
