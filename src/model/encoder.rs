@@ -241,6 +241,17 @@ pub struct EncoderTrace {
     pub agent2map_layers: Vec<Tensor>,
 }
 
+/// One (row, target agent)'s share of the encoder's work.
+struct Sequence {
+    lane_features: Tensor,
+    lane_cur_pos: Tensor,
+    crosswalk_features: Tensor,
+    crosswalk_cur_pos: Tensor,
+    fusion_input: Tensor,
+    mask: Tensor,
+    layers: Vec<Tensor>,
+}
+
 /// `Encoder`.
 pub struct Encoder {
     agent_encoder: AgentEncoder,
@@ -264,14 +275,39 @@ impl Encoder {
         })
     }
 
-    /// The scene transformer's layers over one sequence `x` `[S, 256]` with padding `mask`
-    /// `[S]` (1 = padding): every layer's output `[S, 256]`.
+    /// One target agent's map and scene transformer: `agent2agent` `[A, 256]` and
+    /// `agent_mask` `[A]` of its row, its `lanes` `[E, P, 17]` and `crosswalks` `[C, Q, 3]`.
     ///
-    /// Only the valid tokens go through the layers. A padding token is never attended to, so
-    /// leaving it out changes no valid token's output beyond summation order (its softmax
-    /// weight is exactly 0), and its own output reaches no result: every later attention
-    /// masks it as a key, and nothing reads it as a query. Its rows are returned as zeros.
-    fn fuse_sequence(&self, x: &Tensor, mask: &Tensor) -> Result<Vec<Tensor>> {
+    /// Only the valid tokens go through the scene transformer. A padding token is never
+    /// attended to, so leaving it out changes no valid token's output beyond summation order
+    /// (its softmax weight is exactly 0), and its own output reaches no result: every later
+    /// attention masks it as a key, and nothing reads it as a query. Its rows are zeros.
+    fn encode_sequence(
+        &self,
+        agent2agent: &Tensor,
+        agent_mask: &Tensor,
+        lanes: &Tensor,
+        crosswalks: &Tensor,
+    ) -> Result<Sequence> {
+        let (lane_features, lane_cur_pos) = self.lane_encoder.forward(lanes)?;
+        let (crosswalk_features, crosswalk_cur_pos) = self.crosswalk_encoder.forward(crosswalks)?;
+        let (lane_tokens, lane_mask) =
+            segment_map(&lanes.unsqueeze(0)?, &lane_features.unsqueeze(0)?)?;
+        let (cw_tokens, cw_mask) =
+            segment_map(&crosswalks.unsqueeze(0)?, &crosswalk_features.unsqueeze(0)?)?;
+        let fusion_input = Tensor::cat(
+            &[
+                agent2agent,
+                &lane_tokens.squeeze(0)?,
+                &cw_tokens.squeeze(0)?,
+            ],
+            0,
+        )?;
+        let mask = Tensor::cat(
+            &[agent_mask, &lane_mask.squeeze(0)?, &cw_mask.squeeze(0)?],
+            0,
+        )?;
+
         let valid: Vec<u32> = mask
             .to_dtype(DType::F32)?
             .to_vec1::<f32>()?
@@ -280,16 +316,26 @@ impl Encoder {
             .filter(|(_, m)| **m == 0.0)
             .map(|(i, _)| i as u32)
             .collect();
-        let index = Tensor::new(valid.as_slice(), x.device())?;
-        let zeros = x.zeros_like()?;
-        let mut tokens = x.index_select(&index, 0)?.unsqueeze(0)?;
-        self.agent2map_attn
+        let index = Tensor::new(valid.as_slice(), fusion_input.device())?;
+        let zeros = fusion_input.zeros_like()?;
+        let mut tokens = fusion_input.index_select(&index, 0)?.unsqueeze(0)?;
+        let layers = self
+            .agent2map_attn
             .iter()
             .map(|layer| {
                 tokens = layer.forward(&tokens, None)?;
                 Ok(zeros.index_add(&index, &tokens.squeeze(0)?, 0)?)
             })
-            .collect()
+            .collect::<Result<_>>()?;
+        Ok(Sequence {
+            lane_features,
+            lane_cur_pos,
+            crosswalk_features,
+            crosswalk_cur_pos,
+            fusion_input,
+            mask,
+            layers,
+        })
     }
 
     /// Encodes a batch. `ego` `[B, T, 9]`, `neighbors` `[B, A−1, T, 9]`, `lanes` `[B, 2, E, P, 17]`,
@@ -303,8 +349,8 @@ impl Encoder {
     ) -> Result<EncoderOutput> {
         let agents = Tensor::cat(&[ego.unsqueeze(1)?, neighbors.clone()], 1)?;
         let (b, a, t, f) = agents.dims4()?;
-        let (_, n, e, p, lf) = lanes.dims5()?;
-        let (_, _, c, q, cf) = crosswalks.dims5()?;
+        let (_, n, e, p, _) = lanes.dims5()?;
+        let (_, _, c, q, _) = crosswalks.dims5()?;
 
         // Agents: every history of every agent in one LSTM call.
         let (agent_features, agent_cur_pos) =
@@ -321,70 +367,56 @@ impl Encoder {
             .agent2agent_attn
             .forward(&agent_features, Some(&key_padding_bias(&agent_mask)?))?;
 
-        // Map: every target agent's lanes and crosswalks at once.
-        let (lane_features, lane_cur_pos) =
-            self.lane_encoder
-                .forward(&lanes.reshape((b * n * e, p, lf))?)?;
-        let (cw_features, cw_cur_pos) = self
-            .crosswalk_encoder
-            .forward(&crosswalks.reshape((b * n * c, q, cf))?)?;
-        let lane_features = lane_features.reshape((b * n, e, p, D_MODEL))?;
-        let cw_features = cw_features.reshape((b * n, c, q, D_MODEL))?;
-        let (lane_tokens, lane_mask) =
-            segment_map(&lanes.reshape((b * n, e, p, lf))?, &lane_features)?;
-        let (cw_tokens, cw_mask) =
-            segment_map(&crosswalks.reshape((b * n, c, q, cf))?, &cw_features)?;
-
-        // Scene transformer, both target agents as one batch of B·2.
-        let per_target = |x: &Tensor| -> Result<Tensor> {
-            let mut dims = x.dims().to_vec();
-            dims.insert(1, n);
-            let x = x.unsqueeze(1)?.broadcast_as(dims.as_slice())?;
-            dims.remove(0);
-            dims[0] = b * n;
-            Ok(x.contiguous()?.reshape(dims)?)
-        };
-        let fusion_input = Tensor::cat(&[per_target(&agent2agent)?, lane_tokens, cw_tokens], 1)?;
-        let fusion_mask = Tensor::cat(&[per_target(&agent_mask)?, lane_mask, cw_mask], 1)?;
-        let s = fusion_input.dim(1)?;
-        // Each (row, target agent) sequence on its own, in parallel, on its valid tokens only.
-        let fuse = |i: usize| {
+        // Each (row, target agent) on its own, in parallel: its map's lanes and crosswalks,
+        // then the scene transformer over its tokens.
+        let sequence = |i: usize| {
             super::kernels::serial(|| {
-                self.fuse_sequence(&fusion_input.get(i)?, &fusion_mask.get(i)?)
+                let bi = i / n;
+                self.encode_sequence(
+                    &agent2agent.get(bi)?,
+                    &agent_mask.get(bi)?,
+                    &lanes.get(bi)?.get(i % n)?,
+                    &crosswalks.get(bi)?.get(i % n)?,
+                )
             })
         };
-        let sequences = if fusion_input.device().is_cpu() {
+        let sequences = if agents.device().is_cpu() {
             (0..b * n)
                 .into_par_iter()
-                .map(fuse)
+                .map(sequence)
                 .collect::<Result<Vec<_>>>()?
         } else {
-            (0..b * n).map(fuse).collect::<Result<Vec<_>>>()?
+            (0..b * n).map(sequence).collect::<Result<Vec<_>>>()?
         };
+        let stack = |get: &dyn Fn(&Sequence) -> &Tensor, dims: &[usize]| -> Result<Tensor> {
+            let parts: Vec<&Tensor> = sequences.iter().map(get).collect();
+            let mut shape = vec![b, n];
+            shape.extend_from_slice(dims);
+            Ok(Tensor::stack(&parts, 0)?.reshape(shape)?)
+        };
+        let s = e * p / SEGMENT + c * q / SEGMENT + a;
         let agent2map_layers = (0..self.agent2map_attn.len())
-            .map(|l| {
-                let layer: Vec<&Tensor> = sequences.iter().map(|seq| &seq[l]).collect();
-                Ok(Tensor::stack(&layer, 0)?.reshape((b, n, s, D_MODEL))?)
-            })
+            .map(|l| stack(&|seq| &seq.layers[l], &[s, D_MODEL]))
             .collect::<Result<Vec<_>>>()?;
-        let x = match agent2map_layers.last() {
+        let fusion_input = stack(&|seq| &seq.fusion_input, &[s, D_MODEL])?;
+        let encodings = match agent2map_layers.last() {
             Some(last) => last.clone(),
-            None => fusion_input.reshape((b, n, s, D_MODEL))?,
+            None => fusion_input.clone(),
         };
         Ok(EncoderOutput {
             agents,
-            encodings: x,
-            masks: fusion_mask.reshape((b, n, s))?,
+            encodings,
+            masks: stack(&|seq| &seq.mask, &[s])?,
             trace: EncoderTrace {
                 agent_features,
                 agent_cur_pos,
                 agent_mask,
                 agent2agent,
-                lane_features: lane_features.reshape((b, n, e, p, D_MODEL))?,
-                lane_cur_pos: lane_cur_pos.reshape((b, n, e, D_MODEL))?,
-                crosswalk_features: cw_features.reshape((b, n, c, q, D_MODEL))?,
-                crosswalk_cur_pos: cw_cur_pos.reshape((b, n, c, D_MODEL))?,
-                fusion_input: fusion_input.reshape((b, n, s, D_MODEL))?,
+                lane_features: stack(&|seq| &seq.lane_features, &[e, p, D_MODEL])?,
+                lane_cur_pos: stack(&|seq| &seq.lane_cur_pos, &[e, D_MODEL])?,
+                crosswalk_features: stack(&|seq| &seq.crosswalk_features, &[c, q, D_MODEL])?,
+                crosswalk_cur_pos: stack(&|seq| &seq.crosswalk_cur_pos, &[c, D_MODEL])?,
+                fusion_input,
                 agent2map_layers,
             },
         })
