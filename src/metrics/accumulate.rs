@@ -12,6 +12,9 @@ use super::report::{BucketMetrics, MetricsReport};
 use crate::error::{Error, Result};
 use std::collections::BTreeMap;
 
+mod stats;
+pub use stats::AccumulatorStats;
+
 /// A sum of `f64` values held exactly (as non-overlapping partial sums) and rounded once, at
 /// the end, to the nearest `f64`: the result is the same in any order of addition.
 #[derive(Clone, Debug, Default, PartialEq)]

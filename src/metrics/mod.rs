@@ -66,7 +66,7 @@ pub mod overlap;
 mod report;
 mod trajectory_type;
 
-pub use accumulate::{ExactSum, MetricsAccumulator};
+pub use accumulate::{AccumulatorStats, ExactSum, MetricsAccumulator};
 pub use config::{MeasurementStepConfig, MotionMetricsConfig};
 pub use input::{
     EvalMode, EvalScenario, EvalState, EvalTrack, EvalTrajectory, MetricsCase, ObjectType,
