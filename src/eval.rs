@@ -34,6 +34,17 @@
 //! [`Skipped`] entry (with the stage it failed at and why) and the rest is scored. Files that
 //! cannot be opened are an error before anything runs. A broken TFRecord framing ends that file
 //! (nothing after it can be trusted) with a [`SkipStage::Read`] entry; the next file goes on.
+//!
+//! # Sharded evaluation
+//!
+//! [`EvalOptions::shard`] takes every N-th record across the input files ([`RecordShard`]);
+//! [`stats::EvalStats`] writes a shard's raw statistics to disk and [`stats::merge`] pools any
+//! number of them into the summary a single run over all the inputs gives, bit for bit.
+
+mod shard;
+pub mod stats;
+
+pub use shard::RecordShard;
 
 use crate::error::{Error, Result};
 use crate::metrics::{
@@ -202,6 +213,8 @@ pub struct EvalOptions {
     pub pair_mode: PairMode,
     /// The metrics configuration (the challenge's by default).
     pub config: MotionMetricsConfig,
+    /// Which records to take (all by default).
+    pub shard: RecordShard,
 }
 
 impl Default for EvalOptions {
@@ -210,6 +223,7 @@ impl Default for EvalOptions {
             jobs: 1,
             pair_mode: PairMode::Test,
             config: MotionMetricsConfig::default(),
+            shard: RecordShard::default(),
         }
     }
 }
@@ -253,6 +267,9 @@ pub struct EvalSummary {
     pub counts: EvalCounts,
     /// What was not scored.
     pub skipped: Vec<Skipped>,
+    /// The sort key of each skipped item (input file, record, position in the record), for
+    /// merging summaries in input order.
+    order: Vec<SkipKey>,
 }
 
 /// The machine-readable report of an evaluation (`jam eval --json`): the metrics report's
@@ -337,11 +354,14 @@ pub fn evaluate_files(
         return Err(Error::Invalid("jobs must be at least 1".into()));
     }
     options.config.validate()?;
+    options.shard.validate()?;
     check_inputs(files)?;
     let names: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
 
     let mut total = Shard::new(&options.config)?;
-    total.counts.files = files.len() as u64;
+    total.counts.files = (0..files.len())
+        .filter(|&i| options.shard.takes_file(i))
+        .count() as u64;
     let (sender, receiver) = sync_channel::<Job>(2 * options.jobs);
     let receiver = Arc::new(Mutex::new(receiver));
     let shards = std::thread::scope(|scope| -> Result<Vec<Shard>> {
@@ -355,16 +375,25 @@ pub fn evaluate_files(
         // Only the workers hold the receiver now: if they all stop, sending fails.
         drop(receiver);
         let mut reader = Shard::new(&options.config)?;
+        // Position of the next record over all files, for `options.shard`.
+        let mut position = 0u64;
         'files: for (index, path) in files.iter().enumerate() {
             on_event(EvalEvent::FileStarted { index, path });
             let records = match TfRecordReader::open(path) {
                 Ok(r) => r,
                 Err(e) => {
-                    read_error(&mut reader, &names, index, None, e, on_event);
+                    if options.shard.takes_file(index) {
+                        read_error(&mut reader, &names, index, None, e, on_event);
+                    }
                     continue;
                 }
             };
             for (record, bytes) in records.enumerate() {
+                let mine = options.shard.takes_record(position);
+                position += 1;
+                if !mine {
+                    continue;
+                }
                 match bytes {
                     Ok(bytes) => {
                         reader.counts.records += 1;
@@ -397,10 +426,12 @@ pub fn evaluate_files(
         total.merge(shard)?;
     }
     total.skipped.sort_by_key(|(key, _)| *key);
+    let (order, skipped) = total.skipped.into_iter().unzip();
     Ok(EvalSummary {
         accumulator: total.accumulator,
         counts: total.counts,
-        skipped: total.skipped.into_iter().map(|(_, s)| s).collect(),
+        skipped,
+        order,
     })
 }
 
@@ -658,7 +689,7 @@ mod tests {
     }
 
     /// Constant-velocity modes at six speed factors, the faster ones more likely.
-    fn fake_predict(scenes: &[Scene]) -> Result<Vec<JointModes>> {
+    pub(super) fn fake_predict(scenes: &[Scene]) -> Result<Vec<JointModes>> {
         let (m, k, t) = (1, 6, FUTURE);
         Ok(scenes
             .iter()
@@ -701,7 +732,7 @@ mod tests {
 
     /// Six good scenarios, one without tracks_to_predict, one undecodable record; then a second
     /// file of two good scenarios and a truncated record.
-    fn write_inputs(dir: &Path) -> Vec<PathBuf> {
+    pub(super) fn write_inputs(dir: &Path) -> Vec<PathBuf> {
         let mut first = Vec::new();
         for k in 0..6 {
             if k == 3 {

@@ -123,3 +123,21 @@ pub fn golden_pairs(path: &std::path::Path) -> Vec<String> {
         .map(|f| f.trim_end_matches(".npz").to_string())
         .collect()
 }
+
+/// Runs a binary of the crate (`env!("CARGO_BIN_EXE_<name>")`) with `args`, capturing its output.
+pub fn run_bin(bin: &str, args: &[&std::ffi::OsStr]) -> std::process::Output {
+    std::process::Command::new(bin)
+        .args(args)
+        .output()
+        .unwrap_or_else(|e| panic!("run {bin}: {e}"))
+}
+
+/// `p` as a command-line argument.
+pub fn os<P: AsRef<std::ffi::OsStr> + ?Sized>(p: &P) -> &std::ffi::OsStr {
+    p.as_ref()
+}
+
+/// A process output stream as text.
+pub fn text(bytes: &[u8]) -> String {
+    String::from_utf8_lossy(bytes).into_owned()
+}

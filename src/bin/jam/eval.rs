@@ -2,7 +2,8 @@
 
 use crate::predict::DEFAULT_WEIGHTS;
 use indicatif::{ProgressBar, ProgressStyle};
-use jam::eval::{EvalEvent, EvalOptions, check_inputs, evaluate_files};
+use jam::eval::stats::{EvalStats, weights_fingerprint};
+use jam::eval::{EvalEvent, EvalOptions, EvalSummary, RecordShard, check_inputs, evaluate_files};
 use jam::metrics::MotionMetricsConfig;
 use jam::{Error, Predictor, Result};
 use std::io::IsTerminal;
@@ -33,6 +34,17 @@ pub struct Args {
     /// challenge values); default: the interaction challenge's.
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// Also write this run's raw metric statistics (per-bucket samples and counts, counts,
+    /// skipped items) here, for `jam eval-merge`. A shard that scores nothing is then not an
+    /// error: the merge decides.
+    #[arg(long, value_name = "SHARD.json")]
+    pub stats_out: Option<PathBuf>,
+    /// Take every N-th record across the input files, starting at record I (0 ≤ I < N), so
+    /// that a scheduler can split one file list by record; merge the N shards' --stats-out
+    /// files with `jam eval-merge`. Every shard reads (without decoding) all the records of
+    /// the list: split by file where you can.
+    #[arg(long, value_name = "I/N", default_value = "0/1")]
+    pub shard: RecordShard,
 }
 
 /// Counters behind the progress bar.
@@ -44,8 +56,22 @@ struct Progress {
     skipped: u64,
 }
 
+/// A progress spinner on stderr when it is a terminal, else a hidden one.
+pub fn spinner() -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new_spinner();
+    if let Ok(style) = ProgressStyle::with_template("{spinner} [{elapsed_precise}] {msg}") {
+        bar.set_style(style);
+    }
+    bar.enable_steady_tick(Duration::from_millis(120));
+    bar
+}
+
 /// Runs `jam eval`. Skipped items are reported on stderr as they happen; the command fails
-/// when nothing could be scored or an input could not be read (after printing the report).
+/// when an input could not be read or (without `--stats-out`) nothing could be scored, after
+/// printing the report and writing the statistics.
 pub fn run(args: Args) -> Result<()> {
     let config = match &args.config {
         Some(path) => {
@@ -58,23 +84,19 @@ pub fn run(args: Args) -> Result<()> {
     config.validate()?;
     check_inputs(&args.scenarios)?;
     let predictor = Predictor::load(&args.weights, &candle_core::Device::Cpu)?;
+    let model = match &args.stats_out {
+        Some(_) => Some(weights_fingerprint(&args.weights)?),
+        None => None,
+    };
     let options = EvalOptions {
         jobs: usize::from(args.jobs),
         config,
+        shard: args.shard,
         ..EvalOptions::default()
     };
 
     let files = args.scenarios.len();
-    let bar = if std::io::stderr().is_terminal() {
-        let bar = ProgressBar::new_spinner();
-        if let Ok(style) = ProgressStyle::with_template("{spinner} [{elapsed_precise}] {msg}") {
-            bar.set_style(style);
-        }
-        bar.enable_steady_tick(Duration::from_millis(120));
-        bar
-    } else {
-        ProgressBar::hidden()
-    };
+    let bar = spinner();
     let progress = Mutex::new(Progress::default());
     let show = |p: &Progress| {
         bar.set_message(format!(
@@ -109,20 +131,30 @@ pub fn run(args: Args) -> Result<()> {
     );
     bar.finish_and_clear();
     let summary = summary?;
+    if let (Some(path), Some(model)) = (&args.stats_out, &model) {
+        EvalStats::new(&summary, &args.scenarios, &options, model)?.write(path)?;
+        eprintln!("statistics of shard {}: {}", options.shard, path.display());
+    }
+    print_summary(&summary, args.json, args.stats_out.is_none())
+}
+
+/// Prints the report of `summary` (a table and a count line, or `--json`'s JSON) and fails when
+/// an input could not be read, or, if `require_scored`, when nothing was scored.
+pub fn print_summary(summary: &EvalSummary, json: bool, require_scored: bool) -> Result<()> {
     let report = summary.report();
     let c = summary.counts;
-    if args.json {
+    if json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else if c.pairs_scored > 0 {
-        println!("{}", report.metrics.table(&options.config));
+        println!("{}", report.metrics.table(summary.accumulator.config()));
     }
-    if !args.json {
+    if !json {
         println!(
             "{} files, {} records, {} scenarios: {} pairs scored, {} skipped",
             c.files, c.records, c.scenarios, c.pairs_scored, c.skipped
         );
     }
-    if c.pairs_scored == 0 {
+    if c.pairs_scored == 0 && require_scored {
         return Err(Error::Invalid(format!(
             "nothing could be scored: {} item(s) skipped (reasons above)",
             c.skipped

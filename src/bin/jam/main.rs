@@ -1,6 +1,7 @@
 //! `jam`: command-line front end of the jam crate.
 
 mod eval;
+mod eval_merge;
 mod export;
 mod metrics;
 mod predict;
@@ -22,6 +23,9 @@ enum Command {
     /// Predict and score (Waymo's interaction metrics) the test-style pair of every scenario
     /// in WOMD Scenario TFRecord files.
     Eval(eval::Args),
+    /// Merge the statistics files of sharded `jam eval --stats-out` runs into one report,
+    /// exactly as a single run over all their inputs.
+    EvalMerge(eval_merge::Args),
     /// Convert a reference checkpoint (.pth) to safetensors.
     ExportWeights(export::Args),
     /// Waymo's interaction metrics (minADE, minFDE, miss rate, overlap rate, mAP, soft mAP)
@@ -39,6 +43,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Eval(args) => eval::run(args),
+        Command::EvalMerge(args) => eval_merge::run(args),
         Command::ExportWeights(args) => export::run(args),
         Command::Metrics(args) => metrics::run(args),
         Command::Predict(args) => predict::run(args),
