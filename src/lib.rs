@@ -23,6 +23,7 @@ pub mod pipeline;
 pub mod predictor;
 pub mod render;
 pub mod scene;
+pub mod submit;
 pub mod womd;
 
 pub use error::{Error, Result};

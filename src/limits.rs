@@ -32,3 +32,18 @@ pub(crate) fn check(
 // ---- File formats: weights (safetensors, .pth / pickle), npz / npy / zip, JSON, metrics config.
 
 // ---- WOMD: TFRecord framing, Scenario protos, preprocessing search budgets.
+
+// ---- Challenge submissions: the tar.gz archives `jam submit` writes and `--check` reads.
+
+/// Size (bytes) at which `jam submit` starts a new archive member: each member is one
+/// serialized `MotionChallengeSubmission`, and protobuf refuses messages of 2 GiB or more. A
+/// member holds about 1.6 kB per scenario, so the whole interactive test split (~44k scenarios,
+/// ~70 MB) fits in one.
+pub const SUBMISSION_SHARD_BYTES: u64 = 256 << 20;
+
+/// Largest archive member (bytes) `jam submit --check` reads: protobuf's limit for one message,
+/// 2 GiB − 1.
+pub const SUBMISSION_MEMBER_BYTES: u64 = (1 << 31) - 1;
+
+/// Most members `jam submit --check` reads from one archive.
+pub const SUBMISSION_MEMBERS: u64 = 10_000;

@@ -7,6 +7,7 @@ mod metrics;
 mod predict;
 mod preprocess;
 mod render;
+mod submit;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -37,6 +38,9 @@ enum Command {
     Render(render::Args),
     /// Build the reference preprocessing's per-pair `.npz` files from a WOMD scenario TFRecord.
     Preprocess(preprocess::Args),
+    /// Write a Waymo interaction-challenge submission (a tar.gz of MotionChallengeSubmission
+    /// protos) for WOMD scenario files, or check one (--check).
+    Submit(submit::Args),
 }
 
 fn main() -> ExitCode {
@@ -49,6 +53,7 @@ fn main() -> ExitCode {
         Command::Predict(args) => predict::run(args),
         Command::Preprocess(args) => preprocess::run(args),
         Command::Render(args) => render::run(args),
+        Command::Submit(args) => submit::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
