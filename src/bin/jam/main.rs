@@ -2,11 +2,13 @@
 
 mod bench;
 mod eval;
+mod eval_merge;
 mod export;
 mod metrics;
 mod predict;
 mod preprocess;
 mod render;
+mod submit;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -25,6 +27,9 @@ enum Command {
     /// Predict and score (Waymo's interaction metrics) the test-style pair of every scenario
     /// in WOMD Scenario TFRecord files.
     Eval(eval::Args),
+    /// Merge the statistics files of sharded `jam eval --stats-out` runs into one report,
+    /// exactly as a single run over all their inputs.
+    EvalMerge(eval_merge::Args),
     /// Convert a reference checkpoint (.pth) to safetensors.
     ExportWeights(export::Args),
     /// Waymo's interaction metrics (minADE, minFDE, miss rate, overlap rate, mAP, soft mAP)
@@ -36,6 +41,9 @@ enum Command {
     Render(render::Args),
     /// Build the reference preprocessing's per-pair `.npz` files from a WOMD scenario TFRecord.
     Preprocess(preprocess::Args),
+    /// Write a Waymo interaction-challenge submission (a tar.gz of MotionChallengeSubmission
+    /// protos) for WOMD scenario files, or check one (--check).
+    Submit(submit::Args),
 }
 
 fn main() -> ExitCode {
@@ -43,11 +51,13 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Bench(args) => bench::run(args),
         Command::Eval(args) => eval::run(args),
+        Command::EvalMerge(args) => eval_merge::run(args),
         Command::ExportWeights(args) => export::run(args),
         Command::Metrics(args) => metrics::run(args),
         Command::Predict(args) => predict::run(args),
         Command::Preprocess(args) => preprocess::run(args),
         Command::Render(args) => render::run(args),
+        Command::Submit(args) => submit::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
