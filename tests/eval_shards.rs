@@ -76,6 +76,10 @@ fn shared_files() -> Option<[PathBuf; 3]> {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn every_partition_of_the_files_merges_into_the_single_run() {
     let Some([a, b, c]) = shared_files() else {
         return;
@@ -110,6 +114,10 @@ fn every_partition_of_the_files_merges_into_the_single_run() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn record_shards_merge_into_the_single_run() {
     let Some([a, b, c]) = shared_files() else {
         return;
@@ -158,6 +166,10 @@ fn record_shards_merge_into_the_single_run() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn foreign_truncated_and_mismatched_stats_are_refused() {
     let Some(a) = fixture("womd/womd_scenario_input.tfrecord") else {
         return;

@@ -49,6 +49,10 @@ fn shared() -> Option<(PathBuf, PathBuf, PathBuf)> {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn the_interactive_scenario_is_submitted_as_jam_predict_predicts_it() {
     let Some((interactive, _, _)) = shared() else {
         return;
@@ -188,6 +192,10 @@ fn the_interactive_scenario_is_submitted_as_jam_predict_predicts_it() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn the_archive_is_the_same_for_every_number_of_workers() {
     let Some((interactive, ee519, f637)) = shared() else {
         return;
@@ -207,6 +215,10 @@ fn the_archive_is_the_same_for_every_number_of_workers() {
 }
 
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn scenarios_that_cannot_be_submitted_are_reported_with_their_reason() {
     let Some((interactive, ee519, f637)) = shared() else {
         return;
@@ -319,6 +331,10 @@ fn check_refuses_a_broken_or_invalid_archive() {
 /// reference model's `sum(p.numel() for p in model.parameters())`), for the safetensors, the
 /// checkpoint (whose 4 integer buffers are not parameters) and the shipped f16 weights.
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn the_parameter_count_is_the_reference_models() {
     let (Some(safetensors), Some(checkpoint)) = (
         fixture("golden/jam_paper.safetensors"),
