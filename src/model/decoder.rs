@@ -8,6 +8,7 @@
 use super::Stage;
 use super::encoder::{EncoderOutput, category};
 use super::geometry::{clamped_heading, inverse_rotate, rotate, sine_embed};
+use super::kernels::{per_sequence, valid_tokens};
 use super::layers::{
     Activation, CrossTransformer, D_MODEL, Embedding, Mlp, SelfTransformer, key_padding_bias,
 };
@@ -67,6 +68,17 @@ fn to_scene_frame(gmm: &Tensor, state: &Tensor) -> Result<Tensor> {
     let xy0 = state.narrow(1, 0, 2)?.reshape((n, 1, 1, 2))?;
     let xy = rotate(&gmm.narrow(D::Minus1, 0, 2)?, &yaw)?.broadcast_add(&xy0)?;
     Ok(Tensor::cat(&[xy, gmm.narrow(D::Minus1, 2, 2)?], D::Minus1)?)
+}
+
+/// Concatenates each part of per-sequence results along the batch dimension.
+fn cat_parts<const P: usize>(parts: Vec<[Tensor; P]>) -> Result<[Tensor; P]> {
+    let mut out = Vec::with_capacity(P);
+    for k in 0..P {
+        let column: Vec<&Tensor> = parts.iter().map(|p| &p[k]).collect();
+        out.push(Tensor::cat(&column, 0)?);
+    }
+    out.try_into()
+        .map_err(|_| crate::Error::Config("per-sequence parts".into()))
 }
 
 /// Token `i` of target agent `i`'s encoding, for every `i`: `[B, N, S, 256]` → `[B, N, 256]`.
@@ -129,12 +141,19 @@ impl MarginalInitialDecoder {
             .broadcast_add(&mode_agent_query.unsqueeze(0)?)?
             .reshape((b * n, m, d))?;
         let encodings = enc.encodings.reshape((b * n, s, d))?;
-        let bias = key_padding_bias(&enc.masks.reshape((b * n, s))?)?;
-        let mode2scene = self
-            .mode2scene_crs_attn
-            .forward(&query, &encodings, Some(&bias))?;
-        let content = self.after_mode2mode_attn.forward(&mode2scene, None)?;
-        let (local_gmm, scores) = self.predictor.forward(&content)?;
+        let masks = enc.masks.reshape((b * n, s))?;
+        // Each (row, target agent) alone, attending to its valid tokens only (a padding key's
+        // softmax weight is exactly 0).
+        let per_agent = per_sequence(b * n, query.device(), |i| {
+            let (kv, _) = valid_tokens(&encodings.get(i)?, &masks.get(i)?)?;
+            let mode2scene =
+                self.mode2scene_crs_attn
+                    .forward(&query.narrow(0, i, 1)?, &kv, None)?;
+            let content = self.after_mode2mode_attn.forward(&mode2scene, None)?;
+            let (local_gmm, scores) = self.predictor.forward(&content)?;
+            Ok([mode2scene, content, local_gmm, scores])
+        })?;
+        let [mode2scene, content, local_gmm, scores] = cat_parts(per_agent)?;
         let interactions = to_scene_frame(&local_gmm, &current.reshape((b * n, 9))?)?;
         let t = local_gmm.dim(2)?;
         Ok(MarginalOutput {
@@ -394,11 +413,17 @@ impl JointInitialDecoder {
             .broadcast_maximum(&own)?;
         let mask =
             Tensor::cat(&[interaction_mask, enc.masks.clone()], 2)?.reshape((b * n, n + s))?;
-        let mode2scene =
-            self.mode2scene_crs_attn
-                .forward(&query, &kv, Some(&key_padding_bias(&mask)?))?;
-        let content = self.after_mode2mode_attn.forward(&mode2scene, None)?;
-        let (local_gmm, scores) = self.decoder.forward(&content)?;
+        // Each (row, target agent) alone, attending to its unmasked keys only.
+        let per_agent = per_sequence(b * n, query.device(), |i| {
+            let (kv, _) = valid_tokens(&kv.get(i)?, &mask.get(i)?)?;
+            let mode2scene =
+                self.mode2scene_crs_attn
+                    .forward(&query.narrow(0, i, 1)?, &kv, None)?;
+            let content = self.after_mode2mode_attn.forward(&mode2scene, None)?;
+            let (local_gmm, scores) = self.decoder.forward(&content)?;
+            Ok([mode2scene, content, local_gmm, scores])
+        })?;
+        let [mode2scene, content, local_gmm, scores] = cat_parts(per_agent)?;
         let interactions = to_scene_frame(&local_gmm, &current.reshape((b * n, 9))?)?;
         let t = local_gmm.dim(2)?;
         Ok(JointOutput {

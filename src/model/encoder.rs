@@ -10,7 +10,6 @@ use super::layers::{
 use super::weights::Weights;
 use crate::error::Result;
 use candle_core::{D, DType, IndexOp, Tensor};
-use rayon::prelude::*;
 
 /// Points per map segment (`segment_map`'s stride).
 const SEGMENT: usize = 10;
@@ -308,17 +307,8 @@ impl Encoder {
             0,
         )?;
 
-        let valid: Vec<u32> = mask
-            .to_dtype(DType::F32)?
-            .to_vec1::<f32>()?
-            .iter()
-            .enumerate()
-            .filter(|(_, m)| **m == 0.0)
-            .map(|(i, _)| i as u32)
-            .collect();
-        let index = Tensor::new(valid.as_slice(), fusion_input.device())?;
+        let (mut tokens, index) = super::kernels::valid_tokens(&fusion_input, &mask)?;
         let zeros = fusion_input.zeros_like()?;
-        let mut tokens = fusion_input.index_select(&index, 0)?.unsqueeze(0)?;
         let layers = self
             .agent2map_attn
             .iter()
@@ -369,25 +359,15 @@ impl Encoder {
 
         // Each (row, target agent) on its own, in parallel: its map's lanes and crosswalks,
         // then the scene transformer over its tokens.
-        let sequence = |i: usize| {
-            super::kernels::serial(|| {
-                let bi = i / n;
-                self.encode_sequence(
-                    &agent2agent.get(bi)?,
-                    &agent_mask.get(bi)?,
-                    &lanes.get(bi)?.get(i % n)?,
-                    &crosswalks.get(bi)?.get(i % n)?,
-                )
-            })
-        };
-        let sequences = if agents.device().is_cpu() {
-            (0..b * n)
-                .into_par_iter()
-                .map(sequence)
-                .collect::<Result<Vec<_>>>()?
-        } else {
-            (0..b * n).map(sequence).collect::<Result<Vec<_>>>()?
-        };
+        let sequences = super::kernels::per_sequence(b * n, agents.device(), |i| {
+            let bi = i / n;
+            self.encode_sequence(
+                &agent2agent.get(bi)?,
+                &agent_mask.get(bi)?,
+                &lanes.get(bi)?.get(i % n)?,
+                &crosswalks.get(bi)?.get(i % n)?,
+            )
+        })?;
         let stack = |get: &dyn Fn(&Sequence) -> &Tensor, dims: &[usize]| -> Result<Tensor> {
             let parts: Vec<&Tensor> = sequences.iter().map(get).collect();
             let mut shape = vec![b, n];

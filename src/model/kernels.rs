@@ -47,6 +47,39 @@ pub(crate) fn serial<R>(f: impl FnOnce() -> R) -> R {
     f()
 }
 
+/// `f(0), f(1), ..., f(count − 1)`: in parallel on the CPU, one task per index with
+/// single-threaded kernels inside ([`serial`]); in order on other devices. Each index's work
+/// does not depend on how the indices are spread over threads, so neither does any result.
+pub(crate) fn per_sequence<T: Send>(
+    count: usize,
+    device: &candle_core::Device,
+    f: impl Fn(usize) -> Result<T> + Sync,
+) -> Result<Vec<T>> {
+    if device.is_cpu() {
+        (0..count)
+            .into_par_iter()
+            .map(|i| serial(|| f(i)))
+            .collect()
+    } else {
+        (0..count).map(f).collect()
+    }
+}
+
+/// The rows of `x` `[S, D]` where `mask` `[S]` is 0 (the valid tokens; 1 marks padding), as
+/// `[1, L, D]`, with their indices `[L]` for scattering results back.
+pub(crate) fn valid_tokens(x: &Tensor, mask: &Tensor) -> Result<(Tensor, Tensor)> {
+    let valid: Vec<u32> = mask
+        .to_dtype(DType::F32)?
+        .to_vec1::<f32>()?
+        .iter()
+        .enumerate()
+        .filter(|(_, m)| **m == 0.0)
+        .map(|(i, _)| i as u32)
+        .collect();
+    let index = Tensor::new(valid.as_slice(), x.device())?;
+    Ok((x.index_select(&index, 0)?.unsqueeze(0)?, index))
+}
+
 /// The threads a kernel may split its work over: the rayon pool's, or 1 inside [`serial`].
 fn threads() -> usize {
     if SERIAL.get() {
