@@ -240,15 +240,16 @@ pub struct EncoderTrace {
     pub agent2map_layers: Vec<Tensor>,
 }
 
-/// One (row, target agent)'s share of the encoder's work.
-struct Sequence {
+/// One (row, target agent)'s map as scene-transformer tokens, with its intermediates.
+struct MapTokens {
+    /// `[E·P/10 + C·Q/10, 256]`: lane segments then crosswalk segments.
+    tokens: Tensor,
+    /// `[E·P/10 + C·Q/10]`: 1.0 where a segment is padding.
+    mask: Tensor,
     lane_features: Tensor,
     lane_cur_pos: Tensor,
     crosswalk_features: Tensor,
     crosswalk_cur_pos: Tensor,
-    fusion_input: Tensor,
-    mask: Tensor,
-    layers: Vec<Tensor>,
 }
 
 /// `Encoder`.
@@ -274,41 +275,42 @@ impl Encoder {
         })
     }
 
-    /// One target agent's map and scene transformer: `agent2agent` `[A, 256]` and
-    /// `agent_mask` `[A]` of its row, its `lanes` `[E, P, 17]` and `crosswalks` `[C, Q, 3]`.
-    ///
-    /// Only the valid tokens go through the scene transformer. A padding token is never
-    /// attended to, so leaving it out changes no valid token's output beyond summation order
-    /// (its softmax weight is exactly 0), and its own output reaches no result: every later
-    /// attention masks it as a key, and nothing reads it as a query. Its rows are zeros.
-    fn encode_sequence(
-        &self,
-        agent2agent: &Tensor,
-        agent_mask: &Tensor,
-        lanes: &Tensor,
-        crosswalks: &Tensor,
-    ) -> Result<Sequence> {
+    /// One target agent's map, `lanes` `[E, P, 17]` and `crosswalks` `[C, Q, 3]`, as tokens.
+    fn encode_map(&self, lanes: &Tensor, crosswalks: &Tensor) -> Result<MapTokens> {
         let (lane_features, lane_cur_pos) = self.lane_encoder.forward(lanes)?;
         let (crosswalk_features, crosswalk_cur_pos) = self.crosswalk_encoder.forward(crosswalks)?;
         let (lane_tokens, lane_mask) =
             segment_map(&lanes.unsqueeze(0)?, &lane_features.unsqueeze(0)?)?;
         let (cw_tokens, cw_mask) =
             segment_map(&crosswalks.unsqueeze(0)?, &crosswalk_features.unsqueeze(0)?)?;
-        let fusion_input = Tensor::cat(
-            &[
-                agent2agent,
-                &lane_tokens.squeeze(0)?,
-                &cw_tokens.squeeze(0)?,
-            ],
-            0,
-        )?;
-        let mask = Tensor::cat(
-            &[agent_mask, &lane_mask.squeeze(0)?, &cw_mask.squeeze(0)?],
-            0,
-        )?;
+        Ok(MapTokens {
+            tokens: Tensor::cat(&[lane_tokens.squeeze(0)?, cw_tokens.squeeze(0)?], 0)?,
+            mask: Tensor::cat(&[lane_mask.squeeze(0)?, cw_mask.squeeze(0)?], 0)?,
+            lane_features,
+            lane_cur_pos,
+            crosswalk_features,
+            crosswalk_cur_pos,
+        })
+    }
 
-        let (mut tokens, index) = super::kernels::valid_tokens(&fusion_input, &mask)?;
-        let zeros = fusion_input.zeros_like()?;
+    /// The scene transformer over one target agent's tokens: its row's `agent2agent`
+    /// `[A, 256]` (mask `agent_mask` `[A]`) then its map's tokens. Returns the input, its mask
+    /// and every layer's output.
+    ///
+    /// Only the valid tokens go through the layers. A padding token is never attended to, so
+    /// leaving it out changes no valid token's output beyond summation order (its softmax
+    /// weight is exactly 0), and its own output reaches no result: every later attention masks
+    /// it as a key, and nothing reads it as a query. Its rows are zeros.
+    fn fuse(
+        &self,
+        agent2agent: &Tensor,
+        agent_mask: &Tensor,
+        map: &MapTokens,
+    ) -> Result<(Tensor, Tensor, Vec<Tensor>)> {
+        let input = Tensor::cat(&[agent2agent, &map.tokens], 0)?;
+        let mask = Tensor::cat(&[agent_mask, &map.mask], 0)?;
+        let (mut tokens, index) = super::kernels::valid_tokens(&input, &mask)?;
+        let zeros = input.zeros_like()?;
         let layers = self
             .agent2map_attn
             .iter()
@@ -317,15 +319,7 @@ impl Encoder {
                 Ok(zeros.index_add(&index, &tokens.squeeze(0)?, 0)?)
             })
             .collect::<Result<_>>()?;
-        Ok(Sequence {
-            lane_features,
-            lane_cur_pos,
-            crosswalk_features,
-            crosswalk_cur_pos,
-            fusion_input,
-            mask,
-            layers,
-        })
+        Ok((input, mask, layers))
     }
 
     /// Encodes a batch. `ego` `[B, T, 9]`, `neighbors` `[B, A−1, T, 9]`, `lanes` `[B, 2, E, P, 17]`,
@@ -342,43 +336,62 @@ impl Encoder {
         let (_, n, e, p, _) = lanes.dims5()?;
         let (_, _, c, q, _) = crosswalks.dims5()?;
 
-        // Agents: every history of every agent in one LSTM call.
-        let (agent_features, agent_cur_pos) =
-            self.agent_encoder
+        // The agents (every history of every agent in one LSTM call, then agent-to-agent
+        // attention) and, at the same time, each (row, target agent)'s map on its own.
+        let device = agents.device();
+        let agents_part = || -> Result<_> {
+            let (agent_features, agent_cur_pos) = self
+                .agent_encoder
                 .forward(&agents.reshape((b * a, t, f))?)?;
-        let agent_features = agent_features.reshape((b, a, D_MODEL))?;
-        let agent_cur_pos = agent_cur_pos.reshape((b, a, D_MODEL))?;
-        let agent_mask = agents
-            .i((.., .., t - 1))?
-            .sum(D::Minus1)?
-            .eq(0.0f32)?
-            .to_dtype(DType::F32)?;
-        let agent2agent = self
-            .agent2agent_attn
-            .forward(&agent_features, Some(&key_padding_bias(&agent_mask)?))?;
+            let agent_features = agent_features.reshape((b, a, D_MODEL))?;
+            let agent_mask = agents
+                .i((.., .., t - 1))?
+                .sum(D::Minus1)?
+                .eq(0.0f32)?
+                .to_dtype(DType::F32)?;
+            let agent2agent = self
+                .agent2agent_attn
+                .forward(&agent_features, Some(&key_padding_bias(&agent_mask)?))?;
+            Ok((
+                agent_features,
+                agent_cur_pos.reshape((b, a, D_MODEL))?,
+                agent_mask,
+                agent2agent,
+            ))
+        };
+        let maps_part = || {
+            super::kernels::per_sequence(b * n, device, |i| {
+                self.encode_map(
+                    &lanes.get(i / n)?.get(i % n)?,
+                    &crosswalks.get(i / n)?.get(i % n)?,
+                )
+            })
+        };
+        let (agents_out, maps) = if device.is_cpu() {
+            rayon::join(agents_part, maps_part)
+        } else {
+            (agents_part(), maps_part())
+        };
+        let (agent_features, agent_cur_pos, agent_mask, agent2agent) = agents_out?;
+        let maps = maps?;
 
-        // Each (row, target agent) on its own, in parallel: its map's lanes and crosswalks,
-        // then the scene transformer over its tokens.
-        let sequences = super::kernels::per_sequence(b * n, agents.device(), |i| {
-            let bi = i / n;
-            self.encode_sequence(
-                &agent2agent.get(bi)?,
-                &agent_mask.get(bi)?,
-                &lanes.get(bi)?.get(i % n)?,
-                &crosswalks.get(bi)?.get(i % n)?,
-            )
+        // The scene transformer, each (row, target agent) on its own.
+        let fused = super::kernels::per_sequence(b * n, device, |i| {
+            self.fuse(&agent2agent.get(i / n)?, &agent_mask.get(i / n)?, &maps[i])
         })?;
-        let stack = |get: &dyn Fn(&Sequence) -> &Tensor, dims: &[usize]| -> Result<Tensor> {
-            let parts: Vec<&Tensor> = sequences.iter().map(get).collect();
+        let stack = |parts: Vec<&Tensor>, dims: &[usize]| -> Result<Tensor> {
             let mut shape = vec![b, n];
             shape.extend_from_slice(dims);
             Ok(Tensor::stack(&parts, 0)?.reshape(shape)?)
         };
+        let map_stack = |get: fn(&MapTokens) -> &Tensor, dims: &[usize]| {
+            stack(maps.iter().map(get).collect(), dims)
+        };
         let s = e * p / SEGMENT + c * q / SEGMENT + a;
         let agent2map_layers = (0..self.agent2map_attn.len())
-            .map(|l| stack(&|seq| &seq.layers[l], &[s, D_MODEL]))
+            .map(|l| stack(fused.iter().map(|f| &f.2[l]).collect(), &[s, D_MODEL]))
             .collect::<Result<Vec<_>>>()?;
-        let fusion_input = stack(&|seq| &seq.fusion_input, &[s, D_MODEL])?;
+        let fusion_input = stack(fused.iter().map(|f| &f.0).collect(), &[s, D_MODEL])?;
         let encodings = match agent2map_layers.last() {
             Some(last) => last.clone(),
             None => fusion_input.clone(),
@@ -386,16 +399,16 @@ impl Encoder {
         Ok(EncoderOutput {
             agents,
             encodings,
-            masks: stack(&|seq| &seq.mask, &[s])?,
+            masks: stack(fused.iter().map(|f| &f.1).collect(), &[s])?,
             trace: EncoderTrace {
                 agent_features,
                 agent_cur_pos,
                 agent_mask,
                 agent2agent,
-                lane_features: stack(&|seq| &seq.lane_features, &[e, p, D_MODEL])?,
-                lane_cur_pos: stack(&|seq| &seq.lane_cur_pos, &[e, D_MODEL])?,
-                crosswalk_features: stack(&|seq| &seq.crosswalk_features, &[c, q, D_MODEL])?,
-                crosswalk_cur_pos: stack(&|seq| &seq.crosswalk_cur_pos, &[c, D_MODEL])?,
+                lane_features: map_stack(|m| &m.lane_features, &[e, p, D_MODEL])?,
+                lane_cur_pos: map_stack(|m| &m.lane_cur_pos, &[e, D_MODEL])?,
+                crosswalk_features: map_stack(|m| &m.crosswalk_features, &[c, q, D_MODEL])?,
+                crosswalk_cur_pos: map_stack(|m| &m.crosswalk_cur_pos, &[c, D_MODEL])?,
                 fusion_input,
                 agent2map_layers,
             },
