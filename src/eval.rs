@@ -51,7 +51,8 @@ use std::sync::{Arc, Mutex};
 
 /// Every track of `input` as the metrics read it: all states in the global frame (x, y, box
 /// length and width, heading, velocity, validity), the object type from its WOMD code. Fails on
-/// an object type outside WOMD's table.
+/// an object type outside WOMD's table. A state with a non-finite value is invalid (the rule of
+/// [`crate::scene::input`]).
 pub fn eval_tracks(input: &ScenarioInput) -> Result<Vec<EvalTrack>> {
     input
         .tracks
@@ -66,6 +67,7 @@ pub fn eval_tracks(input: &ScenarioInput) -> Result<Vec<EvalTrack>> {
             let states = track
                 .states
                 .iter()
+                .map(|s| if s.is_finite() { *s } else { Default::default() })
                 .map(|s| EvalState {
                     x: s.x,
                     y: s.y,
@@ -104,6 +106,10 @@ pub enum SkipStage {
     Predict,
     /// The metrics rejected the pair's prediction or ground truth.
     Score,
+    /// Not a failure: a documented rule left part of the scenario out (a track state with a
+    /// non-finite value treated as invalid, a map feature with one left out; see
+    /// [`ScenarioInput::warnings`]), and the scenario was still scored.
+    Warning,
 }
 
 impl SkipStage {
@@ -140,6 +146,7 @@ impl std::fmt::Display for SkipStage {
             SkipStage::Pair => "pair",
             SkipStage::Predict => "predict",
             SkipStage::Score => "score",
+            SkipStage::Warning => "warning",
         })
     }
 }
@@ -488,6 +495,14 @@ fn evaluate_record(
             drop(job.bytes);
             shard.counts.scenarios += 1;
             let id = input.scenario_id.clone();
+            skipped.extend(input.warnings().into_iter().map(|warning| Skipped {
+                file: file.clone(),
+                record: Some(job.record),
+                scenario_id: Some(id.clone()),
+                pair: None,
+                stage: SkipStage::Warning,
+                error: warning,
+            }));
             scored = score_scenario(
                 &mut shard.accumulator,
                 &input,

@@ -17,7 +17,8 @@
 //!                   "std_x": [..], "std_y": [..]}, {...agent 1...}]
 //!     }, ...]
 //!   }],
-//!   "errors": [{"pair": "...", "error": "..."}]  // pairs or scenarios that could not be predicted
+//!   "errors": [{"pair": "...", "error": "..."}], // pairs or scenarios that could not be predicted
+//!   "warnings": ["..."]                      // only when a rule for non-finite input applied
 //! }
 //! ```
 //!
@@ -127,6 +128,10 @@ pub struct PredictionFile {
     pub predictions: Vec<PairPrediction>,
     /// Failures.
     pub errors: Vec<PairFailure>,
+    /// Where the scene builder's rules for non-finite input applied
+    /// ([`ScenarioInput::warnings`]); left out of the JSON when empty.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
 fn agent_record(a: &AgentTrajectory) -> AgentRecord {

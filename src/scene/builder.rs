@@ -28,14 +28,24 @@
 //! Valid WOMD input gives the reference's arrays (the golden tests check every shared reference
 //! file). Where the reference crashes or would write meaningless arrays we return an error for
 //! what is affected and build everything else:
-//! - scenario errors ([`select_pairs`]): a current step other than 10, no tracks_to_predict, a
-//!   tracks_to_predict index outside the tracks, an object of interest missing from
-//!   tracks_to_predict (KeyError in the reference), a test-mode tracks_to_predict list that is
-//!   neither 2 entries nor a vehicle first with ≥ 2 entries (IndexError in the reference);
+//! - scenario errors ([`SceneBuilder::new`], [`select_pairs`]): a current step other than 10,
+//!   two tracks with the same id, more of anything than [`crate::limits`] allows (tracks,
+//!   states, tracks to predict, map features, points, lane links, signal steps; more than
+//!   [`crate::limits::MAX_SCENARIO_PAIRS`] pairs; more nearest-boundary-point work than
+//!   [`crate::limits::MAX_BOUNDARY_MATCH_WORK`]), no tracks_to_predict, a tracks_to_predict
+//!   index outside the tracks, an object of interest missing from tracks_to_predict (KeyError
+//!   in the reference), a test-mode tracks_to_predict list that is neither 2 entries nor a
+//!   vehicle first with ≥ 2 entries (IndexError in the reference);
 //! - pair errors ([`SceneBuilder::build`]): a target agent with no valid state at the current
-//!   step, or x exactly 0 there (IndexError in the reference's imputer), a non-terminating lane
-//!   graph search (RecursionError), and whatever [`Scene::new`] rejects in
-//!   [`PairArrays::to_scene`] (non-finite values, an object type outside 0..4, ...).
+//!   step, or x exactly 0 there (IndexError in the reference's imputer), a lane graph search
+//!   deeper than [`crate::limits::MAX_LANE_SEARCH_DEPTH`] (RecursionError in the reference) or
+//!   over its work budget [`crate::limits::MAX_LANE_SEARCH_WORK`], and whatever [`Scene::new`]
+//!   rejects in [`PairArrays::to_scene`] (an overflow to infinity, an object type outside
+//!   0..4, ...).
+//!
+//! Non-finite numbers in the input follow the rules of [`crate::scene::input`]: a track state
+//! with one is treated as invalid, a map feature with one is left out;
+//! [`ScenarioInput::warnings`] lists where they applied.
 //!
 //! Where the reference would raise on a dangling reference we treat the referenced feature as
 //! absent: exit lanes, neighbour lanes and boundaries that are not in the map are skipped, and
@@ -53,7 +63,8 @@ use super::lanes::{
     AgentPose, CROSSWALK_SLOTS, LANE_SEQUENCE_POINTS, LANE_SEQUENCES, agent_crosswalks, agent_lanes,
 };
 use super::map_index::{CROSSWALK_RING_POINTS, LANE_COLUMNS, MapIndex};
-use super::pairs::{AgentPair, PairMode, check_current_time, select_pairs, state_at};
+use super::pairs::{AgentPair, PairMode, select_pairs, state_at};
+use super::validate::check_scenario;
 use super::{
     CROSSWALK_POINTS, FUTURE, GT_DIM, GroundTruth, HISTORY, LANE_POINTS, PREDICTED, Pose,
     STATE_DIM, Scene, SceneArrays, SceneMeta,
@@ -99,12 +110,13 @@ pub struct SceneBuilder<'a> {
 }
 
 impl<'a> SceneBuilder<'a> {
-    /// Indexes the scenario's map (once; shared by every pair).
+    /// Checks the scenario as a whole (current step 10, the limits of [`crate::limits`],
+    /// unique track ids) and indexes its map (once; shared by every pair).
     pub fn new(input: &'a ScenarioInput) -> Result<Self> {
-        check_current_time(input)?;
+        check_scenario(input)?;
         Ok(SceneBuilder {
             input,
-            map: MapIndex::new(input, input.current_time_index),
+            map: MapIndex::new(input, input.current_time_index)?,
         })
     }
 
@@ -137,7 +149,7 @@ impl<'a> SceneBuilder<'a> {
     ///
     /// Errors: a track index outside the scenario; a target agent with no valid state at the
     /// current step, or with x exactly 0 there (the reference's imputer then indexes past the
-    /// history and crashes); a lane graph whose forward search does not terminate.
+    /// history and crashes); a lane graph search over its depth or work limit.
     pub fn build(&self, pair: AgentPair, mode: PairMode) -> Result<PairArrays> {
         let input = self.input;
         let name = pair.file_stem(&input.scenario_id);

@@ -20,6 +20,25 @@
 //!   `tracks` keep track order (ties in distance rankings keep that order).
 //! - The values are kept in the precision WOMD stores them: positions `f64`, the rest of an
 //!   agent state `f32`.
+//!
+//! # What the scene builder refuses, and what it leaves out
+//!
+//! A scenario is refused as a whole (an error naming what is wrong) when it has a current step
+//! other than 10, two tracks with the same id (which one an id or an interacting pair means
+//! would be ambiguous), or more of anything than [`crate::limits`] allows (tracks, states,
+//! tracks to predict, map features, points, lane links, signal steps, pairs).
+//!
+//! Non-finite numbers (NaN, ±∞) are not an error; two rules leave them out, and
+//! [`ScenarioInput::warnings`] names every place a rule applied (the `jam` commands print these
+//! as warnings, `jam eval` lists them among its skipped items):
+//! - **a track state with a non-finite value** (any of x, y, z, heading, velocity, box size) is
+//!   treated as invalid: as if unobserved and all zero, WOMD's convention. A target agent whose
+//!   current state is non-finite therefore has no valid current state (its pairs fail), and a
+//!   neighbour with non-finite coordinates is not chosen as a neighbour;
+//! - **a map feature with a non-finite number** (a lane's, road line's or road edge's polyline
+//!   point or a lane's speed limit, a crosswalk vertex, a stop sign's position, a signal's stop
+//!   point) is left out of the map, as if absent: references to it are dangling and treated as
+//!   absent (see [`crate::scene::builder`]).
 
 use serde::{Deserialize, Serialize};
 
@@ -114,6 +133,36 @@ pub struct MapPoint {
     pub z: f64,
 }
 
+impl TrackState {
+    /// Whether every number of the state is finite; the builder treats a state for which this
+    /// is false as invalid (see the [module docs](self)).
+    pub fn is_finite(&self) -> bool {
+        [self.x, self.y, self.z].iter().all(|v| v.is_finite())
+            && [
+                self.heading,
+                self.vx,
+                self.vy,
+                self.length,
+                self.width,
+                self.height,
+            ]
+            .iter()
+            .all(|v| v.is_finite())
+    }
+}
+
+impl MapPoint {
+    /// Whether x, y and z are finite.
+    pub fn is_finite(&self) -> bool {
+        self.x.is_finite() && self.y.is_finite() && self.z.is_finite()
+    }
+}
+
+/// Whether every point of `points` is finite.
+pub(crate) fn all_finite(points: &[MapPoint]) -> bool {
+    points.iter().all(MapPoint::is_finite)
+}
+
 /// WOMD `LaneCenter.LaneType` values.
 pub mod lane_type {
     /// Undefined.
@@ -152,6 +201,14 @@ pub struct Lane {
     pub left_neighbors: Vec<LaneNeighbor>,
     /// Adjacent lanes on the right.
     pub right_neighbors: Vec<LaneNeighbor>,
+}
+
+impl Lane {
+    /// Whether its polyline and speed limit are finite; the builder leaves out a lane for which
+    /// this is false (see the [module docs](self)).
+    pub fn is_finite(&self) -> bool {
+        self.speed_limit_mph.is_finite() && all_finite(&self.polyline)
+    }
 }
 
 /// A stretch `[lane_start_index, lane_end_index]` (inclusive, indices into the lane's

@@ -9,7 +9,9 @@
 
 use super::geometry::{nearest_index, point_polyline_distance, polygons_intersect, resample_index};
 use super::map_index::{CROSSWALK_RING_POINTS, LANE_COLUMNS, MapIndex};
-use crate::error::{Error, Result};
+use crate::error::Result;
+use crate::limits::{MAX_LANE_SEARCH_DEPTH, MAX_LANE_SEARCH_WORK, check};
+use std::collections::HashMap;
 
 /// Lane sequences kept per agent.
 pub const LANE_SEQUENCES: usize = 6;
@@ -21,10 +23,6 @@ const LANE_CACHE_POINTS: usize = 500;
 const FORWARD_POINTS: usize = 300;
 /// Crosswalks kept per agent.
 pub const CROSSWALK_SLOTS: usize = 4;
-/// Guard against cyclic lane graphs of empty lanes (Python would hit its recursion limit).
-const MAX_SEARCH_DEPTH: usize = 1000;
-/// Guard against a combinatorial explosion of forward sequences.
-const MAX_SEQUENCES: usize = 10_000;
 
 /// The agent as the map search sees it: its raw (float32) state at the current step.
 #[derive(Clone, Copy, Debug)]
@@ -48,21 +46,33 @@ impl AgentPose {
 /// Lanes chosen as starting points, with the polyline index each starts from, in the order the
 /// reference's dict holds them (insertion order; an update keeps the position).
 #[derive(Default)]
-struct StartLanes(Vec<(usize, usize)>);
+struct StartLanes {
+    /// (lane, start) in insertion order.
+    entries: Vec<(usize, usize)>,
+    /// Lane → its position in `entries`.
+    position: HashMap<usize, usize>,
+}
 
 impl StartLanes {
     fn get(&self, lane: usize) -> Option<usize> {
-        self.0.iter().find(|(l, _)| *l == lane).map(|&(_, s)| s)
+        self.position.get(&lane).map(|&i| self.entries[i].1)
     }
 
     fn contains(&self, lane: usize) -> bool {
-        self.get(lane).is_some()
+        self.position.contains_key(&lane)
+    }
+
+    fn is_empty(&self) -> bool {
+        self.entries.is_empty()
     }
 
     fn set(&mut self, lane: usize, start: usize) {
-        match self.0.iter_mut().find(|(l, _)| *l == lane) {
-            Some(entry) => entry.1 = start,
-            None => self.0.push((lane, start)),
+        match self.position.get(&lane) {
+            Some(&i) => self.entries[i].1 = start,
+            None => {
+                self.position.insert(lane, self.entries.len());
+                self.entries.push((lane, start));
+            }
         }
     }
 }
@@ -87,7 +97,7 @@ fn reference_lanes(map: &MapIndex, agent: &AgentPose) -> StartLanes {
                     found.set(lane, 0);
                 }
             }
-            if !found.0.is_empty() {
+            if !found.is_empty() {
                 break;
             }
         }
@@ -104,7 +114,7 @@ fn reference_lanes(map: &MapIndex, agent: &AgentPose) -> StartLanes {
                     found.set(lane, k);
                 }
             }
-            if !found.0.is_empty() {
+            if !found.is_empty() {
                 break;
             }
         }
@@ -117,7 +127,7 @@ fn reference_lanes(map: &MapIndex, agent: &AgentPose) -> StartLanes {
 /// nearest the agent.
 fn neighbor_lanes(map: &MapIndex, agent: &AgentPose, reference: &StartLanes) -> StartLanes {
     let mut found = StartLanes::default();
-    for &(lane, start) in &reference.0 {
+    for &(lane, start) in &reference.entries {
         let lane = &map.lanes[lane];
         let start = start as i64;
         for side in [&lane.left_neighbors, &lane.right_neighbors] {
@@ -140,34 +150,58 @@ fn neighbor_lanes(map: &MapIndex, agent: &AgentPose, reference: &StartLanes) -> 
     found
 }
 
-/// Depth-first extension of `lane` along exit lanes until a path holds more than 300 points;
-/// appends every path (root first) to `out`.
-fn forward_sequences(
-    map: &MapIndex,
-    lane: usize,
-    points: usize,
-    depth: usize,
-    prefix: &mut Vec<usize>,
-    out: &mut Vec<Vec<usize>>,
-) -> Result<()> {
-    if depth > MAX_SEARCH_DEPTH || out.len() > MAX_SEQUENCES {
-        return Err(Error::Invalid(format!(
-            "lane graph search from lane {} does not terminate (cyclic graph of empty lanes?)",
-            map.lanes[lane].id
-        )));
+/// The lane-sequence search of one agent, with its work count (see [`MAX_LANE_SEARCH_WORK`]).
+struct Search<'m> {
+    map: &'m MapIndex,
+    work: u64,
+}
+
+impl Search<'_> {
+    /// Counts `n` units of work done from `lane`; an error once over the budget.
+    fn charge(&mut self, n: usize, lane: usize) -> Result<()> {
+        self.work += n as u64;
+        check(
+            "MAX_LANE_SEARCH_WORK",
+            MAX_LANE_SEARCH_WORK,
+            "lane-sequence search work (lanes visited and compared)",
+            format_args!("lane graph search from lane {}", self.map.lanes[lane].id),
+            self.work,
+        )
     }
-    prefix.push(lane);
-    let exits = &map.lanes[lane].exits;
-    if points > FORWARD_POINTS || exits.is_empty() {
-        out.push(prefix.clone());
-    } else {
-        for &child in exits {
-            let child_points = points + map.lanes[child].xy.len();
-            forward_sequences(map, child, child_points, depth + 1, prefix, out)?;
+
+    /// Depth-first extension of `lane` along exit lanes until a path holds more than 300
+    /// points; appends every path (root first) to `out`. Each lane visited and each lane of a
+    /// finished path count as one unit of work.
+    fn forward(
+        &mut self,
+        lane: usize,
+        points: usize,
+        prefix: &mut Vec<usize>,
+        out: &mut Vec<Vec<usize>>,
+    ) -> Result<()> {
+        let map = self.map;
+        check(
+            "MAX_LANE_SEARCH_DEPTH",
+            MAX_LANE_SEARCH_DEPTH,
+            "lanes on one path of the lane-sequence search (a cycle of empty lanes?)",
+            format_args!("lane graph search from lane {}", map.lanes[lane].id),
+            prefix.len() as u64,
+        )?;
+        self.charge(1, lane)?;
+        prefix.push(lane);
+        let exits = &map.lanes[lane].exits;
+        if points > FORWARD_POINTS || exits.is_empty() {
+            self.charge(prefix.len(), lane)?;
+            out.push(prefix.clone());
+        } else {
+            for &child in exits {
+                let child_points = points + map.lanes[child].xy.len();
+                self.forward(child, child_points, prefix, out)?;
+            }
         }
+        prefix.pop();
+        Ok(())
     }
-    prefix.pop();
-    Ok(())
 }
 
 /// Whether every element of sorted `b` is in sorted `a`.
@@ -178,8 +212,12 @@ fn sorted_subset(b: &[usize], a: &[usize]) -> bool {
 
 /// The reference's `remove_overlapping_lane_seq`: for each sequence i not yet marked
 /// redundant, mark every other sequence j that overlaps it — the same lanes after the first,
-/// or j's lanes a subset of i's.
-fn remove_overlapping(sequences: Vec<Vec<usize>>) -> Vec<Vec<usize>> {
+/// or j's lanes a subset of i's. Each pair compared costs the lengths of both sequences in
+/// `search`'s work.
+fn remove_overlapping(
+    search: &mut Search<'_>,
+    sequences: Vec<Vec<usize>>,
+) -> Result<Vec<Vec<usize>>> {
     let sets: Vec<Vec<usize>> = sequences
         .iter()
         .map(|s| {
@@ -195,38 +233,43 @@ fn remove_overlapping(sequences: Vec<Vec<usize>>) -> Vec<Vec<usize>> {
             if redundant[i] || i == j {
                 continue;
             }
+            search.charge(sequences[i].len() + sequences[j].len(), sequences[i][0])?;
             if sequences[i][1..] == sequences[j][1..] || sorted_subset(&sets[j], &sets[i]) {
                 redundant[j] = true;
             }
         }
     }
-    sequences
+    Ok(sequences
         .into_iter()
         .zip(redundant)
         .filter_map(|(s, r)| (!r).then_some(s))
-        .collect()
+        .collect())
 }
 
 /// `map_lanes[agent]` before normalization: `[6 × 300 × 17]` flat, float32.
+///
+/// Fails when the lane-sequence search goes deeper than [`MAX_LANE_SEARCH_DEPTH`] lanes or
+/// takes more than [`MAX_LANE_SEARCH_WORK`] (a lane graph whose paths explode).
 pub fn agent_lanes(map: &MapIndex, agent: &AgentPose) -> Result<Vec<f32>> {
     let mut starts = reference_lanes(map, agent);
+    let mut search = Search { map, work: 0 };
     let mut sequences = Vec::new();
     let mut prefix = Vec::new();
-    for &(lane, start) in &starts.0 {
+    for &(lane, start) in &starts.entries {
         let points = map.lanes[lane].xy.len() - start;
-        forward_sequences(map, lane, points, 0, &mut prefix, &mut sequences)?;
+        search.forward(lane, points, &mut prefix, &mut sequences)?;
     }
     if agent.object_type != 2 {
         let neighbors = neighbor_lanes(map, agent, &starts);
-        for &(lane, start) in &neighbors.0 {
+        for &(lane, start) in &neighbors.entries {
             let points = map.lanes[lane].xy.len() - start;
-            forward_sequences(map, lane, points, 0, &mut prefix, &mut sequences)?;
+            search.forward(lane, points, &mut prefix, &mut sequences)?;
         }
-        for (lane, start) in neighbors.0 {
+        for (lane, start) in neighbors.entries {
             starts.set(lane, start);
         }
     }
-    let sequences = remove_overlapping(sequences);
+    let sequences = remove_overlapping(&mut search, sequences)?;
 
     let stride = LANE_SEQUENCE_POINTS * LANE_COLUMNS;
     let mut out = vec![0f32; LANE_SEQUENCES * stride];

@@ -20,8 +20,10 @@ pub mod input;
 mod json;
 pub mod lanes;
 pub mod map_index;
+mod nearest;
 mod npz;
 pub mod pairs;
+mod validate;
 
 pub use builder::{PairArrays, SceneBuilder};
 pub use input::ScenarioInput;

@@ -2,6 +2,7 @@
 
 use super::input::{ScenarioInput, TrackState};
 use crate::error::{Error, Result};
+use crate::limits::{MAX_SCENARIO_PAIRS, check};
 use crate::scene::HISTORY;
 use serde::{Deserialize, Serialize};
 
@@ -36,12 +37,14 @@ impl AgentPair {
     }
 }
 
-/// The state of `track` at `step`, all zero (invalid) where the track has no such step.
+/// The state of `track` at `step`, all zero (invalid) where the track has no such step or the
+/// state has a non-finite value (the rule of [`crate::scene::input`]).
 pub(crate) fn state_at(input: &ScenarioInput, track: usize, step: usize) -> TrackState {
     input
         .tracks
         .get(track)
         .and_then(|t| t.states.get(step))
+        .filter(|s| s.is_finite())
         .copied()
         .unwrap_or_default()
 }
@@ -71,12 +74,13 @@ pub(crate) fn check_current_time(input: &ScenarioInput) -> Result<()> {
 /// The pairs of a scenario, in the reference's order.
 ///
 /// Errors for the whole scenario (the reference raises or writes nothing): a current step
-/// other than 10, no
-/// tracks_to_predict, a tracks_to_predict index outside `tracks`, an object of interest that is
+/// other than 10, a scenario over the limits or with a repeated track id (see
+/// [`crate::scene::input`]), no tracks_to_predict, a tracks_to_predict index outside `tracks`, an object of interest that is
 /// not among the tracks to predict, and, in test mode, a tracks_to_predict list the reference's
-/// test path cannot handle (it needs 2 entries, or at least 2 when the first is a vehicle).
+/// test path cannot handle (it needs 2 entries, or at least 2 when the first is a vehicle),
+/// and more pairs than [`MAX_SCENARIO_PAIRS`].
 pub fn select_pairs(input: &ScenarioInput, mode: PairMode) -> Result<Vec<AgentPair>> {
-    check_current_time(input)?;
+    super::validate::check_scenario(input)?;
     let id = &input.scenario_id;
     let to_predict = &input.tracks_to_predict;
     if to_predict.is_empty() {
@@ -109,7 +113,7 @@ pub fn select_pairs(input: &ScenarioInput, mode: PairMode) -> Result<Vec<AgentPa
     }
     match mode {
         PairMode::Test => test_pair(input, to_predict).map(|p| vec![p]),
-        PairMode::Training => Ok(training_pairs(input, to_predict, &interest)),
+        PairMode::Training => training_pairs(input, to_predict, &interest),
     }
 }
 
@@ -139,14 +143,29 @@ fn test_pair(input: &ScenarioInput, to_predict: &[usize]) -> Result<AgentPair> {
 
 /// Training mode: for each track to predict, the interest pairs with the other objects of
 /// interest, then the nearest other tracks to predict up to a budget of 2 (a single track to
-/// predict pairs with its 2 nearest valid tracks instead).
+/// predict pairs with its 2 nearest valid tracks instead). More than [`MAX_SCENARIO_PAIRS`]
+/// pairs is an error, raised as soon as the count passes it.
 fn training_pairs(
     input: &ScenarioInput,
     to_predict: &[usize],
     interest: &[usize],
-) -> Vec<AgentPair> {
+) -> Result<Vec<AgentPair>> {
     let current = input.current_time_index;
+    let mut is_interest = vec![false; input.tracks.len()];
+    for &i in interest {
+        is_interest[i] = true;
+    }
     let mut pairs = Vec::new();
+    let push = |pairs: &mut Vec<AgentPair>, pair: AgentPair| {
+        pairs.push(pair);
+        check(
+            "MAX_SCENARIO_PAIRS",
+            MAX_SCENARIO_PAIRS,
+            "agent pairs (training mode)",
+            format_args!("scenario {}", input.scenario_id),
+            pairs.len() as u64,
+        )
+    };
     for &ego in to_predict {
         let ego_state = state_at(input, ego, current);
         let mut budget: isize = 2;
@@ -163,11 +182,14 @@ fn training_pairs(
                 if other == ego {
                     continue;
                 }
-                if interest.contains(&other) && interest.contains(&ego) {
-                    pairs.push(AgentPair {
-                        agents: [ego, other],
-                        interest: true,
-                    });
+                if is_interest[other] && is_interest[ego] {
+                    push(
+                        &mut pairs,
+                        AgentPair {
+                            agents: [ego, other],
+                            interest: true,
+                        },
+                    )?;
                     budget -= 1;
                     continue;
                 }
@@ -182,10 +204,15 @@ fn training_pairs(
         } else {
             candidates.len().saturating_sub(budget.unsigned_abs())
         };
-        pairs.extend(candidates[..keep].iter().map(|&(other, _)| AgentPair {
-            agents: [ego, other],
-            interest: false,
-        }));
+        for &(other, _) in &candidates[..keep] {
+            push(
+                &mut pairs,
+                AgentPair {
+                    agents: [ego, other],
+                    interest: false,
+                },
+            )?;
+        }
     }
-    pairs
+    Ok(pairs)
 }

@@ -11,6 +11,7 @@
 
 pub mod proto;
 pub mod tfrecord;
+mod wire;
 
 use crate::error::{Error, Result};
 use crate::scene::input::{
@@ -22,7 +23,13 @@ use std::path::{Path, PathBuf};
 pub use tfrecord::TfRecordReader;
 
 /// Decodes one serialized `Scenario` proto. `source` names it in errors (file and record).
+///
+/// The counts of its repeated fields (tracks, states, map features, points, links, signals,
+/// tracks to predict) are checked against [`crate::limits`] on the wire, before anything is
+/// decoded; a count over its limit is an [`Error::Limit`] naming the limit, the record and the
+/// track or feature.
 pub fn decode_scenario(bytes: &[u8], source: &str) -> Result<ScenarioInput> {
+    wire::check_scenario_counts(bytes, source)?;
     let scenario = proto::Scenario::decode(bytes)
         .map_err(|e| Error::Invalid(format!("{source}: not a WOMD Scenario proto: {e}")))?;
     if scenario.scenario_id.is_empty() && scenario.tracks.is_empty() {
@@ -33,9 +40,10 @@ pub fn decode_scenario(bytes: &[u8], source: &str) -> Result<ScenarioInput> {
     Ok(ScenarioInput::from(scenario))
 }
 
-/// Streams the scenarios of a TFRecord file, one record at a time. A framing or checksum error
-/// ends the stream (after being yielded once); a record that does not decode yields an error
-/// and the stream goes on with the next record.
+/// Streams the scenarios of a TFRecord file, one record at a time. A broken framing (length
+/// checksum mismatch, truncation) ends the stream after being yielded once; a record that is
+/// skipped (data checksum mismatch, over [`crate::limits::MAX_TFRECORD_RECORD_BYTES`]) or does
+/// not decode yields an error naming it, and the stream goes on with the next record.
 pub fn read_scenarios(
     path: impl AsRef<Path>,
 ) -> Result<impl Iterator<Item = Result<ScenarioInput>>> {

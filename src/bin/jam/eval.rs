@@ -2,7 +2,7 @@
 
 use crate::predict::DEFAULT_WEIGHTS;
 use indicatif::{ProgressBar, ProgressStyle};
-use jam::eval::{EvalEvent, EvalOptions, check_inputs, evaluate_files};
+use jam::eval::{EvalEvent, EvalOptions, SkipStage, check_inputs, evaluate_files};
 use jam::metrics::MotionMetricsConfig;
 use jam::{Error, Predictor, Result};
 use std::io::IsTerminal;
@@ -94,7 +94,10 @@ pub fn run(args: Args) -> Result<()> {
                 p.skipped += skipped.len() as u64;
                 bar.suspend(|| {
                     for s in skipped {
-                        eprintln!("skipped: {s}");
+                        match s.stage {
+                            SkipStage::Warning => eprintln!("warning: {s}"),
+                            _ => eprintln!("skipped: {s}"),
+                        }
                     }
                 });
             }

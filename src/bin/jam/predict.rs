@@ -76,7 +76,10 @@ pub fn run(args: Args) -> Result<()> {
             PairMode::Training
         };
         for scenario in jam::womd::read_scenarios(path)? {
-            let pairs = scenario.and_then(|s| scenario_pairs(&s, mode));
+            let pairs = scenario.and_then(|s| {
+                file.warnings.extend(s.warnings());
+                scenario_pairs(&s, mode)
+            });
             let pairs = match pairs {
                 Ok(p) => p,
                 Err(e) => {
@@ -140,6 +143,9 @@ pub fn run(args: Args) -> Result<()> {
             );
         }
         None => println!("{json}"),
+    }
+    for warning in &file.warnings {
+        eprintln!("warning: {warning}");
     }
     for failure in &file.errors {
         eprintln!("error: {}: {}", failure.pair, failure.error);

@@ -18,8 +18,10 @@ pub struct Args {
     pub test_mode: bool,
 }
 
-/// Runs `jam preprocess`. Errors for one pair or one scenario are reported on stderr and the
-/// others are still written; the command fails when anything failed.
+/// Runs `jam preprocess`. Errors for one record, scenario or pair (a record skipped for a bad
+/// checksum included) are reported on stderr and the others are still written; the command
+/// fails when anything failed. Warnings (the builder's rules for non-finite values) are
+/// reported on stderr and do not fail it.
 pub fn run(args: Args) -> Result<()> {
     let mode = if args.test_mode {
         PairMode::Test
@@ -30,7 +32,12 @@ pub fn run(args: Args) -> Result<()> {
     let (mut written, mut failed) = (0usize, 0usize);
     for scenario in jam::womd::read_scenarios(&args.scenario)? {
         let scenario = match scenario {
-            Ok(s) => s,
+            Ok(s) => {
+                for warning in s.warnings() {
+                    eprintln!("warning: {warning}");
+                }
+                s
+            }
             Err(e) => {
                 eprintln!("error: {e}");
                 failed += 1;

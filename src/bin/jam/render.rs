@@ -126,7 +126,12 @@ impl Painter {
         };
         for scenario in scenarios {
             match scenario {
-                Ok(scenario) => self.scenario(&scenario, mode),
+                Ok(scenario) => {
+                    for warning in scenario.warnings() {
+                        eprintln!("warning: {warning}");
+                    }
+                    self.scenario(&scenario, mode)
+                }
                 Err(e) => self.fail(None, &e),
             }
         }
