@@ -67,7 +67,13 @@ pub fn eval_tracks(input: &ScenarioInput) -> Result<Vec<EvalTrack>> {
             let states = track
                 .states
                 .iter()
-                .map(|s| if s.is_finite() { *s } else { Default::default() })
+                .map(|s| {
+                    if s.is_finite() {
+                        *s
+                    } else {
+                        Default::default()
+                    }
+                })
                 .map(|s| EvalState {
                     x: s.x,
                     y: s.y,

@@ -126,30 +126,22 @@ impl<R: Read> TfRecordReader<R> {
             "MAX_TFRECORD_RECORD_BYTES",
             MAX_TFRECORD_RECORD_BYTES,
             "record length (bytes)",
-            format!(
-                "{}: {} (skipped; reading goes on)",
-                self.path.display(),
-                self.record_name(start)
-            ),
+            format!("{}: {}", self.path.display(), self.record_name(start)),
             len,
         );
         if let Err(limit) = within_limit {
             // The length is intact, so the next record starts after this one's data and data
-            // checksum: stream past them without keeping them.
-            let skipped =
-                std::io::copy(&mut (&mut self.reader).take(len + 4), &mut std::io::sink())
-                    .map_err(|e| Failure::Fatal(Error::io(&self.path, e)))?;
+            // checksum: stream past them without keeping them. If the file ends first, the
+            // stream ends with this error.
+            let want = len.saturating_add(4);
+            let skipped = std::io::copy(&mut (&mut self.reader).take(want), &mut std::io::sink())
+                .map_err(|e| Failure::Fatal(Error::io(&self.path, e)))?;
             self.offset += skipped;
-            if skipped < len + 4 {
-                return Err(Failure::Fatal(self.error(
-                    start,
-                    format!(
-                        "truncated data: {skipped} of {} bytes before end of file",
-                        len + 4
-                    ),
-                )));
-            }
-            return Err(Failure::Skipped(limit));
+            return Err(if skipped < want {
+                Failure::Fatal(limit)
+            } else {
+                Failure::Skipped(limit)
+            });
         }
 
         // `take` + `read_to_end` grows the buffer as bytes arrive, so a length that the file
