@@ -693,4 +693,17 @@ fn preprocess_and_predict_warn_and_go_on() {
     assert_eq!(file.warnings.len(), 1);
     assert!(file.warnings[0].contains("track id 9"));
     assert!(stderr.contains("warning: scenario nan"), "{stderr}");
+
+    let pictures = dir.path().join("png");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_jam"))
+        .args(["render", "--scenario"])
+        .arg(&path)
+        .args(["--test-mode", "--no-predict", "--out"])
+        .arg(&pictures)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{stderr}");
+    assert!(stderr.contains("warning: scenario nan"), "{stderr}");
+    assert_eq!(std::fs::read_dir(&pictures).unwrap().count(), 2, "{stderr}");
 }
