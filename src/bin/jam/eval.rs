@@ -3,7 +3,9 @@
 use crate::predict::DEFAULT_WEIGHTS;
 use indicatif::{ProgressBar, ProgressStyle};
 use jam::eval::stats::{EvalStats, weights_fingerprint};
-use jam::eval::{EvalEvent, EvalOptions, EvalSummary, RecordShard, check_inputs, evaluate_files};
+use jam::eval::{
+    EvalEvent, EvalOptions, EvalSummary, RecordShard, SkipStage, check_inputs, evaluate_files,
+};
 use jam::metrics::MotionMetricsConfig;
 use jam::{Error, Predictor, Result};
 use std::io::IsTerminal;
@@ -116,7 +118,10 @@ pub fn run(args: Args) -> Result<()> {
                 p.skipped += skipped.len() as u64;
                 bar.suspend(|| {
                     for s in skipped {
-                        eprintln!("skipped: {s}");
+                        match s.stage {
+                            SkipStage::Warning => eprintln!("warning: {s}"),
+                            _ => eprintln!("skipped: {s}"),
+                        }
                     }
                 });
             }
