@@ -53,6 +53,21 @@ impl Predictor {
         })
     }
 
+    /// Loads weights from safetensors bytes in memory (as [`Predictor::from_safetensors`]);
+    /// errors name the source `<memory buffer>`.
+    pub fn from_safetensors_buffer(bytes: &[u8], device: &Device) -> Result<Self> {
+        let weights = crate::model::weights::Weights::from_safetensors_bytes(
+            bytes,
+            Path::new("<memory buffer>"),
+            DType::F32,
+            device,
+        )?;
+        Ok(Predictor {
+            model: Jam::new(weights)?,
+            device: device.clone(),
+        })
+    }
+
     /// Loads `.pth`/`.pt`/`.ckpt`/`.bin` files as checkpoints and everything else as
     /// safetensors; computes in f32.
     pub fn load(path: impl AsRef<Path>, device: &Device) -> Result<Self> {

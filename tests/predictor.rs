@@ -110,6 +110,21 @@ fn golden_predictor_womd() {
     check_predictor(&predictor, "golden/womd_ee519cf571686d19.safetensors");
 }
 
+/// Weights read from memory predict as the reference does; unreadable bytes name the buffer.
+#[test]
+fn golden_predictor_from_buffer() {
+    let Some(w) = fixture("golden/jam_paper.safetensors") else {
+        return;
+    };
+    let bytes = std::fs::read(&w).unwrap();
+    let predictor = Predictor::from_safetensors_buffer(&bytes, &Device::Cpu).unwrap();
+    check_predictor(&predictor, "golden/womd_ee519cf571686d19.safetensors");
+    match Predictor::from_safetensors_buffer(b"not safetensors", &Device::Cpu) {
+        Ok(_) => panic!("garbage bytes loaded as weights"),
+        Err(e) => assert!(e.to_string().contains("<memory buffer>"), "{e}"),
+    }
+}
+
 /// The reference training checkpoint loads and computes exactly what the safetensors file does.
 #[test]
 fn golden_checkpoint_matches_safetensors() {

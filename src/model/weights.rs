@@ -46,8 +46,18 @@ impl Weights {
     /// Reads a safetensors file (f32, f16 or bf16 weights).
     pub fn from_safetensors(path: &Path, dtype: DType, device: &Device) -> Result<Self> {
         let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-        let tensors = candle_core::safetensors::load_buffer(&bytes, &Device::Cpu)
-            .map_err(|e| Error::format(path, format!("not a readable safetensors file: {e}")))?;
+        Self::from_safetensors_bytes(&bytes, path, dtype, device)
+    }
+
+    /// Reads safetensors bytes (f32, f16 or bf16 weights); `source` names them in errors.
+    pub fn from_safetensors_bytes(
+        bytes: &[u8],
+        source: &Path,
+        dtype: DType,
+        device: &Device,
+    ) -> Result<Self> {
+        let tensors = candle_core::safetensors::load_buffer(bytes, &Device::Cpu)
+            .map_err(|e| Error::format(source, format!("not a readable safetensors file: {e}")))?;
         Self::from_tensors(tensors, dtype, device)
     }
 

@@ -1,0 +1,148 @@
+//! Loading, freeing and describing a predictor.
+
+use crate::ffi::{Out, arg, free_handle, into_handle, path, slice};
+use crate::status::{Failure, JamStatus, boundary};
+use candle_core::Device;
+use std::ffi::{c_char, c_void};
+
+/// Seconds between two steps: the model's 10 Hz, as a double (`jam::modes::STEP_SECONDS` is
+/// the same value in f32; a unit test checks it).
+const STEP_SECONDS: f64 = 0.1;
+
+/// A loaded JAM model (opaque). Immutable once loaded: any number of threads may predict with
+/// the same `const JamPredictor *` at the same time. Free it with `jam_predictor_free`, after
+/// every call that uses it has returned.
+pub struct JamPredictor {
+    pub(crate) inner: jam_core::Predictor,
+}
+
+/// A predictor's configuration, read from its weights.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct JamModelConfig {
+    /// K: scene-level joint modes per prediction (paper: 6).
+    pub joint_modes: usize,
+    /// M: stage-1 marginal proposals per agent (paper: 64).
+    pub marginal_modes: usize,
+    /// T: predicted steps per trajectory (paper: 80).
+    pub future_steps: usize,
+    /// Seconds between two predicted steps, and between two history steps (0.1).
+    pub step_seconds: f64,
+    /// History steps the model reads up to and including the current step (11).
+    pub history_steps: usize,
+    /// Layers of the encoder's scene transformer (paper: 6).
+    pub encoder_layers: usize,
+}
+
+/// Loads a predictor from a weights file: a `.pth`, `.pt`, `.ckpt` or `.bin` file is read as a
+/// reference PyTorch training checkpoint (tensors under `model_states`, `module.` prefixes), any
+/// other file as safetensors with the reference's key names (f32, f16 or bf16; the model
+/// computes in f32).
+///
+/// On success `*out` receives a new predictor, owned by the caller (free it with
+/// `jam_predictor_free`). Errors: `JAM_ERROR_NULL_ARGUMENT` (`path` or `out`),
+/// `JAM_ERROR_WEIGHTS` (missing or unreadable file, missing or misshapen weights).
+///
+/// # Safety
+/// `path` is NULL or a NUL-terminated string (bytes of a file name); `out` is NULL or points
+/// to writable memory for a pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn jam_predictor_load(
+    path: *const c_char,
+    out: *mut *mut JamPredictor,
+) -> JamStatus {
+    boundary(|| {
+        // SAFETY: the caller's contract for `path`.
+        let path = unsafe { self::path(path, "path") }?;
+        let out = Out::new(out, "out")?;
+        let inner = jam_core::Predictor::load(&path, &Device::Cpu).map_err(Failure::weights)?;
+        // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
+        unsafe { out.write(into_handle(JamPredictor { inner })) };
+        Ok(())
+    })
+}
+
+/// Loads a predictor from safetensors bytes in memory (reference key names; f32, f16 or bf16).
+/// The bytes are copied: the buffer may be freed when the call returns. A PyTorch checkpoint
+/// in memory is refused with `JAM_ERROR_WEIGHTS` (load it from a path, or convert it once with
+/// `jam export-weights`).
+///
+/// On success `*out` receives a new predictor, owned by the caller. Errors:
+/// `JAM_ERROR_NULL_ARGUMENT` (`data` with `len` > 0, or `out`), `JAM_ERROR_WEIGHTS`.
+///
+/// # Safety
+/// `data` is NULL or points to `len` readable bytes; `out` is NULL or points to writable
+/// memory for a pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn jam_predictor_load_buffer(
+    data: *const c_void,
+    len: usize,
+    out: *mut *mut JamPredictor,
+) -> JamStatus {
+    boundary(|| {
+        // SAFETY: the caller's contract for `data` and `len`.
+        let bytes = unsafe { slice(data.cast::<u8>(), len, "data") }?;
+        let out = Out::new(out, "out")?;
+        if bytes.starts_with(b"PK\x03\x04") {
+            return Err(Failure::weights(jam_core::Error::format(
+                "<memory buffer>",
+                "this is a PyTorch checkpoint (a zip archive); load it from its path with \
+                 jam_predictor_load, or convert it to safetensors with `jam export-weights`",
+            )));
+        }
+        let inner = jam_core::Predictor::from_safetensors_buffer(bytes, &Device::Cpu)
+            .map_err(Failure::weights)?;
+        // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
+        unsafe { out.write(into_handle(JamPredictor { inner })) };
+        Ok(())
+    })
+}
+
+/// Frees a predictor and sets `*predictor` to NULL. `predictor` NULL or `*predictor` NULL is a
+/// no-op (`JAM_OK`). No call may be using the predictor, on any thread.
+///
+/// # Safety
+/// `predictor` is NULL or points to a pointer that is NULL or came from `jam_predictor_load*`
+/// and has not been freed.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn jam_predictor_free(predictor: *mut *mut JamPredictor) -> JamStatus {
+    // SAFETY: the caller's contract for `predictor`.
+    boundary(|| unsafe { free_handle(predictor, "predictor") })
+}
+
+/// Writes the predictor's configuration to `*out`. Errors: `JAM_ERROR_NULL_ARGUMENT`.
+///
+/// # Safety
+/// `predictor` is NULL or a live predictor; `out` is NULL or points to a writable
+/// `JamModelConfig`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn jam_predictor_config(
+    predictor: *const JamPredictor,
+    out: *mut JamModelConfig,
+) -> JamStatus {
+    boundary(|| {
+        // SAFETY: the caller's contract for `predictor`.
+        let predictor = unsafe { arg(predictor, "predictor") }?;
+        let out = Out::new(out, "out")?;
+        let c = predictor.inner.config();
+        let config = JamModelConfig {
+            joint_modes: c.joint_modes,
+            marginal_modes: c.marginal_modes,
+            future_steps: c.future_len,
+            step_seconds: STEP_SECONDS,
+            history_steps: jam_core::scene::HISTORY,
+            encoder_layers: c.encoder_layers,
+        };
+        // SAFETY: `out` points to a writable `JamModelConfig` (the caller's contract).
+        unsafe { out.write(config) };
+        Ok(())
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn step_seconds_is_the_cores() {
+        assert_eq!(super::STEP_SECONDS as f32, jam_core::modes::STEP_SECONDS);
+    }
+}

@@ -1,0 +1,401 @@
+//! The C API from the other side: C and C++ programs (in `tests/c`) compiled with the system's
+//! compilers against `libjam.a` / `libjam.so`, and run: against the reference model's outputs,
+//! with misuse, from many threads, under AddressSanitizer and valgrind.
+
+mod common;
+
+use candle_core::{Device, Tensor};
+use common::{Link, build_c, build_cxx, fixture, require_tool, run, shipped};
+use jam_core::scene::input::ScenarioInput;
+use std::collections::HashMap;
+use std::ffi::OsStr;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// The shipped test weights (present on a fresh clone).
+fn shipped_weights() -> std::path::PathBuf {
+    shipped("weights/jam_paper_f16.safetensors")
+}
+
+/// The shipped example scene.
+fn shipped_scene() -> std::path::PathBuf {
+    shipped("examples/intersection.json")
+}
+
+fn os(p: &Path) -> &OsStr {
+    p.as_os_str()
+}
+
+fn load_tensors(path: &Path) -> HashMap<String, Tensor> {
+    candle_core::safetensors::load(path, &Device::Cpu)
+        .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+fn flat(t: &Tensor) -> Vec<f32> {
+    t.flatten_all().unwrap().to_vec1::<f32>().unwrap()
+}
+
+/// Appends `golden NAME N values` (or `input ...`) records: floats in their shortest
+/// round-trip form.
+fn write_floats(out: &mut String, record: &str, name: &str, values: &[f32]) {
+    write!(out, "{record} {name} {}", values.len()).unwrap();
+    for v in values {
+        write!(out, " {v}").unwrap();
+    }
+    out.push('\n');
+}
+
+fn write_points(out: &mut String, points: &[jam_core::scene::input::MapPoint]) {
+    for p in points {
+        write!(out, " {} {} {}", p.x, p.y, p.z).unwrap();
+    }
+}
+
+/// The scenario as the plain-number file `tests/c/support.c` reads (its format is described
+/// there): every track with all its states, the map, the current signal states.
+fn scenario_text(input: &ScenarioInput) -> String {
+    let mut out = String::new();
+    writeln!(out, "id {}", input.scenario_id).unwrap();
+    for t in &input.tracks {
+        writeln!(
+            out,
+            "track {} {} {} {}",
+            t.id,
+            t.object_type,
+            t.states.len(),
+            input.current_time_index
+        )
+        .unwrap();
+        for s in &t.states {
+            writeln!(
+                out,
+                "{} {} {} {} {} {} {} {} {} {}",
+                s.x,
+                s.y,
+                s.z,
+                s.heading,
+                s.vx,
+                s.vy,
+                s.length,
+                s.width,
+                s.height,
+                u8::from(s.valid)
+            )
+            .unwrap();
+        }
+    }
+    for l in &input.lanes {
+        write!(
+            out,
+            "lane {} {} {} {} {} {} {} {} {} {} {}",
+            l.id,
+            l.lane_type,
+            // The C API takes m/s; WOMD stores mph (converted by the reference's 2.237).
+            l.speed_limit_mph / 2.237,
+            u8::from(l.interpolating),
+            l.polyline.len(),
+            l.entry_lanes.len(),
+            l.exit_lanes.len(),
+            l.left_boundaries.len(),
+            l.right_boundaries.len(),
+            l.left_neighbors.len(),
+            l.right_neighbors.len()
+        )
+        .unwrap();
+        write_points(&mut out, &l.polyline);
+        for id in l.entry_lanes.iter().chain(&l.exit_lanes) {
+            write!(out, " {id}").unwrap();
+        }
+        for b in l.left_boundaries.iter().chain(&l.right_boundaries) {
+            write!(
+                out,
+                " {} {} {} {}",
+                b.lane_start_index, b.lane_end_index, b.boundary_feature_id, b.boundary_type
+            )
+            .unwrap();
+        }
+        for n in l.left_neighbors.iter().chain(&l.right_neighbors) {
+            write!(
+                out,
+                " {} {} {} {} {}",
+                n.feature_id,
+                n.self_start_index,
+                n.self_end_index,
+                n.neighbor_start_index,
+                n.neighbor_end_index
+            )
+            .unwrap();
+        }
+        out.push('\n');
+    }
+    for r in &input.road_lines {
+        write!(
+            out,
+            "road_line {} {} {}",
+            r.id,
+            r.line_type,
+            r.polyline.len()
+        )
+        .unwrap();
+        write_points(&mut out, &r.polyline);
+        out.push('\n');
+    }
+    for r in &input.road_edges {
+        write!(
+            out,
+            "road_edge {} {} {}",
+            r.id,
+            r.edge_type,
+            r.polyline.len()
+        )
+        .unwrap();
+        write_points(&mut out, &r.polyline);
+        out.push('\n');
+    }
+    for c in &input.crosswalks {
+        write!(out, "crosswalk {} {}", c.id, c.polygon.len()).unwrap();
+        write_points(&mut out, &c.polygon);
+        out.push('\n');
+    }
+    for s in &input.stop_signs {
+        write!(out, "stop_sign {}", s.id).unwrap();
+        write_points(&mut out, std::slice::from_ref(&s.position));
+        write!(out, " {}", s.lanes.len()).unwrap();
+        for l in &s.lanes {
+            write!(out, " {l}").unwrap();
+        }
+        out.push('\n');
+    }
+    let current = input.traffic_signals.get(input.current_time_index);
+    for s in current.into_iter().flatten() {
+        writeln!(
+            out,
+            "signal {} {} {} {} {}",
+            s.lane, s.state, s.stop_point.x, s.stop_point.y, s.stop_point.z
+        )
+        .unwrap();
+    }
+    out
+}
+
+/// The reference outputs the C programs compare with.
+fn golden_text(out: &mut String, g: &HashMap<String, Tensor>) {
+    for name in [
+        "joint_interactions",
+        "joint_scores",
+        "joint_probs",
+        "marginal_interactions",
+        "marginal_scores",
+    ] {
+        write_floats(out, "golden", name, &flat(&g[&format!("out.{name}")]));
+    }
+}
+
+/// A golden file's pairs as track ids: its `source_files` are the reference's
+/// `<scenario>_<a>_<b>_<label>.npz`, with `a`, `b` indices into the scenario's tracks.
+fn golden_pairs(path: &Path, input: &ScenarioInput) -> Vec<(i64, i64)> {
+    let bytes = std::fs::read(path).unwrap();
+    let (_, header) = safetensors::SafeTensors::read_metadata(&bytes).unwrap();
+    let meta = header.metadata().as_ref().expect("golden metadata");
+    let files: Vec<String> = serde_json::from_str(&meta["source_files"]).unwrap();
+    files
+        .iter()
+        .map(|f| {
+            let stem = f.trim_end_matches(".npz");
+            let parts: Vec<&str> = stem.rsplitn(4, '_').collect();
+            let index = |s: &str| -> usize { s.parse().expect("track index") };
+            let (a, b) = (index(parts[2]), index(parts[1]));
+            (input.tracks[a].id, input.tracks[b].id)
+        })
+        .collect()
+}
+
+/// The shared WOMD scenario's pairs, built through the scenario API from the decoded tracks
+/// and map, against the reference model's outputs (`tests/c/golden.c`).
+#[test]
+fn c_golden_womd_scenario() {
+    let (Some(tf), Some(w), Some(ckpt), Some(g)) = (
+        fixture("womd/womd_scenario_input.tfrecord"),
+        fixture("golden/jam_paper.safetensors"),
+        fixture("golden/jam_paper_ckpt.pth"),
+        fixture("golden/womd_ee519cf571686d19.safetensors"),
+    ) else {
+        return;
+    };
+    let input = jam_core::womd::read_scenarios(&tf)
+        .unwrap()
+        .next()
+        .unwrap()
+        .unwrap();
+    let mut text = scenario_text(&input);
+    for (a, b) in golden_pairs(&g, &input) {
+        writeln!(text, "pair {a} {b}").unwrap();
+    }
+    golden_text(&mut text, &load_tensors(&g));
+    text.push_str("end\n");
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("scenario.txt");
+    std::fs::write(&file, text).unwrap();
+    let exe = build_c("golden", &["golden.c"], Link::Static, &[], dir.path());
+    run(&exe, &[os(&w), os(&ckpt), os(&file)], &[], &[]);
+}
+
+/// The raw-tensor entry point against the reference's outputs for the shipped weights
+/// (`../shared/golden/shipped_f16.safetensors`: 7 rows, no poses, so results in the scene
+/// frame).
+#[test]
+fn c_golden_tensors_shipped_weights() {
+    let Some(g) = fixture("golden/shipped_f16.safetensors") else {
+        return;
+    };
+    let g = load_tensors(&g);
+    let mut text = String::new();
+    for name in [
+        "ego_state",
+        "neighbors_state",
+        "map_lanes",
+        "map_crosswalks",
+    ] {
+        write_floats(&mut text, "input", name, &flat(&g[name]));
+    }
+    golden_text(&mut text, &g);
+    text.push_str("end\n");
+    assert_eq!(g["ego_state"].dim(0).unwrap(), 7, "the fixture's 7 rows");
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("tensors.txt");
+    std::fs::write(&file, text).unwrap();
+    let exe = build_c("golden", &["golden.c"], Link::Static, &[], dir.path());
+    run(
+        &exe,
+        &[OsStr::new("--tensors"), os(&shipped_weights()), os(&file)],
+        &[],
+        &[],
+    );
+}
+
+/// NULL pointers, unknown ids, bad weights, short histories and arrays, non-finite numbers:
+/// statuses and messages, nothing written, nothing crashed (`tests/c/misuse.c`); the shipped
+/// weights and scene.
+#[test]
+fn c_misuse() {
+    let dir = tempfile::tempdir().unwrap();
+    let exe = build_c("misuse", &["misuse.c"], Link::Static, &[], dir.path());
+    run(
+        &exe,
+        &[os(&shipped_weights()), os(&shipped_scene()), os(dir.path())],
+        &[],
+        &[],
+    );
+}
+
+/// Eight threads share one predictor and one scenario (`tests/c/threads.c`), linked against
+/// the shared library.
+#[test]
+fn c_threads_shared_library() {
+    let dir = tempfile::tempdir().unwrap();
+    let exe = build_c(
+        "threads",
+        &["threads.c"],
+        Link::Shared,
+        &["-pthread"],
+        dir.path(),
+    );
+    run(
+        &exe,
+        &[os(&shipped_weights()), OsStr::new("8"), OsStr::new("4")],
+        &[],
+        &[],
+    );
+}
+
+/// The misuse and threads programs under AddressSanitizer (with leak detection), linked
+/// against the static library.
+#[test]
+fn c_address_sanitizer() {
+    let dir = tempfile::tempdir().unwrap();
+    let flags = ["-fsanitize=address", "-fno-omit-frame-pointer", "-pthread"];
+    let misuse = build_c(
+        "misuse-asan",
+        &["misuse.c"],
+        Link::Static,
+        &flags,
+        dir.path(),
+    );
+    let threads = build_c(
+        "threads-asan",
+        &["threads.c"],
+        Link::Static,
+        &flags,
+        dir.path(),
+    );
+    let env = [(
+        "ASAN_OPTIONS",
+        "detect_leaks=1:abort_on_error=0:exitcode=23",
+    )];
+    run(
+        &misuse,
+        &[os(&shipped_weights()), os(&shipped_scene()), os(dir.path())],
+        &[],
+        &env,
+    );
+    run(
+        &threads,
+        &[os(&shipped_weights()), OsStr::new("4"), OsStr::new("2")],
+        &[],
+        &env,
+    );
+}
+
+/// The misuse program under valgrind's memcheck: no errors, no leaks (definite, indirect or
+/// possible; `valgrind.supp` exempts only the thread-local storage of the worker threads that
+/// are still running at exit). A prediction takes about two minutes under valgrind (its CPU
+/// emulation is over 1000 times slower than this code natively), so the program runs in its
+/// `quick` mode: every misuse, one successful prediction. The threaded program runs under
+/// AddressSanitizer instead. Skipped where valgrind is not installed (outside CI).
+#[test]
+fn c_valgrind() {
+    if require_tool("valgrind", "the valgrind run of the C tests").is_none() {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let misuse = build_c("misuse", &["misuse.c"], Link::Static, &[], dir.path());
+    let suppressions = format!(
+        "--suppressions={}",
+        Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("tests/valgrind.supp")
+            .display()
+    );
+    let valgrind = [
+        "valgrind",
+        "--quiet",
+        "--error-exitcode=99",
+        "--leak-check=full",
+        "--show-leak-kinds=definite,indirect,possible",
+        "--errors-for-leak-kinds=definite,indirect,possible",
+        &suppressions,
+    ];
+    run(
+        &misuse,
+        &[
+            os(&shipped_weights()),
+            os(&shipped_scene()),
+            os(dir.path()),
+            OsStr::new("quick"),
+        ],
+        &valgrind,
+        &[("RAYON_NUM_THREADS", "2")],
+    );
+}
+
+/// The C++17 wrapper `jam.hpp` (`tests/c/wrapper.cpp`).
+#[test]
+fn cxx_wrapper() {
+    let dir = tempfile::tempdir().unwrap();
+    let exe = build_cxx("wrapper", "wrapper.cpp", Link::Static, dir.path());
+    run(
+        &exe,
+        &[os(&shipped_weights()), os(&shipped_scene())],
+        &[],
+        &[],
+    );
+}
