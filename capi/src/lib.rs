@@ -38,6 +38,16 @@ pub const JAM_VERSION_MINOR: u32 = 1;
 /// Patch version of the header.
 pub const JAM_VERSION_PATCH: u32 = 0;
 
+// The thread-safety the header promises, checked by the compiler: a predictor, a scenario and
+// a result may be shared by threads (the C side reaches them through raw pointers, which
+// would not check it).
+const _: () = {
+    const fn shared_across_threads<T: Send + Sync>() {}
+    shared_across_threads::<predictor::JamPredictor>();
+    shared_across_threads::<scenario::JamScenario>();
+    shared_across_threads::<result::JamResult>();
+};
+
 const VERSION: &CStr =
     match CStr::from_bytes_with_nul(concat!(env!("CARGO_PKG_VERSION"), "\0").as_bytes()) {
         Ok(v) => v,
