@@ -3,6 +3,9 @@
 //! Every statistic is kept so that the result does not depend on the order scenarios are added
 //! or shards merged: counts are integers, sums of errors are exact ([`ExactSum`]), and AP
 //! samples are sorted into a unique order before use.
+//!
+//! The state serialises ([`MetricsAccumulator::to_json`], or serde) so that shards scored in
+//! other processes can be sent and merged; the round trip is exact.
 
 use super::ap::ApStats;
 use super::config::MotionMetricsConfig;
@@ -10,11 +13,12 @@ use super::input::{EvalScenario, ObjectType};
 use super::joint::{StepOutcome, measure};
 use super::report::{BucketMetrics, MetricsReport};
 use crate::error::{Error, Result};
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
 /// A sum of `f64` values held exactly (as non-overlapping partial sums) and rounded once, at
 /// the end, to the nearest `f64`: the result is the same in any order of addition.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ExactSum {
     /// Non-overlapping partials, in increasing magnitude; their exact sum is the total.
     partials: Vec<f64>,
@@ -84,7 +88,7 @@ impl ExactSum {
 }
 
 /// Mean of measurements: exact sum and count.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 struct MeanStat {
     sum: ExactSum,
     count: u64,
@@ -112,7 +116,7 @@ impl MeanStat {
 }
 
 /// Rate of events: events and measurements.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 struct RateStat {
     events: u64,
     count: u64,
@@ -139,7 +143,7 @@ impl RateStat {
 }
 
 /// Everything pooled for one (object type, measurement step) bucket.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 struct BucketStats {
     scenarios: u64,
     min_ade: MeanStat,
@@ -201,11 +205,41 @@ impl BucketStats {
 /// assert!(report.breakdown.is_empty());
 /// # Ok::<(), jam::Error>(())
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct MetricsAccumulator {
     config: MotionMetricsConfig,
+    #[serde(with = "bucket_entries")]
     stats: BTreeMap<(ObjectType, usize), BucketStats>,
     scenarios: u64,
+}
+
+/// The buckets as a list of `(object type, measurement step, statistics)` (a map with tuple
+/// keys has no JSON form).
+mod bucket_entries {
+    use super::{BTreeMap, BucketStats, ObjectType};
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(
+        stats: &BTreeMap<(ObjectType, usize), BucketStats>,
+        serializer: S,
+    ) -> Result<S::Ok, S::Error> {
+        serializer.collect_seq(stats.iter().map(|(&(t, step), b)| (t, step, b)))
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(
+        deserializer: D,
+    ) -> Result<BTreeMap<(ObjectType, usize), BucketStats>, D::Error> {
+        let entries = Vec::<(ObjectType, usize, BucketStats)>::deserialize(deserializer)?;
+        let mut stats = BTreeMap::new();
+        for (t, step, b) in entries {
+            if stats.insert((t, step), b).is_some() {
+                return Err(serde::de::Error::custom(format!(
+                    "bucket ({t:?}, {step}) appears twice"
+                )));
+            }
+        }
+        Ok(stats)
+    }
 }
 
 impl MetricsAccumulator {
@@ -262,6 +296,21 @@ impl MetricsAccumulator {
         }
         self.scenarios += other.scenarios;
         Ok(())
+    }
+
+    /// The state as JSON, for [`MetricsAccumulator::from_json`] in another process. Exact:
+    /// merging the restored state gives the same results as merging this one.
+    pub fn to_json(&self) -> Result<String> {
+        Ok(serde_json::to_string(self)?)
+    }
+
+    /// Restores a state written by [`MetricsAccumulator::to_json`]; fails if the text is not
+    /// such a state or its configuration is invalid.
+    pub fn from_json(text: &str) -> Result<Self> {
+        let acc: MetricsAccumulator = serde_json::from_str(text)
+            .map_err(|e| Error::Invalid(format!("not a metrics accumulator state: {e}")))?;
+        acc.config.validate()?;
+        Ok(acc)
     }
 
     /// Computes the metrics of every bucket that has scenarios, and the averages.

@@ -5,9 +5,10 @@
 //! comparisons see the same values.
 
 use super::trajectory_type::TrajectoryType;
+use serde::{Deserialize, Serialize};
 
 /// One ranked prediction: its confidence and whether it is a true positive.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PredictionSample {
     /// The mode's raw confidence.
     pub confidence: f32,
@@ -83,14 +84,14 @@ pub fn average_precision(samples: &mut [PredictionSample], num_trajectories: u64
 }
 
 /// The samples and ground-truth count of one trajectory-type bucket.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub(crate) struct PrBucket {
     pub samples: Vec<PredictionSample>,
     pub num_trajectories: u64,
 }
 
 /// One bucket per trajectory type, pooled over every scenario added.
-#[derive(Clone, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub(crate) struct ApStats {
     pub buckets: [PrBucket; TrajectoryType::COUNT],
 }

@@ -7,6 +7,10 @@
 //! dataset; [`MetricsAccumulator::merge`] combines shards exactly and
 //! [`MetricsAccumulator::finish`] computes the [`MetricsReport`].
 //!
+//! [`MotionMetricsInputs`] takes the batched arrays of Waymo's metrics op
+//! (`py_metrics_ops.motion_metrics`) instead; [`MetricsReport::op_breakdowns`] gives the
+//! results in that op's output order.
+//!
 //! ```no_run
 //! use jam::metrics::{MetricsAccumulator, MetricsCase, MotionMetricsConfig};
 //! let case = MetricsCase::from_json_file("examples/metrics_case.json")?;
@@ -62,6 +66,7 @@ pub mod ap;
 mod config;
 mod input;
 mod joint;
+pub mod op;
 pub mod overlap;
 mod report;
 mod trajectory_type;
@@ -71,5 +76,6 @@ pub use config::{MeasurementStepConfig, MotionMetricsConfig};
 pub use input::{
     EvalMode, EvalScenario, EvalState, EvalTrack, EvalTrajectory, MetricsCase, ObjectType,
 };
+pub use op::{ArrayRef, MotionMetricsInputs, op_breakdown_names};
 pub use report::{BucketMetrics, MetricsReport, breakdown_name};
 pub use trajectory_type::{TrajectoryType, classify_track, joint_trajectory_type};

@@ -335,59 +335,109 @@ impl PairArrays {
         .map_err(|e| Error::Invalid(format!("{}: {e}", self.name)))
     }
 
-    /// Writes the reference's `.npz` (uncompressed; keys, shapes and dtypes as `np.savez` in
-    /// the reference: float32 arrays, int64 `object_type`/`object_index`, float64
-    /// `current_state` and the all-zero `region_6` `[6, 2]`; `gt_future_states` only in training
-    /// mode).
+    /// The arrays of the reference's `.npz` file, in its order, each with its name, shape and
+    /// data in the file's dtype: float32 arrays, int64 `object_type`/`object_index`, float64
+    /// `current_state` and the all-zero `region_6` `[6, 2]`; `gt_future_states` only in
+    /// training mode. [`PairArrays::write_npz`] writes exactly these.
+    pub fn npz_arrays(&self) -> Vec<NpzArray<'_>> {
+        /// `region_6`: the reference's unused K-means anchor input, always zero.
+        const REGION_6: [f64; 12] = [0.0; 12];
+        let mut arrays = vec![
+            NpzArray {
+                name: "ego",
+                shape: vec![PREDICTED, HISTORY, STATE_DIM],
+                data: NpzData::F32(&self.ego),
+            },
+            NpzArray {
+                name: "neighbors",
+                shape: vec![NEIGHBOR_SLOTS, HISTORY, STATE_DIM],
+                data: NpzData::F32(&self.neighbors),
+            },
+            NpzArray {
+                name: "map_lanes",
+                shape: vec![
+                    PREDICTED,
+                    LANE_SEQUENCES,
+                    LANE_SEQUENCE_POINTS,
+                    LANE_COLUMNS,
+                ],
+                data: NpzData::F32(&self.map_lanes),
+            },
+            NpzArray {
+                name: "map_crosswalks",
+                shape: vec![PREDICTED, CROSSWALK_SLOTS, CROSSWALK_RING_POINTS, 3],
+                data: NpzData::F32(&self.map_crosswalks),
+            },
+            NpzArray {
+                name: "object_type",
+                shape: vec![PREDICTED],
+                data: NpzData::I64(&self.object_type),
+            },
+            NpzArray {
+                name: "region_6",
+                shape: vec![6, 2],
+                data: NpzData::F64(&REGION_6),
+            },
+            NpzArray {
+                name: "object_index",
+                shape: vec![PREDICTED],
+                data: NpzData::I64(&self.object_index),
+            },
+            NpzArray {
+                name: "current_state",
+                shape: vec![4],
+                data: NpzData::F64(&self.current_state),
+            },
+        ];
+        if let Some(gt) = &self.gt_future_states {
+            arrays.push(NpzArray {
+                name: "gt_future_states",
+                shape: vec![PREDICTED, FUTURE, GT_DIM],
+                data: NpzData::F32(gt),
+            });
+        }
+        arrays
+    }
+
+    /// Writes the reference's `.npz` (uncompressed; the arrays of [`PairArrays::npz_arrays`],
+    /// with the keys, shapes and dtypes `np.savez` gives them in the reference).
     pub fn write_npz(&self, path: impl AsRef<Path>) -> Result<()> {
         let path = path.as_ref();
         let dev = &Device::Cpu;
-        let f32s = |v: &[f32], shape: &[usize]| Tensor::from_slice(v, shape, dev);
-        let mut arrays: Vec<(&str, Tensor)> = vec![
-            ("ego", f32s(&self.ego, &[PREDICTED, HISTORY, STATE_DIM])?),
-            (
-                "neighbors",
-                f32s(&self.neighbors, &[NEIGHBOR_SLOTS, HISTORY, STATE_DIM])?,
-            ),
-            (
-                "map_lanes",
-                f32s(
-                    &self.map_lanes,
-                    &[
-                        PREDICTED,
-                        LANE_SEQUENCES,
-                        LANE_SEQUENCE_POINTS,
-                        LANE_COLUMNS,
-                    ],
-                )?,
-            ),
-            (
-                "map_crosswalks",
-                f32s(
-                    &self.map_crosswalks,
-                    &[PREDICTED, CROSSWALK_SLOTS, CROSSWALK_RING_POINTS, 3],
-                )?,
-            ),
-            (
-                "object_type",
-                Tensor::from_slice(&self.object_type, 2, dev)?,
-            ),
-            (
-                "region_6",
-                Tensor::zeros((6, 2), candle_core::DType::F64, dev)?,
-            ),
-            (
-                "object_index",
-                Tensor::from_slice(&self.object_index, 2, dev)?,
-            ),
-            (
-                "current_state",
-                Tensor::from_slice(&self.current_state, 4, dev)?,
-            ),
-        ];
-        if let Some(gt) = &self.gt_future_states {
-            arrays.push(("gt_future_states", f32s(gt, &[PREDICTED, FUTURE, GT_DIM])?));
-        }
+        let arrays = self
+            .npz_arrays()
+            .into_iter()
+            .map(|a| {
+                let tensor = match a.data {
+                    NpzData::F32(v) => Tensor::from_slice(v, a.shape, dev),
+                    NpzData::F64(v) => Tensor::from_slice(v, a.shape, dev),
+                    NpzData::I64(v) => Tensor::from_slice(v, a.shape, dev),
+                }?;
+                Ok((a.name, tensor))
+            })
+            .collect::<Result<Vec<_>>>()?;
         Tensor::write_npz(&arrays, path).map_err(|e| Error::format(path, e))
     }
+}
+
+/// One array of a reference `.npz` pair file ([`PairArrays::npz_arrays`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NpzArray<'a> {
+    /// The key (`ego`, `neighbors`, ...).
+    pub name: &'static str,
+    /// The shape.
+    pub shape: Vec<usize>,
+    /// The elements, row-major, in the file's dtype.
+    pub data: NpzData<'a>,
+}
+
+/// The elements of an [`NpzArray`] in the dtype the reference stores.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum NpzData<'a> {
+    /// float32
+    F32(&'a [f32]),
+    /// float64
+    F64(&'a [f64]),
+    /// int64
+    I64(&'a [i64]),
 }

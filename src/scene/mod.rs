@@ -23,7 +23,7 @@ pub mod map_index;
 mod npz;
 pub mod pairs;
 
-pub use builder::{PairArrays, SceneBuilder};
+pub use builder::{NpzArray, NpzData, PairArrays, SceneBuilder};
 pub use input::ScenarioInput;
 pub use json::SceneJson;
 pub use pairs::{AgentPair, PairMode, select_pairs};
