@@ -1,0 +1,35 @@
+"""jam: JAM joint motion prediction (IROS 2025), Waymo Open Motion Dataset preprocessing and
+Waymo's interaction-prediction metrics, in Rust, without TensorFlow.
+
+- `jam.Predictor`: reference weights in, the reference model's output arrays out.
+- `jam.womd`: Scenario TFRecords (streamed, CRC-checked) and the reference preprocessing's
+  per-pair arrays, identical to its `.npz` files.
+- `jam.metrics`: a drop-in for Waymo's `py_metrics_ops.motion_metrics`, plus soft mAP and an
+  exactly mergeable, picklable accumulator.
+
+Errors are `jam.JamError` subclasses carrying the Rust crate's message.
+"""
+
+from jam import metrics, womd
+from jam._errors import (
+    FileError,
+    FormatError,
+    InvalidInputError,
+    JamError,
+    PredictionError,
+    WeightsError,
+)
+from jam._jam import Predictor, __version__
+
+__all__ = [
+    "Predictor",
+    "metrics",
+    "womd",
+    "JamError",
+    "InvalidInputError",
+    "FormatError",
+    "WeightsError",
+    "FileError",
+    "PredictionError",
+    "__version__",
+]

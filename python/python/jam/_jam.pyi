@@ -1,0 +1,140 @@
+"""Type stubs of the extension module `jam._jam` (the Rust half of `jam`)."""
+
+import os
+import pathlib
+from typing import Dict, Iterator, List, Optional, Tuple, Union
+
+import numpy as np
+
+from jam._errors import JamError
+
+__version__: str
+
+PathLike = Union[str, os.PathLike]
+
+class Predictor:
+    """A loaded JAM model.
+
+    `Predictor(weights_path)` reads a `.safetensors` file with the reference's key names (f32,
+    f16 or bf16) or a reference training checkpoint (`.pth`, `.pt`, `.ckpt`, `.bin`); the
+    configuration is inferred from the weight shapes and checked. It computes in float32 on
+    the CPU, reproducing the reference model.
+
+    `predict` releases the GIL while the network runs, so threads sharing one predictor run
+    concurrently.
+    """
+
+    def __init__(self, weights_path: PathLike) -> None: ...
+    @property
+    def config(self) -> Dict[str, int]:
+        """The inferred configuration: encoder_layers, marginal_modes, joint_modes,
+        future_len, predicted_agents."""
+    @property
+    def weights_path(self) -> pathlib.Path:
+        """The weight file it was loaded from."""
+    def predict(
+        self, inputs: Union[Dict[str, np.ndarray], PathLike, List[PathLike]]
+    ) -> Dict[str, np.ndarray]:
+        """Predicts a batch.
+
+        `inputs` is a dict with the reference's four input arrays (other keys are ignored),
+        each with a leading batch axis B, in the frame of target agent 0 at the current step:
+        `ego_state` [B, 11, 9], `neighbors_state` [B, 33, 11, 9], `map_lanes`
+        [B, 2, 6, 100, 17], `map_crosswalks` [B, 2, 4, 50, 3] (the reference loader's
+        layout; any dtype numpy casts to float32). Or the path of a reference `.npz` pair
+        file (as `data_process.py` or `jam.womd.pairs` write it), or a list of them (one batch
+        row each): the loader's slicing (`[:, :, :200:2]`, `[:, :, :100:2]`) is applied.
+
+        Every scene is validated (shapes, finite values, categorical values in range, both
+        target agents present); a bad one raises `jam.InvalidInputError` naming the batch row
+        and the value.
+
+        Returns float32 arrays under the reference's names: `marginal_interactions`
+        [B, 2, 64, 80, 4], `marginal_scores` [B, 2, 64], `joint_interactions`
+        [B, 2, 6, 80, 4], `joint_scores` [B, 2, 6], and `joint_probs` [B, 6] =
+        softmax(joint_scores.sum(1)), the scene-level mode probabilities of the reference's
+        submission code. Channels of the interactions: mean x, mean y (scene frame), then the
+        two raw scale channels (std = exp(clip(raw, 0, 5))).
+        """
+    def __repr__(self) -> str: ...
+
+class Track:
+    """One track of a `Scenario`."""
+
+    @property
+    def index(self) -> int:
+        """Its position in `Scenario.tracks` (what `tracks_to_predict` and pair names use)."""
+    @property
+    def id(self) -> int:
+        """`Track.id` (what `objects_of_interest` and `object_index` hold)."""
+    @property
+    def object_type(self) -> int:
+        """WOMD `ObjectType`: 0 unset, 1 vehicle, 2 pedestrian, 3 cyclist, 4 other."""
+    @property
+    def states(self) -> np.ndarray:
+        """float64 [T, 9]: center x, y, z, heading, velocity x, y, length, width, height."""
+    @property
+    def valid(self) -> np.ndarray:
+        """bool [T]."""
+
+class Scenario:
+    """One decoded `waymo.open_dataset.Scenario`."""
+
+    @property
+    def scenario_id(self) -> str: ...
+    @property
+    def current_time_index(self) -> int: ...
+    @property
+    def tracks(self) -> List[Track]: ...
+    @property
+    def tracks_to_predict(self) -> List[int]:
+        """Track indices (positions in `tracks`), in the proto's order."""
+    @property
+    def objects_of_interest(self) -> List[int]:
+        """Track ids."""
+    def ground_truth(self) -> Dict[str, np.ndarray]:
+        """Every track as the ground-truth inputs of `jam.metrics.motion_metrics` for this
+        scenario (add a batch axis): `ground_truth_trajectory` float32 [A, T, 7] (x, y,
+        length, width, heading, velocity x, y), `ground_truth_is_valid` bool [A, T],
+        `object_type` int64 [A], `object_id` int64 [A]. Agent a is `tracks[a]`."""
+    def __len__(self) -> int: ...
+
+class ScenarioIterator(Iterator[Scenario]):
+    def __iter__(self) -> "ScenarioIterator": ...
+    def __next__(self) -> Scenario: ...
+
+class PairIterator(Iterator[Tuple[str, Optional[Dict[str, np.ndarray]], Optional[JamError]]]):
+    def __iter__(self) -> "PairIterator": ...
+    def __next__(self) -> Tuple[str, Optional[Dict[str, np.ndarray]], Optional[JamError]]: ...
+
+def scenarios(path: PathLike) -> ScenarioIterator: ...
+def pair_stream(
+    source: Union[PathLike, Scenario], test_mode: bool = False, out_dir: Optional[PathLike] = None
+) -> PairIterator: ...
+
+class Accumulator:
+    def __init__(self, config_json: str) -> None: ...
+    def add(
+        self,
+        prediction_trajectory: object,
+        prediction_score: object,
+        ground_truth_trajectory: object,
+        ground_truth_is_valid: object,
+        prediction_ground_truth_indices: object,
+        prediction_ground_truth_indices_mask: object,
+        object_type: object,
+        object_id: Optional[object] = None,
+        scenario_id: Optional[List[str]] = None,
+    ) -> int: ...
+    def merge(self, other: "Accumulator") -> None: ...
+    def to_json(self) -> str: ...
+    @staticmethod
+    def from_json(state: str) -> "Accumulator": ...
+    def config_json(self) -> str: ...
+    @property
+    def scenarios(self) -> int: ...
+    def result(self) -> Dict[str, object]: ...
+
+def breakdown_names(config_json: str) -> List[str]: ...
+def challenge_config_json() -> str: ...
+def checked_config_json(config_json: str) -> str: ...

@@ -1,0 +1,35 @@
+//! `jam._jam`, the extension module of the `jam` Python package: the crate's predictor, WOMD
+//! reader and preprocessing, and metrics, for Python. The public modules (`jam`, `jam.womd`,
+//! `jam.metrics`) are in `python/jam/`; `python/README.md` documents them.
+
+mod arrays;
+mod errors;
+mod metrics;
+mod predictor;
+mod womd;
+
+use pyo3::prelude::*;
+use std::sync::{Mutex, MutexGuard};
+
+/// Locks `m`. A panic elsewhere while it was held leaves nothing half-done here (the guarded
+/// iterators and accumulators change state only in whole steps), so poisoning is ignored.
+pub(crate) fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
+    m.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+#[pymodule]
+fn _jam(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_class::<predictor::PyPredictor>()?;
+    m.add_class::<womd::PyScenario>()?;
+    m.add_class::<womd::PyTrack>()?;
+    m.add_class::<womd::ScenarioIterator>()?;
+    m.add_class::<womd::PairIterator>()?;
+    m.add_function(wrap_pyfunction!(womd::scenarios, m)?)?;
+    m.add_function(wrap_pyfunction!(womd::pair_stream, m)?)?;
+    m.add_class::<metrics::PyAccumulator>()?;
+    m.add_function(wrap_pyfunction!(metrics::breakdown_names, m)?)?;
+    m.add_function(wrap_pyfunction!(metrics::challenge_config_json, m)?)?;
+    m.add_function(wrap_pyfunction!(metrics::checked_config_json, m)?)?;
+    Ok(())
+}

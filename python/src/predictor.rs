@@ -1,0 +1,239 @@
+//! `jam.Predictor`: weights in, the reference's output arrays out.
+
+use crate::arrays::{Input, output};
+use crate::errors::{IntoPy, invalid};
+use jam::scene::{
+    CROSSWALK_DIM, CROSSWALK_POINTS, CROSSWALKS, HISTORY, LANE_DIM, LANE_POINTS, LANES, NEIGHBORS,
+    PREDICTED, STATE_DIM,
+};
+use jam::{JointModes, PredictorOptions, Scene, SceneArrays, SceneMeta};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyMapping};
+use std::path::PathBuf;
+
+/// The four model inputs, each with its per-scene shape.
+const INPUTS: [(&str, &[usize]); 4] = [
+    ("ego_state", &[HISTORY, STATE_DIM]),
+    ("neighbors_state", &[NEIGHBORS, HISTORY, STATE_DIM]),
+    ("map_lanes", &[PREDICTED, LANES, LANE_POINTS, LANE_DIM]),
+    (
+        "map_crosswalks",
+        &[PREDICTED, CROSSWALKS, CROSSWALK_POINTS, CROSSWALK_DIM],
+    ),
+];
+
+/// A loaded JAM model (see `jam/_jam.pyi` for the Python documentation).
+#[pyclass(module = "jam", name = "Predictor", frozen)]
+pub struct PyPredictor {
+    inner: jam::Predictor,
+    weights_path: PathBuf,
+}
+
+/// What `predict` reads: scenes' arrays, or reference `.npz` files.
+enum Source {
+    Arrays(Vec<SceneArrays>),
+    Files(Vec<PathBuf>),
+}
+
+/// Copies the batched arrays of `inputs` into one [`SceneArrays`] per batch row.
+fn read_arrays(inputs: &Bound<'_, PyMapping>) -> PyResult<Vec<SceneArrays>> {
+    let py = inputs.py();
+    let mut batch: Option<usize> = None;
+    let mut columns: Vec<Vec<Vec<f32>>> = Vec::with_capacity(INPUTS.len());
+    for (name, scene_shape) in INPUTS {
+        let value = inputs.get_item(name).map_err(|_| {
+            invalid(
+                py,
+                format!(
+                    "inputs has no array `{name}` (expected the four reference inputs \
+                     ego_state, neighbors_state, map_lanes, map_crosswalks)"
+                ),
+            )
+        })?;
+        let array = Input::<f32>::read(&value, name)?;
+        let shape = array.shape();
+        let b = shape.first().copied().unwrap_or(0);
+        if shape.len() != scene_shape.len() + 1 || shape[1..] != *scene_shape {
+            let mut message = format!(
+                "{name}: expected shape [B, {}], found {shape:?}",
+                scene_shape
+                    .iter()
+                    .map(usize::to_string)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+            if matches!(name, "map_lanes" | "map_crosswalks") && shape.len() == 5 {
+                message.push_str(
+                    " (a reference .npz stores 300 lane / 100 crosswalk points; pass the \
+                     file's path, or take [:, :, :, :200:2] / [:, :, :, :100:2] as the \
+                     reference loader does)",
+                );
+            }
+            return Err(invalid(py, message));
+        }
+        match batch {
+            None => batch = Some(b),
+            Some(first) if first != b => {
+                return Err(invalid(
+                    py,
+                    format!(
+                        "{name} has {b} batch rows, ego_state has {first}: every input needs \
+                         the same batch size"
+                    ),
+                ));
+            }
+            Some(_) => {}
+        }
+        let data = array.data();
+        let per_scene: usize = scene_shape.iter().product();
+        columns.push(data.chunks_exact(per_scene).map(<[f32]>::to_vec).collect());
+    }
+    if batch == Some(0) {
+        return Err(invalid(py, "an empty batch (B = 0)"));
+    }
+    let mut columns = columns.into_iter();
+    let mut next = || columns.next().unwrap_or_default().into_iter();
+    let (ego, neighbors, lanes, crosswalks) = (next(), next(), next(), next());
+    Ok(ego
+        .zip(neighbors)
+        .zip(lanes)
+        .zip(crosswalks)
+        .map(
+            |(((ego_state, neighbors_state), map_lanes), map_crosswalks)| SceneArrays {
+                ego_state,
+                neighbors_state,
+                map_lanes,
+                map_crosswalks,
+            },
+        )
+        .collect())
+}
+
+impl Source {
+    fn read(inputs: &Bound<'_, PyAny>) -> PyResult<Source> {
+        if let Ok(mapping) = inputs.cast::<PyMapping>() {
+            return Ok(Source::Arrays(read_arrays(mapping)?));
+        }
+        if let Ok(path) = inputs.extract::<PathBuf>() {
+            return Ok(Source::Files(vec![path]));
+        }
+        if let Ok(paths) = inputs.extract::<Vec<PathBuf>>() {
+            if paths.is_empty() {
+                return Err(invalid(inputs.py(), "an empty list of .npz files"));
+            }
+            return Ok(Source::Files(paths));
+        }
+        Err(invalid(
+            inputs.py(),
+            format!(
+                "predict takes a dict of the four input arrays or the path(s) of reference \
+                 .npz files, not {}",
+                inputs.get_type().name()?
+            ),
+        ))
+    }
+
+    /// The validated scenes (the crate's checks: shapes, finite values, categories, both
+    /// target agents present).
+    fn scenes(self) -> jam::Result<Vec<Scene>> {
+        match self {
+            Source::Arrays(rows) => rows
+                .into_iter()
+                .enumerate()
+                .map(|(i, arrays)| {
+                    Scene::new(arrays, SceneMeta::default())
+                        .map_err(|e| jam::Error::Invalid(format!("batch row {i}: {e}")))
+                })
+                .collect(),
+            Source::Files(paths) => paths.iter().map(Scene::from_npz).collect(),
+        }
+    }
+}
+
+#[pymethods]
+impl PyPredictor {
+    #[new]
+    fn new(py: Python<'_>, weights_path: PathBuf) -> PyResult<Self> {
+        let path = weights_path.clone();
+        let inner = py
+            .detach(move || jam::Predictor::load_with(&path, &PredictorOptions::default()))
+            .py(py)?;
+        Ok(PyPredictor {
+            inner,
+            weights_path,
+        })
+    }
+
+    /// The configuration inferred from the weights, as a dict.
+    #[getter]
+    fn config<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let c = self.inner.config();
+        let d = PyDict::new(py);
+        d.set_item("encoder_layers", c.encoder_layers)?;
+        d.set_item("marginal_modes", c.marginal_modes)?;
+        d.set_item("joint_modes", c.joint_modes)?;
+        d.set_item("future_len", c.future_len)?;
+        d.set_item("predicted_agents", c.predicted_agents)?;
+        Ok(d)
+    }
+
+    /// The weight file it was loaded from.
+    #[getter]
+    fn weights_path(&self) -> PathBuf {
+        self.weights_path.clone()
+    }
+
+    fn predict<'py>(
+        &self,
+        py: Python<'py>,
+        inputs: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let source = Source::read(inputs)?;
+        let modes = py
+            .detach(|| -> jam::Result<Vec<JointModes>> {
+                self.inner.predict_batch(&source.scenes()?)
+            })
+            .py(py)?;
+        let c = self.inner.config();
+        let (b, a, m, k, t) = (
+            modes.len(),
+            c.predicted_agents,
+            c.marginal_modes,
+            c.joint_modes,
+            c.future_len,
+        );
+        let (mut mi, mut ms, mut ji, mut js, mut probs) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        for scene in modes {
+            probs.extend(scene.probabilities_in_network_order());
+            mi.extend(scene.raw.marginal_interactions);
+            ms.extend(scene.raw.marginal_scores);
+            ji.extend(scene.raw.joint_interactions);
+            js.extend(scene.raw.joint_scores);
+        }
+        let out = PyDict::new(py);
+        let arrays = [
+            ("marginal_interactions", mi, vec![b, a, m, t, 4]),
+            ("marginal_scores", ms, vec![b, a, m]),
+            ("joint_interactions", ji, vec![b, a, k, t, 4]),
+            ("joint_scores", js, vec![b, a, k]),
+            ("joint_probs", probs, vec![b, k]),
+        ];
+        for (name, data, shape) in arrays {
+            out.set_item(name, output(py, data, &shape)?)?;
+        }
+        Ok(out)
+    }
+
+    fn __repr__(&self) -> String {
+        let c = self.inner.config();
+        format!(
+            "jam.Predictor({:?}: {} encoder layers, {} marginal and {} joint modes, {} steps)",
+            self.weights_path.display().to_string(),
+            c.encoder_layers,
+            c.marginal_modes,
+            c.joint_modes,
+            c.future_len
+        )
+    }
+}

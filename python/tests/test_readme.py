@@ -1,0 +1,24 @@
+"""The examples of python/README.md run as written (from the repository root)."""
+
+import re
+
+import pytest
+
+from conftest import REPO, fixture
+
+BLOCKS = re.findall(r"```python\n(.*?)```", (REPO / "python" / "README.md").read_text(), re.S)
+
+
+def test_the_readme_has_its_three_examples():
+    assert len(BLOCKS) == 3
+
+
+@pytest.mark.parametrize("index", range(len(BLOCKS)), ids=["predict", "pairs", "metrics"][: len(BLOCKS)])
+def test_readme_example_runs(index, monkeypatch, capsys):
+    code = BLOCKS[index]
+    for rel in re.findall(r'"\.\./shared/([^"]+)"', code):
+        fixture(rel)
+    monkeypatch.chdir(REPO)
+    exec(compile(code, f"python/README.md example {index + 1}", "exec"), {})
+    printed = capsys.readouterr().out
+    assert printed.strip(), "the example prints its results"
