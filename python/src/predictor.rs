@@ -22,7 +22,10 @@ const INPUTS: [(&str, &[usize]); 4] = [
     ),
 ];
 
-/// A loaded JAM model (see `jam/_jam.pyi` for the Python documentation).
+/// A loaded JAM model: a `.safetensors` file with the reference's key names (f32, f16 or
+/// bf16) or a reference training checkpoint (`.pth`, `.pt`, `.ckpt`, `.bin`); the
+/// configuration is inferred from the weight shapes. It computes in float32 on the CPU,
+/// reproducing the reference model, and releases the GIL while predicting.
 #[pyclass(module = "jam", name = "Predictor", frozen)]
 pub struct PyPredictor {
     inner: jam::Predictor,
@@ -42,11 +45,16 @@ fn read_arrays(inputs: &Bound<'_, PyMapping>) -> PyResult<Vec<SceneArrays>> {
     let mut columns: Vec<Vec<Vec<f32>>> = Vec::with_capacity(INPUTS.len());
     for (name, scene_shape) in INPUTS {
         let value = inputs.get_item(name).map_err(|_| {
+            let hint = if inputs.contains("ego").unwrap_or(false) {
+                "; for the arrays of a pair file, pass jam.womd.model_inputs(pair)"
+            } else {
+                ""
+            };
             invalid(
                 py,
                 format!(
                     "inputs has no array `{name}` (expected the four reference inputs \
-                     ego_state, neighbors_state, map_lanes, map_crosswalks)"
+                     ego_state, neighbors_state, map_lanes, map_crosswalks{hint})"
                 ),
             )
         })?;
@@ -183,6 +191,12 @@ impl PyPredictor {
         self.weights_path.clone()
     }
 
+    /// Predicts a batch: a dict of the reference's input arrays `ego_state` [B, 11, 9],
+    /// `neighbors_state` [B, 33, 11, 9], `map_lanes` [B, 2, 6, 100, 17], `map_crosswalks`
+    /// [B, 2, 4, 50, 3], or the path of a reference `.npz` pair file, or a list of them.
+    /// Returns float32 arrays under the reference's names (`marginal_interactions`,
+    /// `marginal_scores`, `joint_interactions`, `joint_scores`) plus `joint_probs` [B, K].
+    /// Invalid scenes raise `jam.InvalidInputError` naming the row and value.
     fn predict<'py>(
         &self,
         py: Python<'py>,

@@ -14,13 +14,17 @@ use std::sync::{Arc, Mutex};
 /// A stream of decoded scenarios.
 type Scenarios = Box<dyn Iterator<Item = Result<ScenarioInput>> + Send>;
 
-/// One decoded WOMD scenario.
+/// One decoded `waymo.open_dataset.Scenario`: `scenario_id`, `current_time_index`, `tracks`,
+/// `tracks_to_predict` (track indices), `objects_of_interest` (track ids), and
+/// `ground_truth()` (the tracks as the metrics op's ground-truth arrays).
 #[pyclass(module = "jam.womd", name = "Scenario", frozen)]
 pub struct PyScenario {
     input: Arc<ScenarioInput>,
 }
 
-/// One track of a [`PyScenario`].
+/// One track of a `Scenario`: `index` (its position in `Scenario.tracks`), `id`,
+/// `object_type` (0 unset, 1 vehicle, 2 pedestrian, 3 cyclist, 4 other), `states` (float64
+/// [T, 9]: x, y, z, heading, vx, vy, length, width, height) and `valid` (bool [T]).
 #[pyclass(module = "jam.womd", name = "Track", frozen)]
 pub struct PyTrack {
     input: Arc<ScenarioInput>,
@@ -59,6 +63,10 @@ impl PyScenario {
         self.input.objects_of_interest.clone()
     }
 
+    /// Every track as the ground-truth inputs of `jam.metrics.motion_metrics`, for a batch
+    /// axis to be added: `ground_truth_trajectory` float32 [A, T, 7] (x, y, length, width,
+    /// heading, vx, vy), `ground_truth_is_valid` bool [A, T], `object_type` and `object_id`
+    /// int64 [A]; agent a is `tracks[a]`.
     fn ground_truth<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
         let tracks = &self.input.tracks;
         let (a, t) = (
@@ -199,7 +207,7 @@ fn open(py: Python<'_>, path: PathBuf) -> PyResult<Scenarios> {
     Ok(Box::new(scenarios))
 }
 
-/// Streams the scenarios of a TFRecord file.
+/// Streams the scenarios of a TFRecord file, one record at a time, CRC-checked.
 #[pyfunction]
 pub fn scenarios(py: Python<'_>, path: PathBuf) -> PyResult<ScenarioIterator> {
     Ok(ScenarioIterator {

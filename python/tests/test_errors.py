@@ -61,6 +61,8 @@ def test_missing_array_and_wrong_shapes(predictor, inputs):
     del partial["map_crosswalks"]
     with pytest.raises(jam.InvalidInputError, match="no array `map_crosswalks`"):
         predictor.predict(partial)
+    with pytest.raises(jam.InvalidInputError, match=r"jam\.womd\.model_inputs\(pair\)"):
+        predictor.predict({"ego": inputs["ego_state"], "neighbors": inputs["neighbors_state"]})
     npz_layout = dict(inputs, map_lanes=np.zeros((2, 2, 6, 300, 17), np.float32))
     with pytest.raises(jam.InvalidInputError, match=r"map_lanes: expected shape \[B, 2, 6, 100, 17\].*:200:2"):
         predictor.predict(npz_layout)
