@@ -25,7 +25,7 @@ mod npz;
 pub mod pairs;
 mod validate;
 
-pub use builder::{PairArrays, SceneBuilder};
+pub use builder::{NpzArray, NpzData, PairArrays, SceneBuilder};
 pub use input::ScenarioInput;
 pub use json::SceneJson;
 pub use pairs::{AgentPair, PairMode, select_pairs};
