@@ -207,6 +207,7 @@ pub fn find_keypoints(traj: &Tensor) -> Result<Tensor> {
 pub struct GmmFutureEncoder {
     mlp: Mlp,
     type_emb: Embedding,
+    kernels: super::Kernels,
 }
 
 impl GmmFutureEncoder {
@@ -219,6 +220,7 @@ impl GmmFutureEncoder {
                 Activation::Relu,
             )?,
             type_emb: Embedding::new(&w.pp("type_emb"), 4, D_MODEL)?,
+            kernels: w.kernels(),
         })
     }
 
@@ -236,7 +238,7 @@ impl GmmFutureEncoder {
             ],
             D::Minus1,
         )?;
-        let traj_feature = self.mlp.forward(&rot)?.max(3)?; // [B, N, M, 256]
+        let traj_feature = super::kernels::max_over(&self.mlp.forward(&rot)?, 3, self.kernels)?; // [B, N, M, 256]
         let pose = current.narrow(D::Minus1, 0, 3)?;
         let h = pose.narrow(D::Minus1, 2, 1)?;
         let pose = Tensor::cat(

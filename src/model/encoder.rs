@@ -3,6 +3,7 @@
 //! scene transformer (`agent2map_attn`) per target agent — here both target agents at once.
 
 use super::geometry::{inverse_rotate, sine_embed};
+use super::kernels::{Kernels, max_over};
 use super::layers::{
     Activation, D_MODEL, Embedding, Linear, Lstm, Mlp, SelfTransformer, TransformerEncoderLayer,
     key_padding_bias,
@@ -190,13 +191,17 @@ impl CrosswalkEncoder {
 /// `Encoder.segment_map`: zero the features of padding points (x exactly 0), max-pool each
 /// run of 10 points; a segment is padding when all its points are.
 /// `map` `[N, E, P, F]`, `features` `[N, E, P, 256]` → (`[N, E·P/10, 256]`, mask `[N, E·P/10]`).
-pub fn segment_map(map: &Tensor, features: &Tensor) -> Result<(Tensor, Tensor)> {
+pub fn segment_map(map: &Tensor, features: &Tensor, kernels: Kernels) -> Result<(Tensor, Tensor)> {
     let (n, e, p, _) = map.dims4()?;
     let d = features.dim(D::Minus1)?;
     let padding = map.narrow(D::Minus1, 0, 1)?.eq(0.0f32)?; // [N, E, P, 1] u8
     let valid = padding.eq(0u8)?.to_dtype(features.dtype())?;
     let zeroed = features.broadcast_mul(&valid)?;
-    let pooled = zeroed.reshape((n, e * p / SEGMENT, SEGMENT, d))?.max(2)?;
+    let pooled = max_over(
+        &zeroed.reshape((n, e * p / SEGMENT, SEGMENT, d))?,
+        2,
+        kernels,
+    )?;
     let mask = padding
         .reshape((n, e * p / SEGMENT, SEGMENT))?
         .min(D::Minus1)?
@@ -259,6 +264,7 @@ pub struct Encoder {
     crosswalk_encoder: CrosswalkEncoder,
     agent2agent_attn: SelfTransformer,
     agent2map_attn: Vec<TransformerEncoderLayer>,
+    kernels: Kernels,
 }
 
 impl Encoder {
@@ -272,6 +278,7 @@ impl Encoder {
             agent2map_attn: (0..layers)
                 .map(|i| TransformerEncoderLayer::new(&w.pp(format!("agent2map_attn.layers.{i}"))))
                 .collect::<Result<_>>()?,
+            kernels: w.kernels(),
         })
     }
 
@@ -279,10 +286,16 @@ impl Encoder {
     fn encode_map(&self, lanes: &Tensor, crosswalks: &Tensor) -> Result<MapTokens> {
         let (lane_features, lane_cur_pos) = self.lane_encoder.forward(lanes)?;
         let (crosswalk_features, crosswalk_cur_pos) = self.crosswalk_encoder.forward(crosswalks)?;
-        let (lane_tokens, lane_mask) =
-            segment_map(&lanes.unsqueeze(0)?, &lane_features.unsqueeze(0)?)?;
-        let (cw_tokens, cw_mask) =
-            segment_map(&crosswalks.unsqueeze(0)?, &crosswalk_features.unsqueeze(0)?)?;
+        let (lane_tokens, lane_mask) = segment_map(
+            &lanes.unsqueeze(0)?,
+            &lane_features.unsqueeze(0)?,
+            self.kernels,
+        )?;
+        let (cw_tokens, cw_mask) = segment_map(
+            &crosswalks.unsqueeze(0)?,
+            &crosswalk_features.unsqueeze(0)?,
+            self.kernels,
+        )?;
         Ok(MapTokens {
             tokens: Tensor::cat(&[lane_tokens.squeeze(0)?, cw_tokens.squeeze(0)?], 0)?,
             mask: Tensor::cat(&[lane_mask.squeeze(0)?, cw_mask.squeeze(0)?], 0)?,

@@ -385,6 +385,63 @@ pub fn layer_norm(x: &Tensor, weight: &Tensor, bias: &Tensor, eps: f64) -> Resul
     })
 }
 
+/// `x.max(dim)`: with [`Kernels::Auto`] on the CPU (f32/f64), one contiguous pass per output
+/// row, its rows split over the threads when there are many; plain candle ops elsewhere. The
+/// maximum is exact whichever order it is taken in, and a NaN propagates.
+pub(crate) fn max_over(x: &Tensor, dim: usize, kernels: Kernels) -> Result<Tensor> {
+    if kernels.fast() && x.device().is_cpu() {
+        let x = x.contiguous()?;
+        let out = match x.dtype() {
+            DType::F32 => max_over_typed::<f32>(&x, dim),
+            DType::F64 => max_over_typed::<f64>(&x, dim),
+            _ => None,
+        };
+        if let Some(out) = out {
+            return Ok(out);
+        }
+    }
+    Ok(x.max(dim)?)
+}
+
+fn max_over_typed<T: Float>(x: &Tensor, dim: usize) -> Option<Tensor> {
+    let dims = x.dims();
+    let steps = *dims.get(dim)?;
+    let outer: usize = dims[..dim].iter().product();
+    let inner: usize = dims[dim + 1..].iter().product();
+    if steps == 0 || inner == 0 {
+        return None;
+    }
+    let out = with_slice::<T, _>(x, |xs| {
+        let mut out = vec![T::zero(); outer * inner];
+        let reduce = |o: usize, dst: &mut [T]| {
+            let block = &xs[o * steps * inner..(o + 1) * steps * inner];
+            dst.copy_from_slice(&block[..inner]);
+            for row in block.chunks_exact(inner).skip(1) {
+                for (d, &v) in dst.iter_mut().zip(row) {
+                    // `v != v`: NaN, which then stays.
+                    #[allow(clippy::eq_op)]
+                    if v > *d || v != v {
+                        *d = v;
+                    }
+                }
+            }
+        };
+        if threads() > 1 && xs.len() >= 1 << 16 && outer > 1 {
+            out.par_chunks_mut(inner)
+                .enumerate()
+                .for_each(|(o, dst)| reduce(o, dst));
+        } else {
+            for (o, dst) in out.chunks_exact_mut(inner).enumerate() {
+                reduce(o, dst);
+            }
+        }
+        out
+    })?;
+    let mut shape = dims.to_vec();
+    shape.remove(dim);
+    Tensor::from_vec(out, shape, x.device()).ok()
+}
+
 /// The element functions the LSTM and attention kernels apply: the vectorising versions of
 /// [`super::fastmath`] in f32, libm's in f64.
 trait Float: candle_core::WithDType + Act {
@@ -727,4 +784,34 @@ pub fn attention(
         DType::F64 => attention_typed::<f64>(q, k, v, bias, heads),
         _ => None,
     })
+}
+
+#[cfg(test)]
+mod max_over_tests {
+    use super::*;
+
+    /// The kernel and candle's reduction are two implementations of the same maximum: equal
+    /// bit for bit over every dimension, and a NaN anywhere in a reduced run comes out as NaN.
+    #[test]
+    fn max_over_matches_candle_and_propagates_nan() -> Result<()> {
+        let dev = candle_core::Device::Cpu;
+        let x = Tensor::randn(0f32, 1.0, (3, 5, 7, 64), &dev)?;
+        for dim in 0..4 {
+            let fast = max_over(&x, dim, Kernels::Auto)?;
+            let reference = max_over(&x, dim, Kernels::CandleOnly)?;
+            assert_eq!(fast.dims(), reference.dims());
+            let (a, b) = (
+                fast.flatten_all()?.to_vec1::<f32>()?,
+                reference.flatten_all()?.to_vec1::<f32>()?,
+            );
+            assert!(a.iter().zip(&b).all(|(a, b)| a.to_bits() == b.to_bits()), "dim {dim}");
+        }
+        let mut v = x.flatten_all()?.to_vec1::<f32>()?;
+        v[64 + 3] = f32::NAN; // element (0, 0, 1, 3)
+        let x = Tensor::from_vec(v, (3, 5, 7, 64), &dev)?;
+        let out = max_over(&x, 2, Kernels::Auto)?.to_vec3::<f32>()?;
+        assert!(out[0][0][3].is_nan());
+        assert!(out[0][0][4].is_finite());
+        Ok(())
+    }
 }
