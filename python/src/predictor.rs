@@ -158,6 +158,13 @@ impl Source {
     }
 }
 
+impl PyPredictor {
+    /// The loaded predictor.
+    pub(crate) fn inner(&self) -> &jam::Predictor {
+        &self.inner
+    }
+}
+
 #[pymethods]
 impl PyPredictor {
     #[new]

@@ -6,6 +6,8 @@ Waymo's interaction-prediction metrics, in Rust, without TensorFlow.
   per-pair arrays, identical to its `.npz` files.
 - `jam.metrics`: a drop-in for Waymo's `py_metrics_ops.motion_metrics`, plus soft mAP and an
   exactly mergeable, picklable accumulator.
+- `jam.submit` / `jam.submit_check`: the Waymo interaction-challenge submission archive of
+  `jam submit`, and its check against the server's rules.
 
 Errors are `jam.JamError` subclasses carrying the Rust crate's message.
 """
@@ -19,10 +21,12 @@ from jam._errors import (
     PredictionError,
     WeightsError,
 )
-from jam._jam import Predictor, __version__
+from jam._jam import Predictor, __version__, submit, submit_check
 
 __all__ = [
     "Predictor",
+    "submit",
+    "submit_check",
     "metrics",
     "womd",
     "JamError",

@@ -2,7 +2,7 @@
 
 import os
 import pathlib
-from typing import Dict, Iterator, List, Optional, Tuple, Union
+from typing import Any, Dict, Iterator, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -138,3 +138,55 @@ class Accumulator:
 def breakdown_names(config_json: str) -> List[str]: ...
 def challenge_config_json() -> str: ...
 def checked_config_json(config_json: str) -> str: ...
+
+def submit(
+    scenarios: List[PathLike],
+    out: PathLike,
+    *,
+    weights: Union[PathLike, Predictor, None] = None,
+    account_name: Optional[str] = None,
+    method_name: Optional[str] = None,
+    authors: Sequence[str] = (),
+    affiliation: Optional[str] = None,
+    description: Optional[str] = None,
+    method_link: Optional[str] = None,
+    uses_lidar_data: bool = False,
+    uses_camera_data: bool = False,
+    uses_public_model_pretraining: bool = False,
+    public_model_names: Sequence[str] = (),
+    allow_missing: bool = False,
+    jobs: int = 1,
+) -> Dict[str, Any]:
+    """Writes a Waymo interaction-challenge submission archive, as `jam submit` does.
+
+    Every scenario record of the WOMD TFRecord files `scenarios` is predicted (its test-style
+    pair, K joint modes with the scene-level probabilities, 16 points per agent in the global
+    frame) and written to `out` as a gzipped tar of serialized `MotionChallengeSubmission`
+    protos (`INTERACTION_PREDICTION`), split into members below the server's size limit. The
+    archive is the same bytes for every `jobs` (worker threads) and as the CLI's for the same
+    arguments. `weights` is a weight file, a loaded `jam.Predictor`, or None for the shipped
+    untrained test weights (the CLI's default). `account_name` (the e-mail registered at
+    waymo.com/open) and `method_name` are required; `num_model_parameters` is counted from
+    the weights. The GIL is released while it works.
+
+    Raises `jam.InvalidInputError` when the metadata is incomplete, when a scenario cannot be
+    submitted (the message lists each with its reason; `allow_missing=True` writes the others)
+    or none can, and `jam.FileError` when a file cannot be opened; `out` is then not written.
+    The archive is read back and checked before returning a dict: `out`, `records`, `entries`,
+    `members` (dicts with `name`, `bytes`, `entries`), `not_submitted` (dicts with `file`,
+    `record`, `scenario_id`, `stage`, `reason`, `message`), `num_model_parameters`, and
+    `check` (what `submit_check` returns).
+    """
+
+def submit_check(path: PathLike, scenarios: Sequence[PathLike] = ()) -> Dict[str, Any]:
+    """Re-reads a submission archive and applies the server's rules, as `jam submit --check`.
+
+    With `scenarios` (WOMD TFRecord files), each entry's ids are also checked against its
+    scenario's `tracks_to_predict`, and the scenarios without an entry are listed. Returns a
+    dict: `valid` (whether the server would take it: complete metadata, the same in every
+    member, every entry valid, no duplicate or unknown scenario), `members`, `entries`,
+    `modes` ({modes: entries}), `invalid` ([(scenario, problem)]), `duplicates`,
+    `ids_checked`, `unknown`, `not_in_archive`, `nested`, `ignored`, `metadata` (the proto's
+    fields, or None), `metadata_problems`, `metadata_mismatch`, and `summary` (the CLI's
+    text). Raises `jam.FileError` / `jam.FormatError` only when a file cannot be read.
+    """
