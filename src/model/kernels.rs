@@ -804,7 +804,10 @@ mod max_over_tests {
                 fast.flatten_all()?.to_vec1::<f32>()?,
                 reference.flatten_all()?.to_vec1::<f32>()?,
             );
-            assert!(a.iter().zip(&b).all(|(a, b)| a.to_bits() == b.to_bits()), "dim {dim}");
+            assert!(
+                a.iter().zip(&b).all(|(a, b)| a.to_bits() == b.to_bits()),
+                "dim {dim}"
+            );
         }
         let mut v = x.flatten_all()?.to_vec1::<f32>()?;
         v[64 + 3] = f32::NAN; // element (0, 0, 1, 3)
