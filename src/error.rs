@@ -73,12 +73,36 @@ pub enum Error {
     /// Drawing or encoding a picture failed.
     #[error("rendering failed: {0}")]
     Render(String),
-    /// An error from candle.
+    /// An error from candle (without the backtrace candle attaches when `RUST_BACKTRACE`
+    /// is set: messages stay one line).
     #[error(transparent)]
-    Candle(#[from] candle_core::Error),
+    Candle(candle_core::Error),
     /// A JSON error.
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+}
+
+impl From<candle_core::Error> for Error {
+    fn from(e: candle_core::Error) -> Self {
+        Error::Candle(without_backtrace(e))
+    }
+}
+
+/// `e` without the backtraces candle wraps errors in (they would print with the message).
+fn without_backtrace(e: candle_core::Error) -> candle_core::Error {
+    use candle_core::Error as C;
+    match e {
+        C::WithBacktrace { inner, .. } => without_backtrace(*inner),
+        C::Context { inner, context } => C::Context {
+            inner: Box::new(without_backtrace(*inner)),
+            context,
+        },
+        C::WithPath { inner, path } => C::WithPath {
+            inner: Box::new(without_backtrace(*inner)),
+            path,
+        },
+        other => other,
+    }
 }
 
 /// `Result` with [`Error`].

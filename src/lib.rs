@@ -15,6 +15,7 @@
 
 pub mod error;
 pub mod eval;
+mod formats;
 pub mod limits;
 pub mod metrics;
 pub mod model;

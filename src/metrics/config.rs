@@ -1,7 +1,9 @@
 //! The metrics configuration, with Waymo's field names and the challenge values as default.
 
 use crate::error::{Error, Result};
+use crate::limits;
 use serde::{Deserialize, Serialize};
+use std::path::Path;
 
 /// One measurement step and its miss thresholds (Waymo's `MeasurementStepConfig`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -71,8 +73,42 @@ impl Default for MotionMetricsConfig {
 impl MotionMetricsConfig {
     /// Checks the configuration as Waymo's `ValidateConfig` does, and a little more (see the
     /// notes on each check).
+    ///
+    /// Beyond Waymo's checks: rates and sample counts are bounded
+    /// ([`limits::METRICS_MAX_STEPS_PER_SECOND`], [`limits::METRICS_MAX_TRACK_SAMPLES`]), so
+    /// no step index can overflow; the trajectory must have at least 2 points (the overlap
+    /// test takes a predicted box's heading from neighbouring points); there must be at least
+    /// one measurement step; speed bounds and threshold scales must be finite and the scales
+    /// positive (a zero or NaN scale would make every prediction a match or a miss).
     pub fn validate(&self) -> Result<()> {
         let invalid = |msg: String| Err(Error::Invalid(format!("metrics config: {msg}")));
+        for (what, value) in [
+            ("track_steps_per_second", self.track_steps_per_second),
+            (
+                "prediction_steps_per_second",
+                self.prediction_steps_per_second,
+            ),
+        ] {
+            limits::check(
+                "METRICS_MAX_STEPS_PER_SECOND",
+                limits::METRICS_MAX_STEPS_PER_SECOND,
+                what,
+                "metrics config",
+                value as u64,
+            )?;
+        }
+        for (what, value) in [
+            ("track_history_samples", self.track_history_samples),
+            ("track_future_samples", self.track_future_samples),
+        ] {
+            limits::check(
+                "METRICS_MAX_TRACK_SAMPLES",
+                limits::METRICS_MAX_TRACK_SAMPLES,
+                what,
+                "metrics config",
+                value as u64,
+            )?;
+        }
         if self.prediction_steps_per_second == 0 || self.track_steps_per_second == 0 {
             return invalid("sampling rates must be positive".into());
         }
@@ -94,13 +130,32 @@ impl MotionMetricsConfig {
         if self.max_predictions == 0 {
             return invalid("max_predictions must be at least 1".into());
         }
+        if !(self.speed_lower_bound.is_finite() && self.speed_upper_bound.is_finite()) {
+            return invalid("speed bounds must be finite".into());
+        }
         // Waymo checks this where the speed scale is computed.
         let ordered = self.speed_lower_bound.partial_cmp(&self.speed_upper_bound);
         if ordered != Some(std::cmp::Ordering::Less) {
             return invalid("speed_upper_bound must be greater than speed_lower_bound".into());
         }
+        let scales = [self.speed_scale_lower, self.speed_scale_upper];
+        if scales.iter().any(|s| !s.is_finite() || *s <= 0.0) {
+            return invalid("speed scales must be finite and positive".into());
+        }
         let points = self.trajectory_len();
-        let mut seen = Vec::new();
+        if points < 2 {
+            return invalid(format!(
+                "track_future_samples {} at {} Hz gives {points} prediction points at {} Hz; \
+                 at least 2 are needed",
+                self.track_future_samples,
+                self.track_steps_per_second,
+                self.prediction_steps_per_second
+            ));
+        }
+        if self.step_configurations.is_empty() {
+            return invalid("step_configurations is empty: nothing would be measured".into());
+        }
+        let mut seen = std::collections::HashSet::new();
         for step in &self.step_configurations {
             // Waymo accepts measurement_step == points, which would read past the trajectory;
             // we reject it.
@@ -111,13 +166,12 @@ impl MotionMetricsConfig {
                 ));
             }
             // Waymo would pool a repeated step into one bucket twice; we reject it.
-            if seen.contains(&step.measurement_step) {
+            if !seen.insert(step.measurement_step) {
                 return invalid(format!(
                     "measurement_step {} appears twice",
                     step.measurement_step
                 ));
             }
-            seen.push(step.measurement_step);
             let thresholds = [
                 step.lateral_miss_threshold,
                 step.longitudinal_miss_threshold,
@@ -130,6 +184,18 @@ impl MotionMetricsConfig {
             }
         }
         Ok(())
+    }
+
+    /// Reads a configuration from a JSON file (fields left out take the challenge values)
+    /// and validates it. The file may be at most [`limits::METRICS_JSON_MAX_BYTES`] long.
+    pub fn from_json_file(path: impl AsRef<Path>) -> Result<Self> {
+        let config: MotionMetricsConfig = crate::formats::json::read(
+            path.as_ref(),
+            "METRICS_JSON_MAX_BYTES",
+            limits::METRICS_JSON_MAX_BYTES,
+        )?;
+        config.validate()?;
+        Ok(config)
     }
 
     /// Points per predicted trajectory (16 for the challenge).

@@ -4,6 +4,8 @@
 
 use super::config::MotionMetricsConfig;
 use crate::error::{Error, Result};
+use crate::formats::{in_file, json};
+use crate::limits;
 use crate::modes::JointModes;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -143,11 +145,35 @@ pub struct MetricsCase {
 }
 
 impl MetricsCase {
-    /// Reads a case from a JSON file.
+    /// Reads a case from a JSON file of at most [`limits::METRICS_JSON_MAX_BYTES`], nested at
+    /// most [`limits::JSON_MAX_DEPTH`] deep. The configuration, when present, is validated.
     pub fn from_json_file(path: impl AsRef<Path>) -> Result<MetricsCase> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        serde_json::from_str(&text).map_err(|e| Error::format(path, e))
+        let case: MetricsCase = json::read(
+            path,
+            "METRICS_JSON_MAX_BYTES",
+            limits::METRICS_JSON_MAX_BYTES,
+        )?;
+        case.validate_config().map_err(|e| in_file(path, e))?;
+        Ok(case)
+    }
+
+    /// [`MetricsCase::from_json_file`] on JSON text.
+    pub fn from_json_str(text: &str) -> Result<MetricsCase> {
+        let case: MetricsCase = json::parse(
+            text,
+            "metrics JSON",
+            "METRICS_JSON_MAX_BYTES",
+            limits::METRICS_JSON_MAX_BYTES,
+        )?;
+        case.validate_config()?;
+        Ok(case)
+    }
+
+    fn validate_config(&self) -> Result<()> {
+        self.config
+            .as_ref()
+            .map_or(Ok(()), MotionMetricsConfig::validate)
     }
 }
 
@@ -269,8 +295,9 @@ impl EvalScenario {
         }
 
         let track_len = config.track_len();
-        for (i, track) in self.tracks.iter().enumerate() {
-            if self.tracks[..i].iter().any(|t| t.id == track.id) {
+        let mut ids = std::collections::HashSet::with_capacity(self.tracks.len());
+        for track in &self.tracks {
+            if !ids.insert(track.id) {
                 return Err(invalid(format!("track id {} appears twice", track.id)));
             }
             if track.states.len() != track_len {

@@ -43,7 +43,11 @@ pub struct JamConfig {
 impl JamConfig {
     /// Infers the configuration from the weights and checks that it is consistent.
     pub fn infer(w: &Weights) -> Result<Self> {
-        let dim0 = |name: &str| -> Result<usize> { Ok(w.get_any(name)?.dim(0)?) };
+        let dim0 = |name: &str| -> Result<usize> {
+            w.get_any(name)?.dims().first().copied().ok_or_else(|| {
+                Error::Config(format!("weight `{name}` is a scalar, expected a matrix"))
+            })
+        };
         let mut encoder_layers = 0;
         while w.contains(&format!(
             "encoder.agent2map_attn.layers.{encoder_layers}.linear1.weight"
@@ -185,11 +189,9 @@ pub struct Jam {
 
 impl Jam {
     /// Builds the network from loaded weights, inferring and checking the configuration; it
-    /// computes in the dtype of the weights' float tensors.
+    /// computes in the weights' dtype ([`Weights::dtype`]).
     pub fn new(weights: Weights) -> Result<Self> {
-        let dtype = weights
-            .get_any("encoder.agent_encoder.type_emb.weight")?
-            .dtype();
+        let dtype = weights.dtype();
         let config = JamConfig::infer(&weights)?;
         let encoder = Encoder::new(&weights.pp("encoder"), config.encoder_layers)?;
         let decoder = Decoder::new(

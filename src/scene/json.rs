@@ -22,6 +22,8 @@ use super::{
     PREDICTED, STATE_DIM, Scene, SceneArrays, SceneMeta,
 };
 use crate::error::{Error, Result};
+use crate::formats::{in_file, json};
+use crate::limits;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -186,17 +188,23 @@ impl From<&Scene> for SceneJson {
 }
 
 impl Scene {
-    /// Parses a scene from JSON text (schema in [`SceneJson`]'s module docs).
+    /// Parses a scene from JSON text (schema in [`SceneJson`]'s module docs). The text may be
+    /// at most [`limits::SCENE_JSON_MAX_BYTES`] long and nest [`limits::JSON_MAX_DEPTH`] deep.
     pub fn from_json_str(text: &str) -> Result<Scene> {
-        let j: SceneJson = serde_json::from_str(text)?;
+        let j: SceneJson = json::parse(
+            text,
+            "scene JSON",
+            "SCENE_JSON_MAX_BYTES",
+            limits::SCENE_JSON_MAX_BYTES,
+        )?;
         Scene::try_from(j)
     }
 
-    /// Reads a scene from a JSON file.
+    /// Reads a scene from a JSON file (limits as [`Scene::from_json_str`]).
     pub fn from_json(path: impl AsRef<Path>) -> Result<Scene> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-        Scene::from_json_str(&text).map_err(|e| Error::format(path, e))
+        let j: SceneJson = json::read(path, "SCENE_JSON_MAX_BYTES", limits::SCENE_JSON_MAX_BYTES)?;
+        Scene::try_from(j).map_err(|e| in_file(path, e))
     }
 
     /// The scene as JSON text.

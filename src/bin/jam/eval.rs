@@ -48,11 +48,7 @@ struct Progress {
 /// when nothing could be scored or an input could not be read (after printing the report).
 pub fn run(args: Args) -> Result<()> {
     let config = match &args.config {
-        Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-            serde_json::from_str::<MotionMetricsConfig>(&text)
-                .map_err(|e| Error::format(path, e))?
-        }
+        Some(path) => MotionMetricsConfig::from_json_file(path)?,
         None => MotionMetricsConfig::default(),
     };
     config.validate()?;

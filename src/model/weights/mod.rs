@@ -1,7 +1,13 @@
 //! Loading weights: safetensors or a reference training checkpoint, into one name → tensor map
 //! that the modules read by their reference paths (`encoder.agent_encoder.pre_mlp...`).
 
+mod pickle;
+mod pth;
+mod safetensors;
+
 use crate::error::{Error, Result};
+use crate::formats::read_file;
+use crate::limits;
 use candle_core::{DType, Device, Tensor};
 use std::collections::HashMap;
 use std::path::Path;
@@ -13,24 +19,39 @@ pub struct Weights {
     tensors: Arc<HashMap<String, Tensor>>,
     prefix: String,
     device: Device,
+    dtype: DType,
 }
 
 /// The DDP prefix the reference's training script puts on every key.
 const DDP_PREFIX: &str = "module.";
 
+/// The float types weights may be stored and computed in.
+const FLOATS: [DType; 4] = [DType::F32, DType::F16, DType::BF16, DType::F64];
+
 impl Weights {
-    /// Wraps a name → tensor map; float tensors are converted to `dtype` on `device`, integer
-    /// buffers are kept as they are.
+    /// Wraps a name → tensor map; float tensors (f32, f16, bf16, f64) are converted to the
+    /// compute `dtype` on `device`, integer buffers are kept as they are. `dtype` must be one
+    /// of those floats; a tensor of another float type (f8, f6, f4) is an error naming it.
     pub fn from_tensors(
         tensors: impl IntoIterator<Item = (String, Tensor)>,
         dtype: DType,
         device: &Device,
     ) -> Result<Self> {
+        if !FLOATS.contains(&dtype) {
+            return Err(Error::Invalid(format!(
+                "compute dtype {dtype:?}: weights compute in f32, f16, bf16 or f64"
+            )));
+        }
         let mut map = HashMap::new();
         for (name, t) in tensors {
             let name = name.strip_prefix(DDP_PREFIX).unwrap_or(&name).to_string();
-            let t = if t.dtype().is_float() {
+            let t = if FLOATS.contains(&t.dtype()) {
                 t.to_dtype(dtype)?.to_device(device)?
+            } else if t.dtype().is_float() {
+                return Err(Error::Config(format!(
+                    "weight `{name}` has dtype {:?}; weights are f32, f16, bf16 or f64",
+                    t.dtype()
+                )));
             } else {
                 t
             };
@@ -40,42 +61,53 @@ impl Weights {
             tensors: Arc::new(map),
             prefix: String::new(),
             device: device.clone(),
+            dtype,
         })
     }
 
-    /// Reads a safetensors file (f32, f16 or bf16 weights).
+    /// Reads a safetensors file (f32, f16, bf16 or f64 weights; integer buffers kept), of at
+    /// most [`limits::WEIGHTS_MAX_FILE_BYTES`].
     pub fn from_safetensors(path: &Path, dtype: DType, device: &Device) -> Result<Self> {
-        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
-        let tensors = candle_core::safetensors::load_buffer(&bytes, &Device::Cpu)
-            .map_err(|e| Error::format(path, format!("not a readable safetensors file: {e}")))?;
+        let bytes = read_file(
+            path,
+            "WEIGHTS_MAX_FILE_BYTES",
+            limits::WEIGHTS_MAX_FILE_BYTES,
+        )?;
+        let tensors = safetensors::read(&bytes, &path.display().to_string())?;
         Self::from_tensors(tensors, dtype, device)
     }
 
-    /// Reads a PyTorch checkpoint: the tensors under `model_states` (the reference training
-    /// script's format, keys prefixed `module.`), or a plain state dict.
+    /// [`Weights::from_safetensors`] on the bytes of a file.
+    pub fn from_safetensors_bytes(bytes: &[u8], dtype: DType, device: &Device) -> Result<Self> {
+        Self::from_tensors(safetensors::read(bytes, "safetensors data")?, dtype, device)
+    }
+
+    /// Reads a PyTorch checkpoint (`torch.save`'s zip format): the tensors under
+    /// `model_states` (the reference training script's format, keys prefixed `module.`), or
+    /// a plain state dict, of at most [`limits::WEIGHTS_MAX_FILE_BYTES`].
+    ///
+    /// The pickle is never executed: only the globals that rebuild tensors and dicts are
+    /// allowed, any other one is an error naming it; sizes and nesting are bounded (see
+    /// [`crate::limits`]); a tensor whose storage is missing or too small is an error naming
+    /// both.
     pub fn from_checkpoint(path: &Path, dtype: DType, device: &Device) -> Result<Self> {
-        let read = |key: Option<&str>| -> candle_core::Result<Vec<(String, Tensor)>> {
-            let pth = candle_core::pickle::PthTensors::new(path, key)?;
-            let mut names: Vec<String> = pth.tensor_infos().keys().cloned().collect();
-            names.sort();
-            let mut out = Vec::with_capacity(names.len());
-            for name in names {
-                if let Some(t) = pth.get(&name)? {
-                    out.push((name, t));
-                }
-            }
-            Ok(out)
-        };
-        let tensors = match read(Some("model_states")) {
-            Ok(t) if !t.is_empty() => t,
-            _ => read(None).map_err(|e| {
-                Error::format(path, format!("not a readable PyTorch checkpoint: {e}"))
-            })?,
-        };
-        if tensors.is_empty() {
-            return Err(Error::format(path, "the checkpoint holds no tensors"));
-        }
+        let bytes = read_file(
+            path,
+            "WEIGHTS_MAX_FILE_BYTES",
+            limits::WEIGHTS_MAX_FILE_BYTES,
+        )?;
+        let tensors = pth::read(&bytes, &path.display().to_string())?;
         Self::from_tensors(tensors, dtype, device)
+    }
+
+    /// [`Weights::from_checkpoint`] on the bytes of a file.
+    pub fn from_checkpoint_bytes(bytes: &[u8], dtype: DType, device: &Device) -> Result<Self> {
+        Self::from_tensors(pth::read(bytes, "checkpoint data")?, dtype, device)
+    }
+
+    /// The dtype float weights are held and computed in.
+    pub fn dtype(&self) -> DType {
+        self.dtype
     }
 
     /// The view under `prefix.name`.
@@ -84,6 +116,7 @@ impl Weights {
             tensors: self.tensors.clone(),
             prefix: self.key(&name.to_string()),
             device: self.device.clone(),
+            dtype: self.dtype,
         }
     }
 
@@ -114,9 +147,17 @@ impl Weights {
             .ok_or(Error::MissingWeight { name: key })
     }
 
-    /// The tensor `name`, which must have `shape`.
+    /// The float weight `name`, which must have `shape` (and, being a float, the compute
+    /// dtype: an integer tensor here is an error naming it).
     pub fn get(&self, name: &str, shape: &[usize]) -> Result<Tensor> {
         let t = self.get_any(name)?;
+        if t.dtype() != self.dtype {
+            return Err(Error::Config(format!(
+                "weight `{}` has dtype {:?}; it must be a float weight (f32, f16, bf16 or f64)",
+                self.key(name),
+                t.dtype()
+            )));
+        }
         if t.dims() != shape {
             return Err(Error::WeightShape {
                 name: self.key(name),
@@ -152,7 +193,7 @@ impl Weights {
             };
             out.push((name.clone(), t.to_device(&Device::Cpu)?.contiguous()?));
         }
-        safetensors::serialize_to_file(out, Some(metadata), path)
+        ::safetensors::serialize_to_file(out, Some(metadata), path)
             .map_err(|e| Error::format(path, format!("writing safetensors: {e}")))
     }
 
