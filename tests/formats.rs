@@ -67,6 +67,13 @@ fn npz_arrays_of_the_wrong_dtype_name_the_array_and_both_types() {
     assert_contains(&e, &["array `map_lanes`", "float64", "expected float32"]);
 }
 
+/// `np.savez` (stored entries) is read too; this file holds only `ego`.
+#[test]
+fn stored_npz_is_read_and_a_missing_array_is_named() {
+    let e = message(Scene::from_npz(fixture("ego_stored.npz")));
+    assert_contains(&e, &["ego_stored.npz", "array `neighbors` is missing"]);
+}
+
 #[test]
 fn npz_shape_claims_are_checked_against_the_bytes() {
     let e = message(Scene::from_npz(fixture("claims_1e12.npz")));
@@ -251,6 +258,23 @@ fn save(tensors: Vec<(String, Tensor)>) -> (tempfile::TempDir, PathBuf) {
     let path = dir.path().join("w.safetensors");
     safetensors::serialize_to_file(tensors, None, &path).unwrap();
     (dir, path)
+}
+
+/// A safetensors file written by hand from the format's definition (`make_fixtures.py`).
+#[test]
+fn a_small_safetensors_file_gives_its_tensors() {
+    let w =
+        Weights::from_safetensors(&fixture("small.safetensors"), DType::F32, &Device::Cpu).unwrap();
+    assert_eq!(values(&w, "w32"), [1.0, 2.0, 3.0, 4.0]);
+    assert_eq!(w.get_any("w32").unwrap().dims(), [2, 2]);
+    assert_eq!(values(&w, "w16"), [0.5, 1.5, 2.5]);
+    assert_eq!(w.get_any("w16").unwrap().dtype(), DType::F32);
+    let count = w.get_any("count").unwrap();
+    assert_eq!(count.to_vec1::<i64>().unwrap(), [7, -3]);
+    let mask = w.get_any("mask").unwrap();
+    assert_eq!(mask.to_vec1::<u8>().unwrap(), [1, 2]);
+    let e = message(w.get("mask", &[2]));
+    assert_contains(&e, &["weight `mask`", "U8"]);
 }
 
 /// The weight the compute dtype used to be taken from, stored as u8: named at load time.

@@ -72,6 +72,7 @@ def write_npz():
     arrays = scene_arrays()
     np.savez_compressed(os.path.join(OUT, "pair_compressed.npz"), **arrays)
     np.savez_compressed(os.path.join(OUT, "ego_int32.npz"), ego=arrays["ego"].astype(np.int32))
+    np.savez(os.path.join(OUT, "ego_stored.npz"), ego=arrays["ego"])
     wrong = dict(arrays)
     wrong["map_lanes"] = arrays["map_lanes"].astype(np.float64)
     np.savez_compressed(os.path.join(OUT, "lanes_float64.npz"), **wrong)
@@ -238,6 +239,29 @@ def write_checkpoints():
     write_pth("memo_doubler.pth", None, [], raw_pickle=doubler)
 
 
+# ---------------------------------------------------------------- safetensors
+
+
+def write_safetensors():
+    """A small safetensors file, written by hand from the format's definition (an 8-byte
+    little-endian header length, a JSON header, the data): f32 [2, 2] = 1, 2, 3, 4; f16 [3] =
+    0.5, 1.5, 2.5; i64 [2] = 7, -3; u8 [2] = 1, 2."""
+    tensors = [
+        ("w32", "F32", [2, 2], struct.pack("<4f", 1, 2, 3, 4)),
+        ("w16", "F16", [3], struct.pack("<3e", 0.5, 1.5, 2.5)),
+        ("count", "I64", [2], struct.pack("<2q", 7, -3)),
+        ("mask", "U8", [2], bytes([1, 2])),
+    ]
+    header, data = {"__metadata__": {"format": "pt"}}, b""
+    for name, dtype, shape, raw in tensors:
+        header[name] = {"dtype": dtype, "shape": shape, "data_offsets": [len(data), len(data) + len(raw)]}
+        data += raw
+    text = json.dumps(header).encode()
+    with open(os.path.join(OUT, "small.safetensors"), "wb") as f:
+        f.write(struct.pack("<Q", len(text)) + text + data)
+
+
 if __name__ == "__main__":
     write_npz()
     write_checkpoints()
+    write_safetensors()
