@@ -10,8 +10,11 @@ use jam::metrics::{MetricsAccumulator, MetricsCase};
 use jam::model::Jam;
 use jam::model::weights::Weights;
 
+/// What a target runs on one input.
+pub type Target = fn(&[u8]);
+
 /// The targets, by name (the folder names under `fuzz/corpus/` and `tests/fuzz_regressions/`).
-pub const TARGETS: [(&str, fn(&[u8])); 5] = [
+pub const TARGETS: [(&str, Target); 5] = [
     ("scene_json", scene_json),
     ("npz", npz),
     ("metrics_json", metrics_json),
