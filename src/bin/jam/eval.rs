@@ -76,11 +76,7 @@ pub fn spinner() -> ProgressBar {
 /// printing the report and writing the statistics.
 pub fn run(args: Args) -> Result<()> {
     let config = match &args.config {
-        Some(path) => {
-            let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
-            serde_json::from_str::<MotionMetricsConfig>(&text)
-                .map_err(|e| Error::format(path, e))?
-        }
+        Some(path) => MotionMetricsConfig::from_json_file(path)?,
         None => MotionMetricsConfig::default(),
     };
     config.validate()?;
