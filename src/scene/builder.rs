@@ -428,7 +428,7 @@ impl PairArrays {
                 Ok((a.name, tensor))
             })
             .collect::<Result<Vec<_>>>()?;
-        Tensor::write_npz(&arrays, path).map_err(|e| Error::format(path, e))
+        Tensor::write_npz(&arrays, path).map_err(|e| Error::format(path, Error::from(e)))
     }
 }
 
