@@ -120,6 +120,10 @@ fn golden_predictor_womd() {
 
 /// Weights read from memory predict as the reference does; unreadable bytes name the buffer.
 #[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
 fn golden_predictor_from_buffer() {
     let Some(w) = fixture("golden/jam_paper.safetensors") else {
         return;
