@@ -475,11 +475,14 @@ def test_the_challenge_config_round_trips_through_text_and_proto_bytes():
 
 
 def test_unset_proto_fields_take_the_proto_defaults():
-    # Only max_predictions set: every scalar takes its [default = ...], no measurement steps.
-    config = MotionMetricsConfig.from_proto(bytes([10 << 3, 5]))
+    # max_predictions and one measurement step set: every other scalar takes its [default = ...].
+    step = bytes([1 << 3, 5, 2 << 3 | 5]) + struct.pack("<f", 1.0) + bytes([3 << 3 | 5]) + struct.pack("<f", 2.0)
+    config = MotionMetricsConfig.from_proto(bytes([10 << 3, 5, 9 << 3 | 2, len(step)]) + step)
     assert config.max_predictions == 5
-    assert config.track_future_samples == 80 and config.step_configurations == []
-    assert breakdown_names(config) == []
+    assert config.track_future_samples == 80 and len(config.step_configurations) == 1
+    # With no measurement step at all nothing would be measured: the crate refuses the config.
+    with pytest.raises(jam.InvalidInputError, match="step_configurations is empty"):
+        MotionMetricsConfig.from_proto(bytes([10 << 3, 5]))
 
 
 def test_invalid_configurations_raise_the_crates_message():
