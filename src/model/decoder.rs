@@ -70,10 +70,25 @@ fn to_scene_frame(gmm: &Tensor, state: &Tensor) -> Result<Tensor> {
     Ok(Tensor::cat(&[xy, gmm.narrow(D::Minus1, 2, 2)?], D::Minus1)?)
 }
 
-/// Concatenates each part of per-sequence results along the batch dimension.
-fn cat_parts<const P: usize>(parts: Vec<[Tensor; P]>) -> Result<[Tensor; P]> {
-    let mut out = Vec::with_capacity(P);
-    for k in 0..P {
+/// A decoding stage's mode queries over the scene: `query` `[S, M, 256]` cross-attends `kv`
+/// `[S, L, 256]` (keys where `mask` `[S, L]` is 1 left out: their softmax weight is exactly 0),
+/// then self-attention over the modes and the GMM head. Each of the `S` (row, target agent)
+/// sequences alone, in parallel. Returns (mode2scene, content, local GMM, scores) for all `S`.
+fn decode_per_agent(
+    (cross, after, head): (&CrossTransformer, &SelfTransformer, &GmmPredictor),
+    query: &Tensor,
+    kv: &Tensor,
+    mask: &Tensor,
+) -> Result<[Tensor; 4]> {
+    let parts = per_sequence(query.dim(0)?, query.device(), |i| {
+        let (keys, _) = valid_tokens(&kv.get(i)?, &mask.get(i)?)?;
+        let mode2scene = cross.forward(&query.narrow(0, i, 1)?, &keys, None)?;
+        let content = after.forward(&mode2scene, None)?;
+        let (local_gmm, scores) = head.forward(&content)?;
+        Ok([mode2scene, content, local_gmm, scores])
+    })?;
+    let mut out = Vec::with_capacity(4);
+    for k in 0..4 {
         let column: Vec<&Tensor> = parts.iter().map(|p| &p[k]).collect();
         out.push(Tensor::cat(&column, 0)?);
     }
@@ -144,16 +159,16 @@ impl MarginalInitialDecoder {
         let masks = enc.masks.reshape((b * n, s))?;
         // Each (row, target agent) alone, attending to its valid tokens only (a padding key's
         // softmax weight is exactly 0).
-        let per_agent = per_sequence(b * n, query.device(), |i| {
-            let (kv, _) = valid_tokens(&encodings.get(i)?, &masks.get(i)?)?;
-            let mode2scene =
-                self.mode2scene_crs_attn
-                    .forward(&query.narrow(0, i, 1)?, &kv, None)?;
-            let content = self.after_mode2mode_attn.forward(&mode2scene, None)?;
-            let (local_gmm, scores) = self.predictor.forward(&content)?;
-            Ok([mode2scene, content, local_gmm, scores])
-        })?;
-        let [mode2scene, content, local_gmm, scores] = cat_parts(per_agent)?;
+        let [mode2scene, content, local_gmm, scores] = decode_per_agent(
+            (
+                &self.mode2scene_crs_attn,
+                &self.after_mode2mode_attn,
+                &self.predictor,
+            ),
+            &query,
+            &encodings,
+            &masks,
+        )?;
         let interactions = to_scene_frame(&local_gmm, &current.reshape((b * n, 9))?)?;
         let t = local_gmm.dim(2)?;
         Ok(MarginalOutput {
@@ -416,16 +431,16 @@ impl JointInitialDecoder {
         let mask =
             Tensor::cat(&[interaction_mask, enc.masks.clone()], 2)?.reshape((b * n, n + s))?;
         // Each (row, target agent) alone, attending to its unmasked keys only.
-        let per_agent = per_sequence(b * n, query.device(), |i| {
-            let (kv, _) = valid_tokens(&kv.get(i)?, &mask.get(i)?)?;
-            let mode2scene =
-                self.mode2scene_crs_attn
-                    .forward(&query.narrow(0, i, 1)?, &kv, None)?;
-            let content = self.after_mode2mode_attn.forward(&mode2scene, None)?;
-            let (local_gmm, scores) = self.decoder.forward(&content)?;
-            Ok([mode2scene, content, local_gmm, scores])
-        })?;
-        let [mode2scene, content, local_gmm, scores] = cat_parts(per_agent)?;
+        let [mode2scene, content, local_gmm, scores] = decode_per_agent(
+            (
+                &self.mode2scene_crs_attn,
+                &self.after_mode2mode_attn,
+                &self.decoder,
+            ),
+            &query,
+            &kv,
+            &mask,
+        )?;
         let interactions = to_scene_frame(&local_gmm, &current.reshape((b * n, 9))?)?;
         let t = local_gmm.dim(2)?;
         Ok(JointOutput {
