@@ -222,7 +222,6 @@ pub fn find_keypoints(traj: &Tensor) -> Result<Tensor> {
 pub struct GmmFutureEncoder {
     mlp: Mlp,
     type_emb: Embedding,
-    kernels: super::Kernels,
 }
 
 impl GmmFutureEncoder {
@@ -235,7 +234,6 @@ impl GmmFutureEncoder {
                 Activation::Relu,
             )?,
             type_emb: Embedding::new(&w.pp("type_emb"), 4, D_MODEL)?,
-            kernels: w.kernels(),
         })
     }
 
@@ -253,7 +251,7 @@ impl GmmFutureEncoder {
             ],
             D::Minus1,
         )?;
-        let traj_feature = super::kernels::max_over(&self.mlp.forward(&rot)?, 3, self.kernels)?; // [B, N, M, 256]
+        let traj_feature = self.mlp.forward_max(&rot)?; // [B, N, M, 256]
         let pose = current.narrow(D::Minus1, 0, 3)?;
         let h = pose.narrow(D::Minus1, 2, 1)?;
         let pose = Tensor::cat(

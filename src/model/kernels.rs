@@ -243,6 +243,32 @@ fn map_in_place<T>(data: &mut [T], f: &impl Fn(&mut T)) {
     }
 }
 
+/// `act` on every element of `data`, over `threads` workers when large (see [`apply_parallel`]).
+fn apply_activation<T: Act>(data: &mut [T], act: Option<Activation>, threads: usize) {
+    match act {
+        // One loop per activation, so that each vectorises.
+        Some(Activation::Relu) => apply_parallel(
+            data,
+            threads,
+            #[inline(always)]
+            |v| *v = v.apply(Activation::Relu),
+        ),
+        Some(Activation::Gelu) => apply_parallel(
+            data,
+            threads,
+            #[inline(always)]
+            |v| *v = v.apply(Activation::Gelu),
+        ),
+        Some(Activation::Elu) => apply_parallel(
+            data,
+            threads,
+            #[inline(always)]
+            |v| *v = v.apply(Activation::Elu),
+        ),
+        None => {}
+    }
+}
+
 fn linear_typed<T: candle_core::WithDType + Act>(
     x: &Tensor,
     weight_t: &Tensor,
@@ -282,28 +308,7 @@ fn linear_typed<T: candle_core::WithDType + Act>(
             }
         })
     })??;
-    match act {
-        // One loop per activation, so that each vectorises.
-        Some(Activation::Relu) => apply_parallel(
-            &mut dst,
-            threads,
-            #[inline(always)]
-            |v| *v = v.apply(Activation::Relu),
-        ),
-        Some(Activation::Gelu) => apply_parallel(
-            &mut dst,
-            threads,
-            #[inline(always)]
-            |v| *v = v.apply(Activation::Gelu),
-        ),
-        Some(Activation::Elu) => apply_parallel(
-            &mut dst,
-            threads,
-            #[inline(always)]
-            |v| *v = v.apply(Activation::Elu),
-        ),
-        None => {}
-    }
+    apply_activation(&mut dst, act, threads);
     let mut dims = x.dims().to_vec();
     *dims.last_mut()? = out;
     Tensor::from_vec(dst, dims, x.device()).ok()
@@ -385,6 +390,129 @@ pub fn layer_norm(x: &Tensor, weight: &Tensor, bias: &Tensor, eps: f64) -> Resul
     })
 }
 
+/// One layer of [`mlp_max`]: `weight_t` `[in, out]`, `bias` `[out]`, the activation after it.
+pub(crate) type DenseLayer<'a> = (&'a Tensor, &'a Tensor, Option<Activation>);
+
+/// Groups of rows handled by one task of [`mlp_max`]: enough rows for an efficient GEMM, few
+/// enough that a task's activations stay in the L2 cache.
+const MLP_MAX_ROWS: usize = 320;
+
+fn mlp_max_typed<T: Float>(x: &Tensor, layers: &[DenseLayer<'_>], steps: usize) -> Option<Tensor> {
+    let mut weights: Vec<(Vec<T>, Vec<T>, Option<Activation>, usize, usize)> = Vec::new();
+    for &(w, b, act) in layers {
+        let (inp, out) = w.dims2().ok()?;
+        if b.elem_count() != out || weights.last().is_some_and(|l| l.4 != inp) {
+            return None;
+        }
+        let w = with_slice::<T, _>(w, |w| w.to_vec())?;
+        let b = with_slice::<T, _>(b, |b| b.to_vec())?;
+        weights.push((w, b, act, inp, out));
+    }
+    let (first_in, last_out) = (weights.first()?.3, weights.last()?.4);
+    let dims = x.dims();
+    let group_len = steps * first_in;
+    if steps == 0 || first_in == 0 || *dims.last()? != first_in || x.elem_count() % group_len != 0 {
+        return None;
+    }
+    let groups = x.elem_count() / group_len;
+    let per_task = (MLP_MAX_ROWS / steps).max(1);
+    let threads = threads();
+    let out = with_slice::<T, _>(x, |xs| {
+        let mut out = vec![T::zero(); groups * last_out];
+        // One task: `dst` holds the maxima of the groups from `g0` on; `bufs` is scratch.
+        let task = |bufs: &mut [Vec<T>; 2], (chunk, dst): (usize, &mut [T])| {
+            let g0 = chunk * per_task;
+            let rows = (dst.len() / last_out) * steps;
+            let input = &xs[g0 * group_len..g0 * group_len + rows * first_in];
+            let [even, odd] = bufs;
+            for (li, (w, bias, act, inp, out)) in weights.iter().enumerate() {
+                // Layer li reads the previous layer's buffer and writes the other one.
+                let (src, next): (&[T], &mut Vec<T>) = match (li, li % 2) {
+                    (0, _) => (input, even),
+                    (_, 0) => (odd.as_slice(), even),
+                    _ => (even.as_slice(), odd),
+                };
+                next.clear();
+                for _ in 0..rows {
+                    next.extend_from_slice(bias);
+                }
+                // SAFETY: `next` is rows × out, `src` rows × inp, `w` inp × out, all
+                // row-major and contiguous.
+                unsafe {
+                    matmul_into(
+                        (rows, *out, *inp),
+                        next.as_mut_ptr(),
+                        *out,
+                        true,
+                        Operand::rows(src.as_ptr(), *inp),
+                        Operand::rows(w.as_ptr(), *out),
+                        T::one(),
+                        gemm::Parallelism::None,
+                    )
+                };
+                apply_activation(next, *act, 1);
+            }
+            let last = if weights.len() % 2 == 1 {
+                &*even
+            } else {
+                &*odd
+            };
+            for (g, dst) in dst.chunks_exact_mut(last_out).enumerate() {
+                max_rows(&last[g * steps * last_out..(g + 1) * steps * last_out], dst);
+            }
+        };
+        let scratch = || [Vec::new(), Vec::new()];
+        if threads > 1 && groups > per_task {
+            out.par_chunks_mut(per_task * last_out)
+                .enumerate()
+                .for_each_init(scratch, task);
+        } else {
+            let mut bufs = scratch();
+            for c in out.chunks_mut(per_task * last_out).enumerate() {
+                task(&mut bufs, c);
+            }
+        }
+        out
+    })?;
+    let mut shape = dims[..dims.len() - 2].to_vec();
+    shape.push(last_out);
+    Tensor::from_vec(out, shape, x.device()).ok()
+}
+
+/// `max over the second-to-last dimension of mlp(x)`: `x` `[..., steps, in]` through `layers`
+/// (each a Linear with its activation) → `[..., out]`, on the CPU for f32/f64. A few groups of
+/// `steps` rows at a time go through every layer and into the maximum while they are in
+/// cache, so the full `[..., steps, out]` activation never exists. Each output is the same
+/// dot products in the same order as layer by layer, and the maximum is exact. `None` for
+/// other devices or dtypes.
+pub(crate) fn mlp_max(x: &Tensor, layers: &[DenseLayer<'_>]) -> Result<Option<Tensor>> {
+    if !x.device().is_cpu() || x.rank() < 2 || layers.iter().any(|l| l.0.dtype() != x.dtype()) {
+        return Ok(None);
+    }
+    let steps = x.dim(x.rank() - 2)?;
+    let x = x.contiguous()?;
+    Ok(match x.dtype() {
+        DType::F32 => mlp_max_typed::<f32>(&x, layers, steps),
+        DType::F64 => mlp_max_typed::<f64>(&x, layers, steps),
+        _ => None,
+    })
+}
+
+/// `dst[j] = max over the rows of block[.., j]` (a NaN propagates); `dst` one row wide.
+fn max_rows<T: Float>(block: &[T], dst: &mut [T]) {
+    let inner = dst.len();
+    dst.copy_from_slice(&block[..inner]);
+    for row in block.chunks_exact(inner).skip(1) {
+        for (d, &v) in dst.iter_mut().zip(row) {
+            // `v != v`: NaN, which then stays.
+            #[allow(clippy::eq_op)]
+            if v > *d || v != v {
+                *d = v;
+            }
+        }
+    }
+}
+
 /// `x.max(dim)`: with [`Kernels::Auto`] on the CPU (f32/f64), one contiguous pass per output
 /// row, its rows split over the threads when there are many; plain candle ops elsewhere. The
 /// maximum is exact whichever order it is taken in, and a NaN propagates.
@@ -414,17 +542,7 @@ fn max_over_typed<T: Float>(x: &Tensor, dim: usize) -> Option<Tensor> {
     let out = with_slice::<T, _>(x, |xs| {
         let mut out = vec![T::zero(); outer * inner];
         let reduce = |o: usize, dst: &mut [T]| {
-            let block = &xs[o * steps * inner..(o + 1) * steps * inner];
-            dst.copy_from_slice(&block[..inner]);
-            for row in block.chunks_exact(inner).skip(1) {
-                for (d, &v) in dst.iter_mut().zip(row) {
-                    // `v != v`: NaN, which then stays.
-                    #[allow(clippy::eq_op)]
-                    if v > *d || v != v {
-                        *d = v;
-                    }
-                }
-            }
+            max_rows(&xs[o * steps * inner..(o + 1) * steps * inner], dst)
         };
         if threads() > 1 && xs.len() >= 1 << 16 && outer > 1 {
             out.par_chunks_mut(inner)

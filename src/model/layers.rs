@@ -142,6 +142,29 @@ impl Mlp {
         })
     }
 
+    /// `forward(x)` then its maximum over dimension `rank − 2` (the reference's `max(dim)` over
+    /// time after a per-step MLP). On the CPU one fused kernel, so the per-step activation is
+    /// never stored whole.
+    pub fn forward_max(&self, x: &Tensor) -> Result<Tensor> {
+        let kernels = self
+            .layers
+            .first()
+            .map_or(Kernels::CandleOnly, |l| l.kernels);
+        let last = self.layers.len().saturating_sub(1);
+        if kernels.fast() {
+            let layers: Vec<super::kernels::DenseLayer<'_>> = self
+                .layers
+                .iter()
+                .enumerate()
+                .map(|(i, l)| (&l.weight_t, &l.bias, (i < last).then_some(self.act)))
+                .collect();
+            if let Some(y) = super::kernels::mlp_max(x, &layers)? {
+                return Ok(y);
+            }
+        }
+        super::kernels::max_over(&self.forward(x)?, x.rank() - 2, kernels)
+    }
+
     /// Linear, activation, Linear, ... (no activation after the last).
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
         let mut x = x.clone();
