@@ -44,6 +44,7 @@ fn bench(c: &mut Criterion) {
             &inputs.neighbors_state,
             &inputs.map_lanes,
             &inputs.map_crosswalks,
+            false,
         )
         .expect("encoder");
     let current = enc
@@ -70,6 +71,7 @@ fn bench(c: &mut Criterion) {
                         &inputs.neighbors_state,
                         &inputs.map_lanes,
                         &inputs.map_crosswalks,
+                        false,
                     )
                     .expect("encoder"),
             )

@@ -33,6 +33,10 @@ fn inputs(g: &HashMap<String, Tensor>) -> Inputs {
 /// Collects (name, ours, reference) for every `out.*` / `mid.*` tensor the fixture has.
 fn check_all(g: &HashMap<String, Tensor>, out: &Outputs) -> Vec<String> {
     let enc = &out.encoder;
+    let trace = enc
+        .trace
+        .as_ref()
+        .expect("Jam::forward keeps the encoder's trace");
     let dec = &out.decoder;
     let valid = g["out.masks"].eq(0.0f32).unwrap();
     let mut failures = Vec::new();
@@ -78,31 +82,31 @@ fn check_all(g: &HashMap<String, Tensor>, out: &Outputs) -> Vec<String> {
 
     // Intermediates, where the fixture has them.
     let agent_valid = g["mid.agent_mask"].eq(0.0f32).unwrap();
-    let layer_names: Vec<String> = (0..enc.trace.agent2map_layers.len())
+    let layer_names: Vec<String> = (0..trace.agent2map_layers.len())
         .map(|i| format!("mid.agent2map_layer{i}"))
         .collect();
     let mut mids: Vec<(&str, Tensor, Option<Tensor>)> = vec![
-        ("mid.agent_features", enc.trace.agent_features.clone(), None),
-        ("mid.agent_cur_pos", enc.trace.agent_cur_pos.clone(), None),
-        ("mid.agent_mask", enc.trace.agent_mask.clone(), None),
+        ("mid.agent_features", trace.agent_features.clone(), None),
+        ("mid.agent_cur_pos", trace.agent_cur_pos.clone(), None),
+        ("mid.agent_mask", trace.agent_mask.clone(), None),
         (
             "mid.agent2agent",
-            enc.trace.agent2agent.clone(),
+            trace.agent2agent.clone(),
             Some(agent_valid),
         ),
-        ("mid.lane_features", enc.trace.lane_features.clone(), None),
-        ("mid.lane_cur_pos", enc.trace.lane_cur_pos.clone(), None),
+        ("mid.lane_features", trace.lane_features.clone(), None),
+        ("mid.lane_cur_pos", trace.lane_cur_pos.clone(), None),
         (
             "mid.crosswalk_features",
-            enc.trace.crosswalk_features.clone(),
+            trace.crosswalk_features.clone(),
             None,
         ),
         (
             "mid.crosswalk_cur_pos",
-            enc.trace.crosswalk_cur_pos.clone(),
+            trace.crosswalk_cur_pos.clone(),
             None,
         ),
-        ("mid.fusion_input", enc.trace.fusion_input.clone(), None),
+        ("mid.fusion_input", trace.fusion_input.clone(), None),
         (
             "mid.marginal_mode2scene",
             dec.marginal.mode2scene.clone(),
@@ -129,7 +133,7 @@ fn check_all(g: &HashMap<String, Tensor>, out: &Outputs) -> Vec<String> {
         ("mid.joint_content", dec.joint.content.clone(), None),
         ("mid.joint_local_gmm", dec.joint.local_gmm.clone(), None),
     ];
-    for (i, layer) in enc.trace.agent2map_layers.iter().enumerate() {
+    for (i, layer) in trace.agent2map_layers.iter().enumerate() {
         mids.push((layer_names[i].as_str(), layer.clone(), Some(valid.clone())));
     }
     for (name, ours, keep) in mids {

@@ -72,10 +72,17 @@ fn compare(label: &str, g: &HashMap<String, Tensor>, out: &Outputs) -> Vec<Strin
     failures
 }
 
+/// The batch through both passes: `forward` (every intermediate kept) and `infer` (the
+/// predictor's, without the encoder's trace).
 fn batch(kernels: Kernels) {
     let g = golden();
-    let out = model(kernels).forward(&inputs(&g)).expect("forward");
-    let failures = compare(&format!("batch of 7 ({kernels:?})"), &g, &out);
+    let jam = model(kernels);
+    let traced = jam.forward(&inputs(&g)).expect("forward");
+    assert!(traced.encoder.trace.is_some());
+    let mut failures = compare(&format!("forward, 7 rows ({kernels:?})"), &g, &traced);
+    let lean = jam.infer(&inputs(&g)).expect("infer");
+    assert!(lean.encoder.trace.is_none());
+    failures.extend(compare(&format!("infer, 7 rows ({kernels:?})"), &g, &lean));
     assert!(failures.is_empty(), "{failures:#?}");
 }
 
@@ -90,8 +97,12 @@ fn single(kernels: Kernels) {
             .iter()
             .map(|(k, t)| (k.clone(), t.i(i..i + 1).unwrap()))
             .collect();
-        let out = jam.forward(&inputs(&one)).expect("forward");
-        failures.extend(compare(&format!("row {i} ({kernels:?})"), &one, &out));
+        let out = jam.infer(&inputs(&one)).expect("infer");
+        failures.extend(compare(
+            &format!("infer, row {i} ({kernels:?})"),
+            &one,
+            &out,
+        ));
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }

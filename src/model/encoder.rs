@@ -217,8 +217,9 @@ pub struct EncoderOutput {
     pub encodings: Tensor,
     /// `[B, 2, S]`: 1.0 where a token is padding.
     pub masks: Tensor,
-    /// Intermediates, for golden tests and inspection.
-    pub trace: EncoderTrace,
+    /// Intermediates, for golden tests and inspection; `None` when the pass was asked not to
+    /// keep them ([`crate::Jam::infer`]).
+    pub trace: Option<EncoderTrace>,
 }
 
 /// The encoder's intermediates, named as in the golden files' `mid.*`.
@@ -314,35 +315,45 @@ impl Encoder {
     /// leaving it out changes no valid token's output beyond summation order (its softmax
     /// weight is exactly 0), and its own output reaches no result: every later attention masks
     /// it as a key, and nothing reads it as a query. Its rows are zeros.
+    ///
+    /// With `trace` every layer's output is kept, else only the last one's.
     fn fuse(
         &self,
         agent2agent: &Tensor,
         agent_mask: &Tensor,
         map: &MapTokens,
+        trace: bool,
     ) -> Result<(Tensor, Tensor, Vec<Tensor>)> {
         let input = Tensor::cat(&[agent2agent, &map.tokens], 0)?;
         let mask = Tensor::cat(&[agent_mask, &map.mask], 0)?;
         let (mut tokens, index) = super::kernels::valid_tokens(&input, &mask)?;
         let zeros = input.zeros_like()?;
-        let layers = self
-            .agent2map_attn
-            .iter()
-            .map(|layer| {
-                tokens = layer.forward(&tokens, None)?;
-                Ok(zeros.index_add(&index, &tokens.squeeze(0)?, 0)?)
-            })
-            .collect::<Result<_>>()?;
+        let scatter = |tokens: &Tensor| -> Result<Tensor> {
+            Ok(zeros.index_add(&index, &tokens.squeeze(0)?, 0)?)
+        };
+        let mut layers = Vec::new();
+        for layer in &self.agent2map_attn {
+            tokens = layer.forward(&tokens, None)?;
+            if trace {
+                layers.push(scatter(&tokens)?);
+            }
+        }
+        if !trace && !self.agent2map_attn.is_empty() {
+            layers.push(scatter(&tokens)?);
+        }
         Ok((input, mask, layers))
     }
 
     /// Encodes a batch. `ego` `[B, T, 9]`, `neighbors` `[B, A−1, T, 9]`, `lanes` `[B, 2, E, P, 17]`,
-    /// `crosswalks` `[B, 2, C, Q, 3]`.
+    /// `crosswalks` `[B, 2, C, Q, 3]`. With `trace`, the intermediates are kept in
+    /// [`EncoderOutput::trace`]; without, only what the decoder reads is assembled.
     pub fn forward(
         &self,
         ego: &Tensor,
         neighbors: &Tensor,
         lanes: &Tensor,
         crosswalks: &Tensor,
+        trace: bool,
     ) -> Result<EncoderOutput> {
         let agents = Tensor::cat(&[ego.unsqueeze(1)?, neighbors.clone()], 1)?;
         let (b, a, t, f) = agents.dims4()?;
@@ -390,7 +401,12 @@ impl Encoder {
 
         // The scene transformer, each (row, target agent) on its own.
         let fused = super::kernels::per_sequence(b * n, device, |i| {
-            self.fuse(&agent2agent.get(i / n)?, &agent_mask.get(i / n)?, &maps[i])
+            self.fuse(
+                &agent2agent.get(i / n)?,
+                &agent_mask.get(i / n)?,
+                &maps[i],
+                trace,
+            )
         })?;
         let stack = |parts: Vec<&Tensor>, dims: &[usize]| -> Result<Tensor> {
             let mut shape = vec![b, n];
@@ -401,10 +417,25 @@ impl Encoder {
             stack(maps.iter().map(get).collect(), dims)
         };
         let s = e * p / SEGMENT + c * q / SEGMENT + a;
+        let masks = stack(fused.iter().map(|f| &f.1).collect(), &[s])?;
+        let layer_stack = |l: usize| stack(fused.iter().map(|f| &f.2[l]).collect(), &[s, D_MODEL]);
+        let fusion_input = || stack(fused.iter().map(|f| &f.0).collect(), &[s, D_MODEL]);
+        if !trace {
+            let encodings = match fused.first().map_or(0, |f| f.2.len()) {
+                0 => fusion_input()?,
+                _ => layer_stack(0)?,
+            };
+            return Ok(EncoderOutput {
+                agents,
+                encodings,
+                masks,
+                trace: None,
+            });
+        }
         let agent2map_layers = (0..self.agent2map_attn.len())
-            .map(|l| stack(fused.iter().map(|f| &f.2[l]).collect(), &[s, D_MODEL]))
+            .map(layer_stack)
             .collect::<Result<Vec<_>>>()?;
-        let fusion_input = stack(fused.iter().map(|f| &f.0).collect(), &[s, D_MODEL])?;
+        let fusion_input = fusion_input()?;
         let encodings = match agent2map_layers.last() {
             Some(last) => last.clone(),
             None => fusion_input.clone(),
@@ -412,8 +443,8 @@ impl Encoder {
         Ok(EncoderOutput {
             agents,
             encodings,
-            masks: stack(fused.iter().map(|f| &f.1).collect(), &[s])?,
-            trace: EncoderTrace {
+            masks,
+            trace: Some(EncoderTrace {
                 agent_features,
                 agent_cur_pos,
                 agent_mask,
@@ -424,7 +455,7 @@ impl Encoder {
                 crosswalk_cur_pos: map_stack(|m| &m.crosswalk_cur_pos, &[c, D_MODEL])?,
                 fusion_input,
                 agent2map_layers,
-            },
+            }),
         })
     }
 }

@@ -708,6 +708,28 @@ impl<T> HeadView<'_, T> {
     }
 }
 
+/// Lanes of [`lanes_reduce`]: one AVX-512 register of f32.
+const LANES: usize = 16;
+
+/// `f` folded over `row` from `init`, as `LANES` interleaved partial results combined at the
+/// end, so that the loop vectorises (a single accumulator is one dependent chain, a few
+/// cycles per element). For `max` the result is exact; a sum is reassociated, within
+/// rounding of the one-by-one sum.
+#[inline(always)]
+fn lanes_reduce<T: Copy>(row: &[T], init: T, f: impl Fn(T, T) -> T) -> T {
+    let mut acc = [init; LANES];
+    let mut chunks = row.chunks_exact(LANES);
+    for chunk in &mut chunks {
+        for (a, &v) in acc.iter_mut().zip(chunk) {
+            *a = f(*a, v);
+        }
+    }
+    for (a, &v) in acc.iter_mut().zip(chunks.remainder()) {
+        *a = f(*a, v);
+    }
+    acc.into_iter().fold(init, f)
+}
+
 /// `softmax(q kᵀ · scale + bias) v` for one (batch, head): `scores` is scratch `[lq, lk]`, the
 /// result `[lq, head_dim]` goes to `out`.
 #[allow(clippy::too_many_arguments)]
@@ -745,17 +767,11 @@ fn attend_head<T: Float>(
                         *s += b;
                     }
                 }
-                let mut max = T::from_f64(f64::NEG_INFINITY);
-                for &s in row.iter() {
-                    max = Float::max(max, s);
-                }
+                let max = lanes_reduce(row, T::from_f64(f64::NEG_INFINITY), Float::max);
                 for s in row.iter_mut() {
                     *s = Float::exp(*s - max);
                 }
-                let mut sum = T::zero();
-                for &s in row.iter() {
-                    sum += s;
-                }
+                let sum = lanes_reduce(row, T::zero(), |a, b| a + b);
                 for s in row.iter_mut() {
                     *s /= sum;
                 }

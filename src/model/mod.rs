@@ -321,11 +321,28 @@ impl Jam {
 
     /// [`Jam::forward`], calling `lap` as each [`Stage`] ends (for per-stage timing).
     pub fn forward_with(&self, inputs: &Inputs, lap: &mut dyn FnMut(Stage)) -> Result<Outputs> {
+        self.run(inputs, true, lap)
+    }
+
+    /// One forward pass for inference: the same outputs and decoder intermediates as
+    /// [`Jam::forward`], without the encoder's per-module trace (`encoder.trace` is `None`),
+    /// which saves its copies. What [`crate::Predictor`] runs.
+    pub fn infer(&self, inputs: &Inputs) -> Result<Outputs> {
+        self.infer_with(inputs, &mut |_| {})
+    }
+
+    /// [`Jam::infer`], calling `lap` as each [`Stage`] ends (what `jam bench` times).
+    pub fn infer_with(&self, inputs: &Inputs, lap: &mut dyn FnMut(Stage)) -> Result<Outputs> {
+        self.run(inputs, false, lap)
+    }
+
+    fn run(&self, inputs: &Inputs, trace: bool, lap: &mut dyn FnMut(Stage)) -> Result<Outputs> {
         let encoder = self.encoder.forward(
             &inputs.ego_state,
             &inputs.neighbors_state,
             &inputs.map_lanes,
             &inputs.map_crosswalks,
+            trace,
         )?;
         lap(Stage::Encoder);
         let decoder = self.decoder.forward_with(&encoder, lap)?;
@@ -336,7 +353,7 @@ impl Jam {
     /// the network produces a non-finite value.
     pub fn forward_scenes(&self, scenes: &[Scene], device: &Device) -> Result<Vec<RawOutputs>> {
         let inputs = Inputs::from_scenes(scenes, device)?.to_dtype(self.dtype)?;
-        let out = self.forward(&inputs)?;
+        let out = self.infer(&inputs)?;
         let flat = |name: &str, t: &Tensor| -> Result<Vec<f32>> {
             let v = t.to_dtype(DType::F32)?.flatten_all()?.to_vec1::<f32>()?;
             if v.iter().any(|x| !x.is_finite()) {

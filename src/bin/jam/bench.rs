@@ -119,7 +119,7 @@ fn timed_forward(jam: &Jam, inputs: &Inputs) -> Result<Timing> {
         }
         last = now;
     };
-    std::hint::black_box(jam.forward_with(inputs, &mut lap)?);
+    std::hint::black_box(jam.infer_with(inputs, &mut lap)?);
     Ok(Timing {
         total: start.elapsed(),
         stages,
