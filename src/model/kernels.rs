@@ -398,20 +398,36 @@ pub(crate) type DenseLayer<'a> = (&'a Tensor, &'a Tensor, Option<Activation>);
 const MLP_MAX_ROWS: usize = 320;
 
 fn mlp_max_typed<T: Float>(x: &Tensor, layers: &[DenseLayer<'_>], steps: usize) -> Option<Tensor> {
-    let mut weights: Vec<(Vec<T>, Vec<T>, Option<Activation>, usize, usize)> = Vec::new();
+    /// One layer's weights as slices' copies (a few thousand values).
+    struct Dense<T> {
+        w: Vec<T>,
+        bias: Vec<T>,
+        act: Option<Activation>,
+        inp: usize,
+        out: usize,
+    }
+    let mut weights: Vec<Dense<T>> = Vec::new();
     for &(w, b, act) in layers {
         let (inp, out) = w.dims2().ok()?;
-        if b.elem_count() != out || weights.last().is_some_and(|l| l.4 != inp) {
+        if b.elem_count() != out || weights.last().is_some_and(|l| l.out != inp) {
             return None;
         }
-        let w = with_slice::<T, _>(w, |w| w.to_vec())?;
-        let b = with_slice::<T, _>(b, |b| b.to_vec())?;
-        weights.push((w, b, act, inp, out));
+        weights.push(Dense {
+            w: with_slice::<T, _>(w, |w| w.to_vec())?,
+            bias: with_slice::<T, _>(b, |b| b.to_vec())?,
+            act,
+            inp,
+            out,
+        });
     }
-    let (first_in, last_out) = (weights.first()?.3, weights.last()?.4);
+    let (first_in, last_out) = (weights.first()?.inp, weights.last()?.out);
     let dims = x.dims();
     let group_len = steps * first_in;
-    if steps == 0 || first_in == 0 || *dims.last()? != first_in || x.elem_count() % group_len != 0 {
+    if steps == 0
+        || first_in == 0
+        || *dims.last()? != first_in
+        || !x.elem_count().is_multiple_of(group_len)
+    {
         return None;
     }
     let groups = x.elem_count() / group_len;
@@ -425,7 +441,14 @@ fn mlp_max_typed<T: Float>(x: &Tensor, layers: &[DenseLayer<'_>], steps: usize) 
             let rows = (dst.len() / last_out) * steps;
             let input = &xs[g0 * group_len..g0 * group_len + rows * first_in];
             let [even, odd] = bufs;
-            for (li, (w, bias, act, inp, out)) in weights.iter().enumerate() {
+            for (li, layer) in weights.iter().enumerate() {
+                let Dense {
+                    w,
+                    bias,
+                    act,
+                    inp,
+                    out,
+                } = layer;
                 // Layer li reads the previous layer's buffer and writes the other one.
                 let (src, next): (&[T], &mut Vec<T>) = match (li, li % 2) {
                     (0, _) => (input, even),
