@@ -186,7 +186,8 @@ impl Embedding {
     /// Loads `weight` `[n, dim]`.
     pub fn new(w: &Weights, n: usize, dim: usize) -> Result<Self> {
         Ok(Embedding {
-            weight: w.get("weight", &[n, dim])?,
+            // Rows are looked up: row-major (the store keeps matrices column-major).
+            weight: w.get("weight", &[n, dim])?.contiguous()?,
         })
     }
 

@@ -27,6 +27,17 @@ pub struct Weights {
 /// The DDP prefix the reference's training script puts on every key.
 const DDP_PREFIX: &str = "module.";
 
+/// A matrix `[out, in]` kept as the transpose of a contiguous `[in, out]`: the layout the
+/// layers' GEMMs read (`x @ Wᵀ`), so that [`super::layers::Linear`] takes `weight.t()` without
+/// a second copy. Any other rank is kept as it is.
+fn column_major(t: Tensor) -> Result<Tensor> {
+    Ok(if t.rank() == 2 {
+        t.t()?.contiguous()?.t()?
+    } else {
+        t
+    })
+}
+
 /// The float types weights may be stored and computed in.
 const FLOATS: [DType; 4] = [DType::F32, DType::F16, DType::BF16, DType::F64];
 
@@ -48,7 +59,7 @@ impl Weights {
         for (name, t) in tensors {
             let name = name.strip_prefix(DDP_PREFIX).unwrap_or(&name).to_string();
             let t = if FLOATS.contains(&t.dtype()) {
-                t.to_dtype(dtype)?.to_device(device)?
+                column_major(t.to_dtype(dtype)?.to_device(device)?)?
             } else if t.dtype().is_float() {
                 return Err(Error::Config(format!(
                     "weight `{name}` has dtype {:?}; weights are f32, f16, bf16 or f64",
