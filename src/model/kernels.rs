@@ -336,6 +336,7 @@ pub fn linear(
 
 fn layer_norm_typed<T: candle_core::WithDType>(
     x: &Tensor,
+    residual: Option<&Tensor>,
     weight: &Tensor,
     bias: &Tensor,
     eps: f64,
@@ -343,49 +344,101 @@ fn layer_norm_typed<T: candle_core::WithDType>(
     let d = weight.elem_count();
     let w: Vec<f64> = with_slice::<T, _>(weight, |w| w.iter().map(|v| v.to_f64()).collect())?;
     let b: Vec<f64> = with_slice::<T, _>(bias, |b| b.iter().map(|v| v.to_f64()).collect())?;
-    let norm_row = |row: &[T], out: &mut [T]| {
-        let mean = row.iter().map(|v| v.to_f64()).sum::<f64>() / d as f64;
-        let var = row.iter().map(|v| (v.to_f64() - mean).powi(2)).sum::<f64>() / d as f64;
-        let rstd = 1.0 / (var + eps).sqrt();
-        for (o, (v, (w, b))) in out.iter_mut().zip(row.iter().zip(w.iter().zip(&b))) {
-            *o = T::from_f64((v.to_f64() - mean) * rstd * w + b);
-        }
+    // One row: `row` (+ `res`, added in T as the separate add would) normalised into `out`.
+    let norm_row = |row: &[T], res: Option<&[T]>, out: &mut [T]| {
+        vectorized(
+            #[inline(always)]
+            || {
+                if let Some(res) = res {
+                    for (o, (&v, &r)) in out.iter_mut().zip(row.iter().zip(res)) {
+                        *o = v + r;
+                    }
+                } else {
+                    out.copy_from_slice(row);
+                }
+                let mut sum = [0f64; LANES];
+                let mut chunks = out.chunks_exact(LANES);
+                for chunk in &mut chunks {
+                    for (a, v) in sum.iter_mut().zip(chunk) {
+                        *a += v.to_f64();
+                    }
+                }
+                let rest: f64 = chunks.remainder().iter().map(|v| v.to_f64()).sum();
+                let mean = (sum.iter().sum::<f64>() + rest) / d as f64;
+                let mut sq = [0f64; LANES];
+                let mut chunks = out.chunks_exact(LANES);
+                for chunk in &mut chunks {
+                    for (a, v) in sq.iter_mut().zip(chunk) {
+                        let c = v.to_f64() - mean;
+                        *a += c * c;
+                    }
+                }
+                let rest: f64 = chunks
+                    .remainder()
+                    .iter()
+                    .map(|v| (v.to_f64() - mean).powi(2))
+                    .sum();
+                let var = (sq.iter().sum::<f64>() + rest) / d as f64;
+                let rstd = 1.0 / (var + eps).sqrt();
+                for (o, (w, b)) in out.iter_mut().zip(w.iter().zip(&b)) {
+                    *o = T::from_f64((o.to_f64() - mean) * rstd * w + b);
+                }
+            },
+        )
     };
     let threads = threads();
-    let out = with_slice::<T, _>(x, |xs| {
+    let normalise = |xs: &[T], res: Option<&[T]>| {
         let mut out = vec![T::zero(); xs.len()];
+        let rows = |out: &mut [T], start: usize| {
+            for (i, o) in out.chunks_exact_mut(d).enumerate() {
+                let at = start + i * d;
+                norm_row(&xs[at..at + d], res.map(|r| &r[at..at + d]), o);
+            }
+        };
         // Rows are independent: split them over the threads when there are enough.
         if threads > 1 && xs.len() >= 1 << 14 && d > 0 {
             let rows_per_task = (xs.len() / d).div_ceil(threads) * d;
             out.par_chunks_mut(rows_per_task)
-                .zip(xs.par_chunks(rows_per_task))
-                .for_each(|(out, xs)| {
-                    for (o, row) in out.chunks_exact_mut(d).zip(xs.chunks_exact(d)) {
-                        norm_row(row, o);
-                    }
-                });
-        } else {
-            for (o, row) in out.chunks_exact_mut(d).zip(xs.chunks_exact(d)) {
-                norm_row(row, o);
-            }
+                .enumerate()
+                .for_each(|(t, out)| rows(out, t * rows_per_task));
+        } else if d > 0 {
+            rows(&mut out, 0);
         }
         out
-    })?;
+    };
+    let out = with_slice::<T, _>(x, |xs| match residual {
+        Some(r) => with_slice::<T, _>(r, |rs| normalise(xs, Some(rs))),
+        None => Some(normalise(xs, None)),
+    })??;
     Tensor::from_vec(out, x.dims(), x.device()).ok()
 }
 
-/// LayerNorm over the last dimension (statistics in f64) for contiguous CPU f32/f64 tensors;
-/// `None` elsewhere.
-pub fn layer_norm(x: &Tensor, weight: &Tensor, bias: &Tensor, eps: f64) -> Result<Option<Tensor>> {
+/// LayerNorm over the last dimension of `x` (+ `residual`, when given: the post-norm blocks'
+/// `norm(x + sublayer(x))` in one pass), statistics in f64, for contiguous CPU f32/f64
+/// tensors; `None` elsewhere.
+pub fn layer_norm(
+    x: &Tensor,
+    residual: Option<&Tensor>,
+    weight: &Tensor,
+    bias: &Tensor,
+    eps: f64,
+) -> Result<Option<Tensor>> {
     if !x.device().is_cpu() || x.dim(candle_core::D::Minus1)? != weight.elem_count() {
         return Ok(None);
     }
     if x.dtype() != weight.dtype() || x.dtype() != bias.dtype() {
         return Ok(None);
     }
+    let residual = match residual {
+        Some(r) if r.dims() != x.dims() || r.dtype() != x.dtype() || !r.device().is_cpu() => {
+            return Ok(None);
+        }
+        Some(r) => Some(r.contiguous()?),
+        None => None,
+    };
     Ok(match x.dtype() {
-        DType::F32 => layer_norm_typed::<f32>(x, weight, bias, eps),
-        DType::F64 => layer_norm_typed::<f64>(x, weight, bias, eps),
+        DType::F32 => layer_norm_typed::<f32>(x, residual.as_ref(), weight, bias, eps),
+        DType::F64 => layer_norm_typed::<f64>(x, residual.as_ref(), weight, bias, eps),
         _ => None,
     })
 }

@@ -229,10 +229,26 @@ impl LayerNorm {
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
         let x = x.contiguous()?;
         if self.kernels.fast()
-            && let Some(y) = super::kernels::layer_norm(&x, &self.weight, &self.bias, LN_EPS)?
+            && let Some(y) = super::kernels::layer_norm(&x, None, &self.weight, &self.bias, LN_EPS)?
         {
             return Ok(y);
         }
+        self.forward_generic(&x)
+    }
+
+    /// `forward(x + residual)`: on the CPU the sum is formed row by row inside the kernel.
+    pub fn forward_residual(&self, x: &Tensor, residual: &Tensor) -> Result<Tensor> {
+        let x = x.contiguous()?;
+        if self.kernels.fast()
+            && let Some(y) =
+                super::kernels::layer_norm(&x, Some(residual), &self.weight, &self.bias, LN_EPS)?
+        {
+            return Ok(y);
+        }
+        self.forward_generic(&(x + residual)?)
+    }
+
+    fn forward_generic(&self, x: &Tensor) -> Result<Tensor> {
         let mean = x.mean_keepdim(D::Minus1)?;
         let centred = x.broadcast_sub(&mean)?;
         let var = centred.sqr()?.mean_keepdim(D::Minus1)?;
@@ -463,9 +479,9 @@ impl SelfTransformer {
     /// `x` `[B, L, 256]`, `bias` from [`key_padding_bias`].
     pub fn forward(&self, x: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
         let attn = self.self_attention.self_attention(x, bias)?;
-        let attn = self.norm_1.forward(&(attn + x)?)?;
+        let attn = self.norm_1.forward_residual(&attn, x)?;
         self.norm_2
-            .forward(&(ffn_forward(&self.ffn, &attn)? + attn)?)
+            .forward_residual(&ffn_forward(&self.ffn, &attn)?, &attn)
     }
 }
 
@@ -495,7 +511,7 @@ impl CrossTransformer {
         let attn = self.cross_attention.cross_attention(query, kv, bias)?;
         let attn = self.norm_1.forward(&attn)?;
         self.norm_2
-            .forward(&(ffn_forward(&self.ffn, &attn)? + attn)?)
+            .forward_residual(&ffn_forward(&self.ffn, &attn)?, &attn)
     }
 }
 
@@ -523,8 +539,9 @@ impl TransformerEncoderLayer {
     pub fn forward(&self, x: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
         let x = self
             .norm1
-            .forward(&(x + self.self_attn.self_attention(x, bias)?)?)?;
-        self.norm2.forward(&(&x + ffn_forward(&self.ffn, &x)?)?)
+            .forward_residual(x, &self.self_attn.self_attention(x, bias)?)?;
+        self.norm2
+            .forward_residual(&x, &ffn_forward(&self.ffn, &x)?)
     }
 }
 
