@@ -132,6 +132,13 @@ impl LaneEncoder {
 
     /// `lanes` `[L, P, 17]` → (features `[L, P, 256]`, cur_pos `[L, 256]`).
     pub fn forward(&self, lanes: &Tensor) -> Result<(Tensor, Tensor)> {
+        let (line2type, cur_pos) = self.forward_parts(lanes)?;
+        Ok((line2type.broadcast_add(&cur_pos)?, cur_pos.squeeze(1)?))
+    }
+
+    /// The features before the pose embedding is added: (`line2type_mlp`'s output
+    /// `[L, P, 256]`, cur_pos `[L, 1, 256]`).
+    fn forward_parts(&self, lanes: &Tensor) -> Result<(Tensor, Tensor)> {
         let first = lanes.narrow(1, 0, 1)?; // [L, 1, 17]
         let h0 = first.narrow(D::Minus1, 2, 1)?;
         let rot = rotate_into_frame(&lanes.narrow(D::Minus1, 0, 9)?, &h0, &[0, 3, 6], &[2, 5, 8])?;
@@ -156,7 +163,7 @@ impl LaneEncoder {
         )?;
         let line2type = self.line2type_mlp.forward(&embedding)?;
         let cur_pos = sine_embed(&pose_vector(&first.narrow(D::Minus1, 0, 3)?)?)?;
-        Ok((line2type.broadcast_add(&cur_pos)?, cur_pos.squeeze(1)?))
+        Ok((line2type, cur_pos))
     }
 }
 
@@ -179,12 +186,18 @@ impl CrosswalkEncoder {
 
     /// `crosswalks` `[C, P, 3]` → (features `[C, P, 256]`, cur_pos `[C, 256]`).
     pub fn forward(&self, crosswalks: &Tensor) -> Result<(Tensor, Tensor)> {
+        let (embedding, cur_pos) = self.forward_parts(crosswalks)?;
+        Ok((embedding.broadcast_add(&cur_pos)?, cur_pos.squeeze(1)?))
+    }
+
+    /// (`point_net`'s output `[C, P, 256]`, cur_pos `[C, 1, 256]`), not yet added.
+    fn forward_parts(&self, crosswalks: &Tensor) -> Result<(Tensor, Tensor)> {
         let first = crosswalks.narrow(1, 0, 1)?;
         let h0 = first.narrow(D::Minus1, 2, 1)?;
         let rot = rotate_into_frame(crosswalks, &h0, &[0], &[2])?;
         let embedding = self.point_net.forward(&rot)?;
         let cur_pos = sine_embed(&pose_vector(&first)?)?;
-        Ok((embedding.broadcast_add(&cur_pos)?, cur_pos.squeeze(1)?))
+        Ok((embedding, cur_pos))
     }
 }
 
@@ -207,6 +220,44 @@ pub fn segment_map(map: &Tensor, features: &Tensor, kernels: Kernels) -> Result<
         .min(D::Minus1)?
         .to_dtype(DType::F32)?;
     Ok((pooled, mask))
+}
+
+/// One target agent's map elements as segment tokens: `segment_map` of `map` `[E, P, F]` and
+/// the features `raw + cur_pos` (`raw` `[E, P, 256]`, `cur_pos` `[E, 1, 256]`). With the fast
+/// kernels the add, the padding mask and the max-pool are one pass. Returns (tokens
+/// `[E·P/10, 256]`, mask `[E·P/10]`).
+fn segment_tokens(
+    map: &Tensor,
+    raw: &Tensor,
+    cur_pos: &Tensor,
+    kernels: Kernels,
+) -> Result<(Tensor, Tensor)> {
+    if kernels.fast() {
+        let (e, p, _) = map.dims3()?;
+        let x = map.narrow(D::Minus1, 0, 1)?.flatten_all()?;
+        let valid: Vec<bool> = x
+            .to_dtype(DType::F32)?
+            .to_vec1::<f32>()?
+            .iter()
+            .map(|&x| x != 0.0)
+            .collect();
+        if let Some(tokens) = super::kernels::segment_max(&valid, raw, cur_pos, SEGMENT)? {
+            let mask: Vec<f32> = valid
+                .chunks_exact(SEGMENT)
+                .map(|s| if s.iter().any(|&v| v) { 0.0 } else { 1.0 })
+                .collect();
+            return Ok((
+                tokens,
+                Tensor::from_vec(mask, e * p / SEGMENT, map.device())?,
+            ));
+        }
+    }
+    let (tokens, mask) = segment_map(
+        &map.unsqueeze(0)?,
+        &raw.broadcast_add(cur_pos)?.unsqueeze(0)?,
+        kernels,
+    )?;
+    Ok((tokens.squeeze(0)?, mask.squeeze(0)?))
 }
 
 /// What the encoder hands to the decoder.
@@ -252,9 +303,11 @@ struct MapTokens {
     tokens: Tensor,
     /// `[E·P/10 + C·Q/10]`: 1.0 where a segment is padding.
     mask: Tensor,
-    lane_features: Tensor,
+    /// `[E, P, 256]`, kept only for the trace.
+    lane_features: Option<Tensor>,
     lane_cur_pos: Tensor,
-    crosswalk_features: Tensor,
+    /// `[C, Q, 256]`, kept only for the trace.
+    crosswalk_features: Option<Tensor>,
     crosswalk_cur_pos: Tensor,
 }
 
@@ -283,27 +336,28 @@ impl Encoder {
         })
     }
 
-    /// One target agent's map, `lanes` `[E, P, 17]` and `crosswalks` `[C, Q, 3]`, as tokens.
-    fn encode_map(&self, lanes: &Tensor, crosswalks: &Tensor) -> Result<MapTokens> {
-        let (lane_features, lane_cur_pos) = self.lane_encoder.forward(lanes)?;
-        let (crosswalk_features, crosswalk_cur_pos) = self.crosswalk_encoder.forward(crosswalks)?;
-        let (lane_tokens, lane_mask) = segment_map(
-            &lanes.unsqueeze(0)?,
-            &lane_features.unsqueeze(0)?,
-            self.kernels,
-        )?;
-        let (cw_tokens, cw_mask) = segment_map(
-            &crosswalks.unsqueeze(0)?,
-            &crosswalk_features.unsqueeze(0)?,
-            self.kernels,
-        )?;
+    /// One target agent's map, `lanes` `[E, P, 17]` and `crosswalks` `[C, Q, 3]`, as tokens;
+    /// with `trace`, also the per-point features.
+    fn encode_map(&self, lanes: &Tensor, crosswalks: &Tensor, trace: bool) -> Result<MapTokens> {
+        let (lane_raw, lane_cur_pos) = self.lane_encoder.forward_parts(lanes)?;
+        let (cw_raw, crosswalk_cur_pos) = self.crosswalk_encoder.forward_parts(crosswalks)?;
+        let (lane_tokens, lane_mask) =
+            segment_tokens(lanes, &lane_raw, &lane_cur_pos, self.kernels)?;
+        let (cw_tokens, cw_mask) =
+            segment_tokens(crosswalks, &cw_raw, &crosswalk_cur_pos, self.kernels)?;
+        let features = |raw: &Tensor, cur_pos: &Tensor| -> Result<Option<Tensor>> {
+            Ok(match trace {
+                true => Some(raw.broadcast_add(cur_pos)?),
+                false => None,
+            })
+        };
         Ok(MapTokens {
-            tokens: Tensor::cat(&[lane_tokens.squeeze(0)?, cw_tokens.squeeze(0)?], 0)?,
-            mask: Tensor::cat(&[lane_mask.squeeze(0)?, cw_mask.squeeze(0)?], 0)?,
-            lane_features,
-            lane_cur_pos,
-            crosswalk_features,
-            crosswalk_cur_pos,
+            tokens: Tensor::cat(&[lane_tokens, cw_tokens], 0)?,
+            mask: Tensor::cat(&[lane_mask, cw_mask], 0)?,
+            lane_features: features(&lane_raw, &lane_cur_pos)?,
+            lane_cur_pos: lane_cur_pos.squeeze(1)?,
+            crosswalk_features: features(&cw_raw, &crosswalk_cur_pos)?,
+            crosswalk_cur_pos: crosswalk_cur_pos.squeeze(1)?,
         })
     }
 
@@ -388,6 +442,7 @@ impl Encoder {
                 self.encode_map(
                     &lanes.get(i / n)?.get(i % n)?,
                     &crosswalks.get(i / n)?.get(i % n)?,
+                    trace,
                 )
             })
         };
@@ -415,6 +470,13 @@ impl Encoder {
         };
         let map_stack = |get: fn(&MapTokens) -> &Tensor, dims: &[usize]| {
             stack(maps.iter().map(get).collect(), dims)
+        };
+        let traced = |get: fn(&MapTokens) -> Option<&Tensor>, dims: &[usize]| {
+            let parts = maps
+                .iter()
+                .map(|m| get(m).ok_or_else(|| crate::Error::Config("map features not kept".into())))
+                .collect::<Result<Vec<_>>>()?;
+            stack(parts, dims)
         };
         let s = e * p / SEGMENT + c * q / SEGMENT + a;
         let masks = stack(fused.iter().map(|f| &f.1).collect(), &[s])?;
@@ -449,9 +511,9 @@ impl Encoder {
                 agent_cur_pos,
                 agent_mask,
                 agent2agent,
-                lane_features: map_stack(|m| &m.lane_features, &[e, p, D_MODEL])?,
+                lane_features: traced(|m| m.lane_features.as_ref(), &[e, p, D_MODEL])?,
                 lane_cur_pos: map_stack(|m| &m.lane_cur_pos, &[e, D_MODEL])?,
-                crosswalk_features: map_stack(|m| &m.crosswalk_features, &[c, q, D_MODEL])?,
+                crosswalk_features: traced(|m| m.crosswalk_features.as_ref(), &[c, q, D_MODEL])?,
                 crosswalk_cur_pos: map_stack(|m| &m.crosswalk_cur_pos, &[c, D_MODEL])?,
                 fusion_input,
                 agent2map_layers,

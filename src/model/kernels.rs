@@ -589,6 +589,69 @@ fn max_rows<T: Float>(block: &[T], dst: &mut [T]) {
     }
 }
 
+fn segment_max_typed<T: Float>(
+    valid: &[bool],
+    features: &Tensor,
+    offset: &Tensor,
+    segment: usize,
+) -> Option<Tensor> {
+    let (e, p, d) = features.dims3().ok()?;
+    if segment == 0 || p % segment != 0 || valid.len() != e * p || offset.elem_count() != e * d {
+        return None;
+    }
+    let out = with_slice::<T, _>(features, |fs| {
+        with_slice::<T, _>(offset, |cs| {
+            let mut out = vec![T::zero(); e * p / segment * d];
+            let (zero, one) = (T::zero(), T::one());
+            vectorized(
+                #[inline(always)]
+                || {
+                    for (s, dst) in out.chunks_exact_mut(d).enumerate() {
+                        let c = &cs[(s * segment / p) * d..][..d];
+                        for k in 0..segment {
+                            let point = s * segment + k;
+                            let v = if valid[point] { one } else { zero };
+                            let row = &fs[point * d..][..d];
+                            for ((o, &f), &c) in dst.iter_mut().zip(row).zip(c) {
+                                let x = (f + c) * v;
+                                // The first point sets; then the maximum, a NaN kept.
+                                #[allow(clippy::eq_op)]
+                                if k == 0 || x > *o || x != x {
+                                    *o = x;
+                                }
+                            }
+                        }
+                    }
+                },
+            );
+            out
+        })
+    })??;
+    Tensor::from_vec(out, (e * p / segment, d), features.device()).ok()
+}
+
+/// `Encoder.segment_map` for one target agent's map, with the map encoder's last broadcast
+/// add folded in: `features` `[E, P, D]` plus `offset` (one row per element, `[E, D]` or
+/// `[E, 1, D]`), times 1 where `valid` (one flag per point) else 0, max-pooled over each run
+/// of `segment` points → `[E·P/segment, D]`. The same products and maximum as the separate
+/// candle ops, in one pass. `None` for other devices or dtypes.
+pub(crate) fn segment_max(
+    valid: &[bool],
+    features: &Tensor,
+    offset: &Tensor,
+    segment: usize,
+) -> Result<Option<Tensor>> {
+    if !features.device().is_cpu() || features.dtype() != offset.dtype() {
+        return Ok(None);
+    }
+    let (features, offset) = (features.contiguous()?, offset.contiguous()?);
+    Ok(match features.dtype() {
+        DType::F32 => segment_max_typed::<f32>(valid, &features, &offset, segment),
+        DType::F64 => segment_max_typed::<f64>(valid, &features, &offset, segment),
+        _ => None,
+    })
+}
+
 /// `x.max(dim)`: with [`Kernels::Auto`] on the CPU (f32/f64), one contiguous pass per output
 /// row, its rows split over the threads when there are many; plain candle ops elsewhere. The
 /// maximum is exact whichever order it is taken in, and a NaN propagates.
