@@ -222,6 +222,7 @@ pub fn find_keypoints(traj: &Tensor) -> Result<Tensor> {
 pub struct GmmFutureEncoder {
     mlp: Mlp,
     type_emb: Embedding,
+    kernels: super::Kernels,
 }
 
 impl GmmFutureEncoder {
@@ -234,23 +235,33 @@ impl GmmFutureEncoder {
                 Activation::Relu,
             )?,
             type_emb: Embedding::new(&w.pp("type_emb"), 4, D_MODEL)?,
+            kernels: w.kernels(),
         })
     }
 
     /// `traj` `[B, N, M, T, 10]`, `current` `[B, N, 9]` → `[B, N, M, 256]`.
     pub fn forward(&self, traj: &Tensor, current: &Tensor) -> Result<Tensor> {
-        let (b, n, _, _, _) = traj.dims5()?;
-        let h0 = current.narrow(D::Minus1, 2, 1)?.reshape((b, n, 1, 1, 1))?;
-        let rot = Tensor::cat(
-            &[
-                inverse_rotate(&traj.narrow(D::Minus1, 0, 2)?, &h0)?,
-                traj.narrow(D::Minus1, 2, 2)?,
-                traj.narrow(D::Minus1, 4, 1)?.broadcast_sub(&h0)?,
-                inverse_rotate(&traj.narrow(D::Minus1, 5, 2)?, &h0)?,
-                traj.narrow(D::Minus1, 7, 3)?,
-            ],
-            D::Minus1,
-        )?;
+        let rot = match self.kernels.fast() {
+            true => super::kernels::future_frame(traj, current)?,
+            false => None,
+        };
+        let rot = match rot {
+            Some(rot) => rot,
+            None => {
+                let (b, n, _, _, _) = traj.dims5()?;
+                let h0 = current.narrow(D::Minus1, 2, 1)?.reshape((b, n, 1, 1, 1))?;
+                Tensor::cat(
+                    &[
+                        inverse_rotate(&traj.narrow(D::Minus1, 0, 2)?, &h0)?,
+                        traj.narrow(D::Minus1, 2, 2)?,
+                        traj.narrow(D::Minus1, 4, 1)?.broadcast_sub(&h0)?,
+                        inverse_rotate(&traj.narrow(D::Minus1, 5, 2)?, &h0)?,
+                        traj.narrow(D::Minus1, 7, 3)?,
+                    ],
+                    D::Minus1,
+                )?
+            }
+        };
         let traj_feature = self.mlp.forward_max(&rot)?; // [B, N, M, 256]
         let pose = current.narrow(D::Minus1, 0, 3)?;
         let h = pose.narrow(D::Minus1, 2, 1)?;

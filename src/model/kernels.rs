@@ -652,6 +652,51 @@ pub(crate) fn segment_max(
     })
 }
 
+fn future_frame_typed<T: Float>(traj: &Tensor, current: &Tensor) -> Option<Tensor> {
+    let (b, n, m, t, f) = traj.dims5().ok()?;
+    let (cb, cn, cf) = current.dims3().ok()?;
+    if f != 10 || cb != b || cn != n || cf < 3 {
+        return None;
+    }
+    let out = with_slice::<T, _>(traj, |xs| {
+        with_slice::<T, _>(current, |cs| {
+            let mut out = xs.to_vec();
+            for (agent, rows) in out.chunks_exact_mut(m * t * f).enumerate() {
+                let h0 = cs[agent * cf + 2];
+                let (c, s) = h0.cos_sin();
+                for r in rows.chunks_exact_mut(f) {
+                    // R(−h0) on (x, y) and (vx, vy), as `inverse_rotate` computes it.
+                    let (x, y) = (r[0], r[1]);
+                    r[0] = x * c + y * s;
+                    r[1] = y * c - x * s;
+                    r[4] -= h0;
+                    let (vx, vy) = (r[5], r[6]);
+                    r[5] = vx * c + vy * s;
+                    r[6] = vy * c - vx * s;
+                }
+            }
+            out
+        })
+    })??;
+    Tensor::from_vec(out, traj.dims(), traj.device()).ok()
+}
+
+/// The proposal states of `GMMFutureEncoder` in each target agent's frame: `traj`
+/// `[B, N, M, T, 10]` with (x, y) and (vx, vy) rotated by −heading (about the origin) and the
+/// heading column minus it, `current` `[B, N, 9]` giving the heading (column 2). The same
+/// arithmetic as the candle ops, one pass. `None` for other devices or dtypes.
+pub(crate) fn future_frame(traj: &Tensor, current: &Tensor) -> Result<Option<Tensor>> {
+    if !traj.device().is_cpu() || traj.dtype() != current.dtype() {
+        return Ok(None);
+    }
+    let (traj, current) = (traj.contiguous()?, current.contiguous()?);
+    Ok(match traj.dtype() {
+        DType::F32 => future_frame_typed::<f32>(&traj, &current),
+        DType::F64 => future_frame_typed::<f64>(&traj, &current),
+        _ => None,
+    })
+}
+
 /// `x.max(dim)`: with [`Kernels::Auto`] on the CPU (f32/f64), one contiguous pass per output
 /// row, its rows split over the threads when there are many; plain candle ops elsewhere. The
 /// maximum is exact whichever order it is taken in, and a NaN propagates.
@@ -705,6 +750,8 @@ trait Float: candle_core::WithDType + Act {
     fn exp(self) -> Self;
     fn tanh(self) -> Self;
     fn max(self, other: Self) -> Self;
+    /// libm's (as candle's `cos` and `sin` ops).
+    fn cos_sin(self) -> (Self, Self);
     #[inline(always)]
     fn sigmoid(self) -> Self {
         Self::one() / (Self::one() + Float::exp(Self::zero() - self))
@@ -728,6 +775,9 @@ impl Float for f32 {
     fn max(self, other: f32) -> f32 {
         f32::max(self, other)
     }
+    fn cos_sin(self) -> (f32, f32) {
+        (self.cos(), self.sin())
+    }
 }
 
 impl Float for f64 {
@@ -739,6 +789,9 @@ impl Float for f64 {
     }
     fn max(self, other: f64) -> f64 {
         f64::max(self, other)
+    }
+    fn cos_sin(self) -> (f64, f64) {
+        (self.cos(), self.sin())
     }
 }
 
