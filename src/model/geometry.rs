@@ -17,15 +17,32 @@ pub fn sine_embed(pos: &Tensor) -> Result<Tensor> {
     let dim_t: Vec<f32> = (0..HALF / 2)
         .map(|k| 10000f64.powf(2.0 * k as f64 / HALF as f64) as f32)
         .collect();
-    let mut out = Vec::with_capacity(data.len() / 4 * 4 * HALF);
-    for v in data.chunks_exact(4) {
+    let embed = |v: &[f32], out: &mut [f32]| {
+        let mut slots = out.chunks_exact_mut(2);
         for comp in [v[1], v[0], v[2], v[3]] {
             let e = comp * scale;
-            for &d in &dim_t {
+            for (&d, slot) in dim_t.iter().zip(&mut slots) {
                 let p = e / d;
-                out.push(p.sin());
-                out.push(p.cos());
+                slot[0] = p.sin();
+                slot[1] = p.cos();
             }
+        }
+    };
+    let mut out = vec![0f32; data.len() / 4 * 4 * HALF];
+    // Each vector's embedding is its own: large batches split over the threads.
+    const PER_TASK: usize = 256;
+    if rayon::current_num_threads() > 1 && data.len() >= 4 * 4 * PER_TASK {
+        use rayon::prelude::*;
+        out.par_chunks_mut(4 * HALF * PER_TASK)
+            .zip(data.par_chunks(4 * PER_TASK))
+            .for_each(|(out, data)| {
+                for (o, v) in out.chunks_exact_mut(4 * HALF).zip(data.chunks_exact(4)) {
+                    embed(v, o);
+                }
+            });
+    } else {
+        for (o, v) in out.chunks_exact_mut(4 * HALF).zip(data.chunks_exact(4)) {
+            embed(v, o);
         }
     }
     let mut out_dims = dims;
