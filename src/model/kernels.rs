@@ -275,6 +275,21 @@ fn linear_typed<T: candle_core::WithDType + Act>(
     bias: &Tensor,
     act: Option<Activation>,
 ) -> Option<Tensor> {
+    let out = weight_t.dims2().ok()?.1;
+    let dst = dense_vec::<T>(x, weight_t, bias, act)?;
+    let mut dims = x.dims().to_vec();
+    *dims.last_mut()? = out;
+    Tensor::from_vec(dst, dims, x.device()).ok()
+}
+
+/// `act(x @ weight_t + bias)` as a row-major `Vec` (rows of `x` × out): the body of
+/// [`linear`], for kernels that go on working on the result.
+fn dense_vec<T: candle_core::WithDType + Act>(
+    x: &Tensor,
+    weight_t: &Tensor,
+    bias: &Tensor,
+    act: Option<Activation>,
+) -> Option<Vec<T>> {
     let (inp, out) = weight_t.dims2().ok()?;
     let rows = x.elem_count() / inp.max(1);
     let mut dst: Vec<T> = with_slice::<T, _>(bias, |b| {
@@ -292,8 +307,11 @@ fn linear_typed<T: candle_core::WithDType + Act>(
     };
     with_slice::<T, _>(x, |xs| {
         with_slice::<T, _>(weight_t, |ws| {
+            if xs.len() != rows * inp || ws.len() != inp * out || dst.len() != rows * out {
+                return None;
+            }
             // SAFETY: dst is rows × out, xs rows × inp, ws inp × out, all row-major and
-            // contiguous; the strides below describe exactly those buffers.
+            // contiguous (lengths checked above); the strides describe exactly those buffers.
             unsafe {
                 matmul_into(
                     (rows, out, inp),
@@ -305,13 +323,12 @@ fn linear_typed<T: candle_core::WithDType + Act>(
                     T::one(),
                     parallelism,
                 )
-            }
+            };
+            Some(())
         })
-    })??;
+    })???;
     apply_activation(&mut dst, act, threads);
-    let mut dims = x.dims().to_vec();
-    *dims.last_mut()? = out;
-    Tensor::from_vec(dst, dims, x.device()).ok()
+    Some(dst)
 }
 
 /// `act(x @ weight_t + bias)` for contiguous CPU f32/f64 tensors; `None` elsewhere.
@@ -578,15 +595,20 @@ pub(crate) fn mlp_max(x: &Tensor, layers: &[DenseLayer<'_>]) -> Result<Option<Te
 fn max_rows<T: Float>(block: &[T], dst: &mut [T]) {
     let inner = dst.len();
     dst.copy_from_slice(&block[..inner]);
-    for row in block.chunks_exact(inner).skip(1) {
-        for (d, &v) in dst.iter_mut().zip(row) {
-            // `v != v`: NaN, which then stays.
-            #[allow(clippy::eq_op)]
-            if v > *d || v != v {
-                *d = v;
+    vectorized(
+        #[inline(always)]
+        || {
+            for row in block.chunks_exact(inner).skip(1) {
+                for (d, &v) in dst.iter_mut().zip(row) {
+                    // `v != v`: NaN, which then stays.
+                    #[allow(clippy::eq_op)]
+                    if v > *d || v != v {
+                        *d = v;
+                    }
+                }
             }
-        }
-    }
+        },
+    )
 }
 
 fn segment_max_typed<T: Float>(
@@ -795,10 +817,27 @@ impl Float for f64 {
     }
 }
 
-fn lstm_recurrence_typed<T: Float>(gates: &Tensor, hidden_t: &Tensor) -> Option<Tensor> {
-    let (n, t, four_h) = gates.dims3().ok()?;
+fn lstm_layer_typed<T: Float>(
+    x: &Tensor,
+    (w_ih_t, bias): (&Tensor, &Tensor),
+    hidden_t: &Tensor,
+) -> Option<Tensor> {
+    let (n, t, _) = x.dims3().ok()?;
+    let four_h = w_ih_t.dims2().ok()?.1;
+    // Every step's input projection with both biases, in one GEMM, owned here.
+    let gates = dense_vec::<T>(x, w_ih_t, bias, None)?;
+    lstm_recurrence_vec(gates, (n, t, four_h), hidden_t)
+}
+
+fn lstm_recurrence_vec<T: Float>(
+    mut gates: Vec<T>,
+    (n, t, four_h): (usize, usize, usize),
+    hidden_t: &Tensor,
+) -> Option<Tensor> {
     let hs = four_h / 4;
-    let mut gates: Vec<T> = with_slice::<T, _>(gates, |g| g.to_vec())?;
+    if gates.len() != n * t * four_h || hidden_t.dims2().ok()? != (hs, four_h) {
+        return None;
+    }
     let mut h = vec![T::zero(); n * hs];
     let mut c = vec![T::zero(); n * hs];
     let mut out = vec![T::zero(); n * t * hs];
@@ -868,18 +907,27 @@ fn lstm_recurrence_typed<T: Float>(gates: &Tensor, hidden_t: &Tensor) -> Option<
     Tensor::from_vec(out, (n, t, hs), hidden_t.device()).ok()
 }
 
-/// The recurrence of one LSTM layer on the CPU: `gates` `[N, T, 4H]` holds every step's input
-/// projection with both biases, `hidden_t` `[H, 4H]` is `W_hhᵀ`; returns h at every step
-/// `[N, T, H]`. Per step one GEMM adds `h @ W_hhᵀ` into that step's gate rows in place, then the
-/// cells update. `None` for other devices or dtypes than CPU f32/f64.
-pub fn lstm_recurrence(gates: &Tensor, hidden_t: &Tensor) -> Result<Option<Tensor>> {
-    if !gates.device().is_cpu() || gates.dtype() != hidden_t.dtype() {
+/// One LSTM layer on the CPU: `x` `[N, T, in]`, `input` = (`W_ihᵀ` `[in, 4H]`, both biases
+/// summed `[4H]`), `hidden_t` `[H, 4H]` = `W_hhᵀ`; returns h at every step `[N, T, H]`. One GEMM
+/// projects every step's input into the gate buffer; then per step one GEMM adds `h @ W_hhᵀ`
+/// into that step's gate rows in place, and the cells update. `None` for other devices or
+/// dtypes than CPU f32/f64.
+pub fn lstm_layer(
+    x: &Tensor,
+    input: (&Tensor, &Tensor),
+    hidden_t: &Tensor,
+) -> Result<Option<Tensor>> {
+    let dt = x.dtype();
+    if !x.device().is_cpu() || input.0.dtype() != dt || input.1.dtype() != dt {
         return Ok(None);
     }
-    let gates = gates.contiguous()?;
-    Ok(match gates.dtype() {
-        DType::F32 => lstm_recurrence_typed::<f32>(&gates, hidden_t),
-        DType::F64 => lstm_recurrence_typed::<f64>(&gates, hidden_t),
+    if hidden_t.dtype() != dt || x.dim(candle_core::D::Minus1)? != input.0.dim(0)? {
+        return Ok(None);
+    }
+    let x = x.contiguous()?;
+    Ok(match dt {
+        DType::F32 => lstm_layer_typed::<f32>(&x, input, hidden_t),
+        DType::F64 => lstm_layer_typed::<f64>(&x, input, hidden_t),
         _ => None,
     })
 }

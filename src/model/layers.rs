@@ -309,12 +309,16 @@ impl Lstm {
 
 impl LstmLayer {
     fn forward(&self, seq: &Tensor) -> Result<Tensor> {
-        let gates = self.input.forward(seq)?; // [N, T, 4H], both biases in
         if self.input.kernels.fast()
-            && let Some(out) = super::kernels::lstm_recurrence(&gates, &self.hidden_t)?
+            && let Some(out) = super::kernels::lstm_layer(
+                seq,
+                (&self.input.weight_t, &self.input.bias),
+                &self.hidden_t,
+            )?
         {
             return Ok(out);
         }
+        let gates = self.input.forward(seq)?; // [N, T, 4H], both biases in
         self.forward_generic(&gates)
     }
 
