@@ -10,7 +10,7 @@
 use candle_core::{Device, IndexOp};
 use criterion::{Criterion, criterion_group, criterion_main};
 use jam::model::decoder::{find_keypoints, gmm_state_process};
-use jam::model::{Inputs, Jam};
+use jam::model::{Inputs, Jam, Kernels};
 use jam::{Predictor, Scene};
 use std::hint::black_box;
 
@@ -57,7 +57,7 @@ fn bench(c: &mut Criterion) {
         .pre_initial_stage()
         .forward(&enc, &current)
         .expect("marginal");
-    let traj = gmm_state_process(&marginal.interactions, &current).expect("traj");
+    let traj = gmm_state_process(&marginal.interactions, &current, Kernels::Auto).expect("traj");
     let keypoints = find_keypoints(&traj).expect("keypoints");
 
     let mut g = c.benchmark_group("stage_b1");
@@ -89,7 +89,8 @@ fn bench(c: &mut Criterion) {
     });
     g.bench_function("proposal_states_keypoints", |b| {
         b.iter(|| {
-            let t = gmm_state_process(&marginal.interactions, &current).expect("traj");
+            let t =
+                gmm_state_process(&marginal.interactions, &current, Kernels::Auto).expect("traj");
             black_box(find_keypoints(&t).expect("keypoints"))
         })
     });

@@ -196,7 +196,12 @@ fn check_isolated(jam: &Jam, g: &HashMap<String, Tensor>) -> Vec<String> {
     )
     .unwrap();
     // gmm_state_process on the reference's proposals.
-    let traj = gmm_state_process(&g["out.marginal_interactions"], &current).unwrap();
+    let traj = gmm_state_process(
+        &g["out.marginal_interactions"],
+        &current,
+        jam.weights().kernels(),
+    )
+    .unwrap();
     if let Some(reference) = g.get("mid.last_level_traj") {
         let theta = |t: &Tensor| t.narrow(D::Minus1, 4, 1).unwrap();
         let rest = |t: &Tensor| {

@@ -5,7 +5,6 @@
 //! joint stage's part that is identical for both (future and keypoint encodings,
 //! before-mode-to-mode and agent-to-agent attention) is computed once.
 
-use super::Stage;
 use super::encoder::{EncoderOutput, category};
 use super::geometry::{clamped_heading, inverse_rotate, rotate, sine_embed};
 use super::kernels::{per_sequence, valid_tokens};
@@ -13,6 +12,7 @@ use super::layers::{
     Activation, CrossTransformer, D_MODEL, Embedding, Mlp, SelfTransformer, key_padding_bias,
 };
 use super::weights::Weights;
+use super::{Kernels, Stage};
 use crate::error::Result;
 use candle_core::{D, DType, IndexOp, Tensor};
 
@@ -62,7 +62,12 @@ impl GmmPredictor {
 
 /// The decoders' post-processing: means rotated by +heading and moved to the agent's current
 /// position (scene frame); scale channels untouched. `gmm` `[N, M, T, 4]`, `state` `[N, 9]`.
-fn to_scene_frame(gmm: &Tensor, state: &Tensor) -> Result<Tensor> {
+fn to_scene_frame(gmm: &Tensor, state: &Tensor, kernels: Kernels) -> Result<Tensor> {
+    if kernels.fast()
+        && let Some(out) = super::kernels::scene_frame(gmm, state)?
+    {
+        return Ok(out);
+    }
     let n = state.dim(0)?;
     let yaw = state.narrow(1, 2, 1)?.reshape((n, 1, 1, 1))?;
     let xy0 = state.narrow(1, 0, 2)?.reshape((n, 1, 1, 2))?;
@@ -112,6 +117,7 @@ pub struct MarginalInitialDecoder {
     mode2scene_crs_attn: CrossTransformer,
     after_mode2mode_attn: SelfTransformer,
     predictor: GmmPredictor,
+    kernels: Kernels,
 }
 
 /// Stage-1 outputs, target agents as a batch dimension.
@@ -141,6 +147,7 @@ impl MarginalInitialDecoder {
             mode2scene_crs_attn: CrossTransformer::new(&w.pp("mode2scene_crs_attn"))?,
             after_mode2mode_attn: SelfTransformer::new(&w.pp("after_mode2mode_attn"))?,
             predictor: GmmPredictor::new(&w.pp("predictor"), future_len)?,
+            kernels: w.kernels(),
         })
     }
 
@@ -169,7 +176,7 @@ impl MarginalInitialDecoder {
             &encodings,
             &masks,
         )?;
-        let interactions = to_scene_frame(&local_gmm, &current.reshape((b * n, 9))?)?;
+        let interactions = to_scene_frame(&local_gmm, &current.reshape((b * n, 9))?, self.kernels)?;
         let t = local_gmm.dim(2)?;
         Ok(MarginalOutput {
             content: content.reshape((b, n, m, d))?,
@@ -184,8 +191,13 @@ impl MarginalInitialDecoder {
 /// `Decoder.gmm_state_process`: proposals `[B, N, M, T, 4]` → `[B, N, M, T, 10]` with
 /// (mu_x, mu_y, ls_x, ls_y, theta, vx, vy, L, W, H): theta = atan2(dy, max(dx, 1e-3)),
 /// v = step difference / 0.1 (the first step against the current position), sizes from the
-/// current state.
-pub fn gmm_state_process(gmm: &Tensor, current: &Tensor) -> Result<Tensor> {
+/// current state. With [`Kernels::Auto`] on the CPU (f32) one pass of the same arithmetic.
+pub fn gmm_state_process(gmm: &Tensor, current: &Tensor, kernels: Kernels) -> Result<Tensor> {
+    if kernels.fast()
+        && let Some(out) = super::kernels::proposal_states(gmm, current, DT)?
+    {
+        return Ok(out);
+    }
     let (b, n, m, t, _) = gmm.dims5()?;
     let xy = gmm.narrow(D::Minus1, 0, 2)?;
     let start = current
@@ -222,7 +234,7 @@ pub fn find_keypoints(traj: &Tensor) -> Result<Tensor> {
 pub struct GmmFutureEncoder {
     mlp: Mlp,
     type_emb: Embedding,
-    kernels: super::Kernels,
+    kernels: Kernels,
 }
 
 impl GmmFutureEncoder {
@@ -247,20 +259,7 @@ impl GmmFutureEncoder {
         };
         let rot = match rot {
             Some(rot) => rot,
-            None => {
-                let (b, n, _, _, _) = traj.dims5()?;
-                let h0 = current.narrow(D::Minus1, 2, 1)?.reshape((b, n, 1, 1, 1))?;
-                Tensor::cat(
-                    &[
-                        inverse_rotate(&traj.narrow(D::Minus1, 0, 2)?, &h0)?,
-                        traj.narrow(D::Minus1, 2, 2)?,
-                        traj.narrow(D::Minus1, 4, 1)?.broadcast_sub(&h0)?,
-                        inverse_rotate(&traj.narrow(D::Minus1, 5, 2)?, &h0)?,
-                        traj.narrow(D::Minus1, 7, 3)?,
-                    ],
-                    D::Minus1,
-                )?
-            }
+            None => future_frame_generic(traj, current)?,
         };
         let traj_feature = self.mlp.forward_max(&rot)?; // [B, N, M, 256]
         let pose = current.narrow(D::Minus1, 0, 3)?;
@@ -277,6 +276,23 @@ impl GmmFutureEncoder {
             .broadcast_add(&type_feature)?
             .broadcast_add(&cur_pos)?)
     }
+}
+
+/// The proposal states in each target agent's frame with candle ops (see
+/// [`GmmFutureEncoder::forward`]).
+fn future_frame_generic(traj: &Tensor, current: &Tensor) -> Result<Tensor> {
+    let (b, n, _, _, _) = traj.dims5()?;
+    let h0 = current.narrow(D::Minus1, 2, 1)?.reshape((b, n, 1, 1, 1))?;
+    Ok(Tensor::cat(
+        &[
+            inverse_rotate(&traj.narrow(D::Minus1, 0, 2)?, &h0)?,
+            traj.narrow(D::Minus1, 2, 2)?,
+            traj.narrow(D::Minus1, 4, 1)?.broadcast_sub(&h0)?,
+            inverse_rotate(&traj.narrow(D::Minus1, 5, 2)?, &h0)?,
+            traj.narrow(D::Minus1, 7, 3)?,
+        ],
+        D::Minus1,
+    )?)
 }
 
 /// `KeyPointEncoder`: sine embeddings of the keypoints → MLP, mean over keypoints, plus the
@@ -320,6 +336,7 @@ pub struct JointInitialDecoder {
     future_encoder: GmmFutureEncoder,
     keypoint_encoder: KeyPointEncoder,
     decoder: GmmPredictor,
+    kernels: Kernels,
 }
 
 /// Stage-2 outputs and intermediates.
@@ -371,6 +388,7 @@ impl JointInitialDecoder {
             future_encoder: GmmFutureEncoder::new(&w.pp("future_encoder"))?,
             keypoint_encoder: KeyPointEncoder::new(&w.pp("keypoint_encoder"))?,
             decoder: GmmPredictor::new(&w.pp("decoder"), future_len)?,
+            kernels: w.kernels(),
         })
     }
 
@@ -397,10 +415,16 @@ impl JointInitialDecoder {
             .broadcast_as((b, n, m))?
             .contiguous()?
             .reshape((b, n * m))?;
-        let before_mode2mode = self.before_mode2mode_attn.forward(
-            &fusion.reshape((b, n * m, d))?,
-            Some(&key_padding_bias(&fusion_mask)?),
-        )?;
+        // Each row on its own (single-threaded kernels, the rows in parallel).
+        let tokens = fusion.reshape((b, n * m, d))?;
+        let fusion_bias = key_padding_bias(&fusion_mask)?;
+        let rows = per_sequence(b, tokens.device(), |i| {
+            self.before_mode2mode_attn.forward(
+                &tokens.narrow(0, i, 1)?,
+                Some(&fusion_bias.narrow(0, i, 1)?),
+            )
+        })?;
+        let before_mode2mode = Tensor::cat(&rows, 0)?;
         let agent_summary = before_mode2mode.reshape((b, n, m, d))?.mean(2)?;
         let agent2agent = self
             .agent2agent_attn
@@ -450,7 +474,7 @@ impl JointInitialDecoder {
             &kv,
             &mask,
         )?;
-        let interactions = to_scene_frame(&local_gmm, &current.reshape((b * n, 9))?)?;
+        let interactions = to_scene_frame(&local_gmm, &current.reshape((b * n, 9))?, self.kernels)?;
         let t = local_gmm.dim(2)?;
         Ok(JointOutput {
             interactions: interactions.reshape((b, n, k, t, 4))?,
@@ -471,6 +495,7 @@ pub struct Decoder {
     pre_initial_stage: MarginalInitialDecoder,
     initial_stage: JointInitialDecoder,
     agents: usize,
+    kernels: Kernels,
 }
 
 /// Everything the decoder computes.
@@ -518,6 +543,7 @@ impl Decoder {
                 future_len,
             )?,
             agents,
+            kernels: w.kernels(),
         })
     }
 
@@ -536,7 +562,7 @@ impl Decoder {
         let current = enc.agents.i((.., ..self.agents, t - 1))?.contiguous()?; // [B, N, 9]
         let marginal = self.pre_initial_stage.forward(enc, &current)?;
         lap(Stage::MarginalDecoder);
-        let last_level_traj = gmm_state_process(&marginal.interactions, &current)?;
+        let last_level_traj = gmm_state_process(&marginal.interactions, &current, self.kernels)?;
         let keypoints = find_keypoints(&last_level_traj)?;
         lap(Stage::ProposalsKeypoints);
         let joint =
@@ -549,5 +575,63 @@ impl Decoder {
             keypoints,
             joint,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use candle_core::Device;
+
+    fn bits(t: &Tensor) -> Vec<u32> {
+        let v = t.flatten_all().and_then(|t| t.to_vec1::<f32>());
+        v.map(|v| v.iter().map(|x| x.to_bits()).collect())
+            .unwrap_or_default()
+    }
+
+    /// Values on the scale of real proposals (tens of metres), some exactly repeated so that
+    /// zero steps (the clamped heading's `max(dx, 1e-3)`) occur.
+    fn proposals(shape: &[usize], seed: f32) -> Result<Tensor> {
+        let len: usize = shape.iter().product();
+        let v: Vec<f32> = (0..len)
+            .map(|i| match i % 7 {
+                3 => 0.0,
+                _ => ((i as f32 * 0.731 + seed).sin() * 40.0).round() / 4.0,
+            })
+            .collect();
+        Ok(Tensor::from_vec(v, shape, &Device::Cpu)?)
+    }
+
+    /// The one-pass kernels and the candle ops they replace are the same arithmetic: equal
+    /// bit for bit (so the candle-only path, checked against the reference by its own golden
+    /// tests, and the fast path cannot drift apart).
+    #[test]
+    fn frame_and_state_kernels_equal_the_candle_ops() -> Result<()> {
+        let (b, n, m, t) = (2, 2, 5, 9);
+        let gmm = proposals(&[b, n, m, t, 4], 0.3)?;
+        let current = proposals(&[b, n, 9], 1.7)?;
+        let fast = gmm_state_process(&gmm, &current, Kernels::Auto)?;
+        let slow = gmm_state_process(&gmm, &current, Kernels::CandleOnly)?;
+        assert_eq!(fast.dims(), slow.dims());
+        assert_eq!(bits(&fast), bits(&slow), "gmm_state_process");
+
+        let state = current.reshape((b * n, 9))?;
+        let local = gmm.reshape((b * n, m, t, 4))?;
+        let fast = to_scene_frame(&local, &state, Kernels::Auto)?;
+        let slow = to_scene_frame(&local, &state, Kernels::CandleOnly)?;
+        assert_eq!(bits(&fast), bits(&slow), "to_scene_frame");
+
+        let traj = slow_traj(&gmm, &current)?;
+        let fast = super::super::kernels::future_frame(&traj, &current)?;
+        let Some(fast) = fast else {
+            panic!("future_frame declined a CPU f32 input");
+        };
+        let slow = future_frame_generic(&traj, &current)?;
+        assert_eq!(bits(&fast), bits(&slow), "future_frame");
+        Ok(())
+    }
+
+    fn slow_traj(gmm: &Tensor, current: &Tensor) -> Result<Tensor> {
+        gmm_state_process(gmm, current, Kernels::CandleOnly)
     }
 }

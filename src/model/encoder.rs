@@ -521,3 +521,49 @@ impl Encoder {
         })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use candle_core::Device;
+
+    /// The one-pass segment kernel against `segment_map` on the candle ops: the same tokens
+    /// bit for bit and the same mask, with whole padding segments, partly padded segments,
+    /// and a point whose x is not 0 but whose other columns are.
+    #[test]
+    fn segment_kernel_equals_the_candle_ops() -> Result<()> {
+        let dev = Device::Cpu;
+        let (e, p, f, d) = (3, 20, 5, 8);
+        let mut map = vec![0f32; e * p * f];
+        for point in 0..e * p {
+            // Element 0 fully valid, element 1 valid in its first segment and one point of
+            // its second, element 2 all padding.
+            let (el, k) = (point / p, point % p);
+            let valid = el == 0 || (el == 1 && (k < 10 || k == 13));
+            if valid {
+                map[point * f] = 1.0 + k as f32 * 0.5;
+            }
+        }
+        let map = Tensor::from_vec(map, (e, p, f), &dev)?;
+        let raw: Vec<f32> = (0..e * p * d)
+            .map(|i| (i as f32 * 0.77).sin() * 3.0)
+            .collect();
+        let raw = Tensor::from_vec(raw, (e, p, d), &dev)?;
+        let cur: Vec<f32> = (0..e * d).map(|i| (i as f32 * 1.3).cos()).collect();
+        let cur = Tensor::from_vec(cur, (e, 1, d), &dev)?;
+        let (fast, fast_mask) = segment_tokens(&map, &raw, &cur, Kernels::Auto)?;
+        let (slow, slow_mask) = segment_tokens(&map, &raw, &cur, Kernels::CandleOnly)?;
+        let bits = |t: &Tensor| -> Result<Vec<u32>> {
+            Ok(t.flatten_all()?
+                .to_vec1::<f32>()?
+                .iter()
+                .map(|v| v.to_bits())
+                .collect())
+        };
+        assert_eq!(fast.dims(), &[e * p / SEGMENT, d]);
+        assert_eq!(bits(&fast)?, bits(&slow)?);
+        assert_eq!(fast_mask.to_vec1::<f32>()?, vec![0., 0., 0., 0., 1., 1.]);
+        assert_eq!(bits(&fast_mask)?, bits(&slow_mask)?);
+        Ok(())
+    }
+}

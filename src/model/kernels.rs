@@ -719,6 +719,91 @@ pub(crate) fn future_frame(traj: &Tensor, current: &Tensor) -> Result<Option<Ten
     })
 }
 
+/// Borrows one or two contiguous CPU f32 tensors' elements, or `None`.
+fn with_f32<R>(ts: &[&Tensor], f: impl FnOnce(&[&[f32]]) -> R) -> Option<R> {
+    match ts {
+        [a] => with_slice::<f32, _>(a, |a| f(&[a])),
+        [a, b] => with_slice::<f32, _>(a, |a| with_slice::<f32, _>(b, |b| f(&[a, b])))?,
+        _ => None,
+    }
+}
+
+/// The decoders' `to_scene_frame` on the CPU in f32: `gmm` `[N, M, T, 4]`, `state` `[N, S ≥ 3]`;
+/// each (x, y) rotated by +yaw and moved by the state's (x, y), the scales kept. The same
+/// arithmetic as the candle ops (`x·c − y·s + x0`, `x·s + y·c + y0`). `None` elsewhere.
+pub(crate) fn scene_frame(gmm: &Tensor, state: &Tensor) -> Result<Option<Tensor>> {
+    if !gmm.device().is_cpu() || gmm.dtype() != DType::F32 || state.dtype() != DType::F32 {
+        return Ok(None);
+    }
+    let (n, m, t, f) = gmm.dims4()?;
+    let (sn, sf) = state.dims2()?;
+    if f != 4 || sn != n || sf < 3 {
+        return Ok(None);
+    }
+    let (gmm, state) = (gmm.contiguous()?, state.contiguous()?);
+    let out = with_f32(&[&gmm, &state], |parts| {
+        let (gs, ss) = (parts[0], parts[1]);
+        let mut out = gs.to_vec();
+        for (a, rows) in out.chunks_exact_mut(m * t * 4).enumerate() {
+            let (x0, y0, yaw) = (ss[a * sf], ss[a * sf + 1], ss[a * sf + 2]);
+            let (c, s) = yaw.cos_sin();
+            for r in rows.chunks_exact_mut(4) {
+                let (x, y) = (r[0], r[1]);
+                r[0] = (x * c - y * s) + x0;
+                r[1] = (x * s + y * c) + y0;
+            }
+        }
+        out
+    });
+    Ok(match out {
+        Some(out) => Some(Tensor::from_vec(out, (n, m, t, 4), gmm.device())?),
+        None => None,
+    })
+}
+
+/// `Decoder.gmm_state_process` on the CPU in f32: `gmm` `[B, N, M, T, 4]`, `current`
+/// `[B, N, S ≥ 8]` → `[B, N, M, T, 10]`: the 4 inputs, `atan2(dy, max(dx, 1e-3))`, the step
+/// differences times `1 / dt` (as candle's affine: `d · (1/dt) + 0`), the current sizes. `None`
+/// elsewhere.
+pub(crate) fn proposal_states(gmm: &Tensor, current: &Tensor, dt: f64) -> Result<Option<Tensor>> {
+    if !gmm.device().is_cpu() || gmm.dtype() != DType::F32 || current.dtype() != DType::F32 {
+        return Ok(None);
+    }
+    let (b, n, m, t, f) = gmm.dims5()?;
+    let (cb, cn, cf) = current.dims3()?;
+    if f != 4 || cb != b || cn != n || cf < 8 || t == 0 {
+        return Ok(None);
+    }
+    let (gmm, current) = (gmm.contiguous()?, current.contiguous()?);
+    let (mul, add) = ((1.0 / dt) as f32, 0.0f32);
+    let out = with_f32(&[&gmm, &current], |parts| {
+        let (gs, cs) = (parts[0], parts[1]);
+        let mut out = vec![0f32; b * n * m * t * 10];
+        for (k, (dst, src)) in out
+            .chunks_exact_mut(t * 10)
+            .zip(gs.chunks_exact(t * 4))
+            .enumerate()
+        {
+            let agent = &cs[(k / m) * cf..][..cf];
+            let (mut px, mut py) = (agent[0], agent[1]);
+            for (d, g) in dst.chunks_exact_mut(10).zip(src.chunks_exact(4)) {
+                let (dx, dy) = (g[0] - px, g[1] - py);
+                d[..4].copy_from_slice(g);
+                d[4] = dy.atan2(dx.max(1e-3));
+                d[5] = dx * mul + add;
+                d[6] = dy * mul + add;
+                d[7..10].copy_from_slice(&agent[5..8]);
+                (px, py) = (g[0], g[1]);
+            }
+        }
+        out
+    });
+    Ok(match out {
+        Some(out) => Some(Tensor::from_vec(out, (b, n, m, t, 10), gmm.device())?),
+        None => None,
+    })
+}
+
 /// `x.max(dim)`: with [`Kernels::Auto`] on the CPU (f32/f64), one contiguous pass per output
 /// row, its rows split over the threads when there are many; plain candle ops elsewhere. The
 /// maximum is exact whichever order it is taken in, and a NaN propagates.

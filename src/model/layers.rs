@@ -589,6 +589,84 @@ mod tests {
         Ok(())
     }
 
+    fn values(len: usize, k: f32) -> Vec<f32> {
+        (0..len)
+            .map(|j| ((j as f32 * 0.37 + k).sin()) * 0.4)
+            .collect()
+    }
+
+    /// The fused MLP + max kernel against the same layers run one by one and then reduced: the
+    /// same dot products, so bit for bit, over a group count that is not a multiple of the
+    /// kernel's task size and with a NaN in one input (whatever the layers make of it, both
+    /// ways must make the same).
+    #[test]
+    fn mlp_max_matches_layer_by_layer() -> Result<()> {
+        let dev = Device::Cpu;
+        let (inp, hidden, out, steps, groups) = (10, 64, 32, 80, 7);
+        let mut tensors = HashMap::new();
+        for (k, name, shape) in [
+            (1.0, "0.weight", vec![hidden, inp]),
+            (2.0, "0.bias", vec![hidden]),
+            (3.0, "2.weight", vec![out, hidden]),
+            (4.0, "2.bias", vec![out]),
+        ] {
+            let len = shape.iter().product();
+            tensors.insert(
+                name.to_string(),
+                Tensor::from_vec(values(len, k), shape, &dev)?,
+            );
+        }
+        let mut x = values(groups * steps * inp, 5.0);
+        x[3 * steps * inp + 17] = f32::NAN; // group 3, step 1
+        let x = Tensor::from_vec(x, (1, groups, steps, inp), &dev)?;
+        let layers = [(0, inp, hidden), (2, hidden, out)];
+        for kernels in [Kernels::Auto, Kernels::CandleOnly] {
+            let w = Weights::from_tensors(tensors.clone(), DType::F32, &dev)?.with_kernels(kernels);
+            let mlp = Mlp::new(&w, &layers, Activation::Relu)?;
+            let fused = mlp.forward_max(&x)?;
+            let stepwise = mlp.forward(&x)?.max(2)?;
+            assert_eq!(fused.dims(), &[1, groups, out]);
+            let (a, b) = (
+                fused.flatten_all()?.to_vec1::<f32>()?,
+                stepwise.flatten_all()?.to_vec1::<f32>()?,
+            );
+            for (i, (a, b)) in a.iter().zip(&b).enumerate() {
+                let same = a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
+                assert!(same, "{kernels:?} at {i}: {a} vs {b}");
+            }
+        }
+        Ok(())
+    }
+
+    /// `norm(x + residual)` in the kernel against the candle ops (f32 statistics there, f64 in
+    /// the kernel: equal within float32 rounding).
+    #[test]
+    fn layer_norm_residual_matches_the_candle_ops() -> Result<()> {
+        let dev = Device::Cpu;
+        let rows = 37;
+        let mut tensors = HashMap::new();
+        tensors.insert(
+            "weight".to_string(),
+            Tensor::from_vec(values(D_MODEL, 1.0), D_MODEL, &dev)?,
+        );
+        tensors.insert(
+            "bias".to_string(),
+            Tensor::from_vec(values(D_MODEL, 2.0), D_MODEL, &dev)?,
+        );
+        let x = Tensor::from_vec(values(rows * D_MODEL, 3.0), (rows, D_MODEL), &dev)?;
+        let r = (Tensor::from_vec(values(rows * D_MODEL, 4.0), (rows, D_MODEL), &dev)? * 3.0)?;
+        let norm = |kernels| -> Result<LayerNorm> {
+            LayerNorm::new(
+                &Weights::from_tensors(tensors.clone(), DType::F32, &dev)?.with_kernels(kernels),
+            )
+        };
+        let fast = norm(Kernels::Auto)?.forward_residual(&x, &r)?;
+        let slow = norm(Kernels::CandleOnly)?.forward(&(&x + &r)?)?;
+        let diff = (fast - slow)?.abs()?.max_all()?.to_scalar::<f32>()?;
+        assert!(diff < 2e-6, "residual LayerNorm differs by {diff}");
+        Ok(())
+    }
+
     /// The attention kernel against the candle-ops path, on column views of a packed
     /// projection (as self-attention passes them) with a padded key.
     #[test]
