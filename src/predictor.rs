@@ -107,6 +107,17 @@ impl Predictor {
         })
     }
 
+    /// Loads a reference training checkpoint from its bytes in memory (as
+    /// [`Predictor::from_checkpoint`]); errors name the source `<memory buffer>`.
+    pub fn from_checkpoint_buffer(bytes: &[u8], device: &Device) -> Result<Self> {
+        let weights =
+            crate::model::weights::Weights::from_checkpoint_bytes(bytes, DType::F32, device)?;
+        Ok(Predictor {
+            model: Jam::new(weights)?,
+            device: device.clone(),
+        })
+    }
+
     /// Loads `.pth`/`.pt`/`.ckpt`/`.bin` files as checkpoints and everything else as
     /// safetensors; computes in f32.
     pub fn load(path: impl AsRef<Path>, device: &Device) -> Result<Self> {

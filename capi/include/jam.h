@@ -824,10 +824,10 @@ const char *jam_status_name(int32_t status);
 JamStatus jam_predictor_load(const char *path, struct JamPredictor **out);
 
 /**
- * Loads a predictor from safetensors bytes in memory (reference key names; f32, f16 or bf16).
- * The bytes are copied: the buffer may be freed when the call returns. A PyTorch checkpoint
- * in memory is refused with `JAM_ERROR_WEIGHTS` (load it from a path, or convert it once with
- * `jam export-weights`).
+ * Loads a predictor from the bytes of a weights file in memory: a reference PyTorch training
+ * checkpoint (a zip archive, as `torch.save` writes) or safetensors (reference key names; f32,
+ * f16 or bf16), told apart by the bytes. The bytes are copied: the buffer may be freed when
+ * the call returns.
  *
  * On success `*out` receives a new predictor, owned by the caller. Errors:
  * `JAM_ERROR_NULL_ARGUMENT` (`data` with `len` > 0, or `out`), `JAM_ERROR_WEIGHTS`.

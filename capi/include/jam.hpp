@@ -282,7 +282,7 @@ public:
         handle_ = Handle(raw);
     }
 
-    /** Loads safetensors bytes from memory (copied). */
+    /** Loads a weights file's bytes from memory (safetensors or a .pth checkpoint; copied). */
     static Predictor from_buffer(const void *data, std::size_t len) {
         JamPredictor *raw = nullptr;
         detail::check(jam_predictor_load_buffer(data, len, &raw));

@@ -62,10 +62,10 @@ pub unsafe extern "C" fn jam_predictor_load(
     })
 }
 
-/// Loads a predictor from safetensors bytes in memory (reference key names; f32, f16 or bf16).
-/// The bytes are copied: the buffer may be freed when the call returns. A PyTorch checkpoint
-/// in memory is refused with `JAM_ERROR_WEIGHTS` (load it from a path, or convert it once with
-/// `jam export-weights`).
+/// Loads a predictor from the bytes of a weights file in memory: a reference PyTorch training
+/// checkpoint (a zip archive, as `torch.save` writes) or safetensors (reference key names; f32,
+/// f16 or bf16), told apart by the bytes. The bytes are copied: the buffer may be freed when
+/// the call returns.
 ///
 /// On success `*out` receives a new predictor, owned by the caller. Errors:
 /// `JAM_ERROR_NULL_ARGUMENT` (`data` with `len` > 0, or `out`), `JAM_ERROR_WEIGHTS`.
@@ -83,15 +83,12 @@ pub unsafe extern "C" fn jam_predictor_load_buffer(
         // SAFETY: the caller's contract for `data` and `len`.
         let bytes = unsafe { slice(data.cast::<u8>(), len, "data") }?;
         let out = Out::new(out, "out")?;
-        if bytes.starts_with(b"PK\x03\x04") {
-            return Err(Failure::weights(jam_core::Error::format(
-                "<memory buffer>",
-                "this is a PyTorch checkpoint (a zip archive); load it from its path with \
-                 jam_predictor_load, or convert it to safetensors with `jam export-weights`",
-            )));
+        let inner = if bytes.starts_with(b"PK\x03\x04") {
+            jam_core::Predictor::from_checkpoint_buffer(bytes, &Device::Cpu)
+        } else {
+            jam_core::Predictor::from_safetensors_buffer(bytes, &Device::Cpu)
         }
-        let inner = jam_core::Predictor::from_safetensors_buffer(bytes, &Device::Cpu)
-            .map_err(Failure::weights)?;
+        .map_err(Failure::weights)?;
         // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
         unsafe { out.write(into_handle(JamPredictor { inner })) };
         Ok(())

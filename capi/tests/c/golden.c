@@ -284,6 +284,7 @@ static int run_tensors(const char *weights, const char *path) {
 
 int main(int argc, char **argv) {
     JamPredictor *predictor = NULL, *from_buffer = NULL, *from_checkpoint = NULL;
+    JamPredictor *checkpoint_buffer = NULL;
     JamScenario *scenario = NULL;
     JamResult **singles, **batch;
     ScenarioFile file;
@@ -347,6 +348,19 @@ int main(int argc, char **argv) {
         CHECK(results_identical(r, singles[1], "checkpoint"), "weights from the checkpoint");
         MUST(jam_result_free(&r));
     }
+    /* The checkpoint's bytes from memory compute the same bits as its path. */
+    bytes = read_file(argv[2], &len);
+    CHECK(bytes != NULL, "reading %s", argv[2]);
+    if (bytes != NULL) {
+        JamResult *r = NULL;
+        MUST(jam_predictor_load_buffer(bytes, len, &checkpoint_buffer));
+        free(bytes);
+        MUST(jam_predict(checkpoint_buffer, scenario, file.pairs[1].agent0, file.pairs[1].agent1,
+                         &r));
+        CHECK(results_identical(r, singles[1], "checkpoint buffer"),
+              "checkpoint weights from memory");
+        MUST(jam_result_free(&r));
+    }
 
     print_worst();
 
@@ -358,6 +372,7 @@ int main(int argc, char **argv) {
     free(batch);
     free_scenario_file(&file);
     MUST(jam_scenario_free(&scenario));
+    MUST(jam_predictor_free(&checkpoint_buffer));
     MUST(jam_predictor_free(&from_checkpoint));
     MUST(jam_predictor_free(&from_buffer));
     MUST(jam_predictor_free(&predictor));

@@ -63,7 +63,7 @@ static JamPredictor *check_loading(const char *weights, const char *tmp) {
     EXPECT_ERROR(jam_predictor_load_buffer("abc", 3, &p), JAM_ERROR_WEIGHTS, "<memory buffer>");
     EXPECT_ERROR(jam_predictor_load_buffer(NULL, 0, &p), JAM_ERROR_WEIGHTS, "<memory buffer>");
     EXPECT_ERROR(jam_predictor_load_buffer(zip, sizeof zip, &p), JAM_ERROR_WEIGHTS,
-                 "checkpoint");
+                 "<memory buffer>");
     CHECK(p == SENTINEL, "a failed load wrote its out-parameter");
 
     MUST(jam_predictor_load(weights, &real));
