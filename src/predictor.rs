@@ -101,10 +101,7 @@ impl Predictor {
     pub fn from_safetensors_buffer(bytes: &[u8], device: &Device) -> Result<Self> {
         let weights =
             crate::model::weights::Weights::from_safetensors_bytes(bytes, DType::F32, device)?;
-        Ok(Predictor {
-            model: Jam::new(weights)?,
-            device: device.clone(),
-        })
+        Self::from_weights(weights, device)
     }
 
     /// Loads a reference training checkpoint from its bytes in memory (as
@@ -112,6 +109,10 @@ impl Predictor {
     pub fn from_checkpoint_buffer(bytes: &[u8], device: &Device) -> Result<Self> {
         let weights =
             crate::model::weights::Weights::from_checkpoint_bytes(bytes, DType::F32, device)?;
+        Self::from_weights(weights, device)
+    }
+
+    fn from_weights(weights: crate::model::weights::Weights, device: &Device) -> Result<Self> {
         Ok(Predictor {
             model: Jam::new(weights)?,
             device: device.clone(),

@@ -253,14 +253,11 @@ impl GmmFutureEncoder {
 
     /// `traj` `[B, N, M, T, 10]`, `current` `[B, N, 9]` → `[B, N, M, 256]`.
     pub fn forward(&self, traj: &Tensor, current: &Tensor) -> Result<Tensor> {
-        let rot = match self.kernels.fast() {
+        let fast = match self.kernels.fast() {
             true => super::kernels::future_frame(traj, current)?,
             false => None,
         };
-        let rot = match rot {
-            Some(rot) => rot,
-            None => future_frame_generic(traj, current)?,
-        };
+        let rot = fast.map_or_else(|| future_frame_generic(traj, current), Ok)?;
         let traj_feature = self.mlp.forward_max(&rot)?; // [B, N, M, 256]
         let pose = current.narrow(D::Minus1, 0, 3)?;
         let h = pose.narrow(D::Minus1, 2, 1)?;
@@ -621,7 +618,7 @@ mod tests {
         let slow = to_scene_frame(&local, &state, Kernels::CandleOnly)?;
         assert_eq!(bits(&fast), bits(&slow), "to_scene_frame");
 
-        let traj = slow_traj(&gmm, &current)?;
+        let traj = gmm_state_process(&gmm, &current, Kernels::CandleOnly)?;
         let fast = super::super::kernels::future_frame(&traj, &current)?;
         let Some(fast) = fast else {
             panic!("future_frame declined a CPU f32 input");
@@ -629,9 +626,5 @@ mod tests {
         let slow = future_frame_generic(&traj, &current)?;
         assert_eq!(bits(&fast), bits(&slow), "future_frame");
         Ok(())
-    }
-
-    fn slow_traj(gmm: &Tensor, current: &Tensor) -> Result<Tensor> {
-        gmm_state_process(gmm, current, Kernels::CandleOnly)
     }
 }

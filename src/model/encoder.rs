@@ -483,9 +483,10 @@ impl Encoder {
         let layer_stack = |l: usize| stack(fused.iter().map(|f| &f.2[l]).collect(), &[s, D_MODEL]);
         let fusion_input = || stack(fused.iter().map(|f| &f.0).collect(), &[s, D_MODEL]);
         if !trace {
-            let encodings = match fused.first().map_or(0, |f| f.2.len()) {
-                0 => fusion_input()?,
-                _ => layer_stack(0)?,
+            // `fuse` kept the last layer's output only (none without layers).
+            let encodings = match self.agent2map_attn.is_empty() {
+                true => fusion_input()?,
+                false => layer_stack(0)?,
             };
             return Ok(EncoderOutput {
                 agents,

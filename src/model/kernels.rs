@@ -81,7 +81,7 @@ pub(crate) fn valid_tokens(x: &Tensor, mask: &Tensor) -> Result<(Tensor, Tensor)
 }
 
 /// The threads a kernel may split its work over: the rayon pool's, or 1 inside [`serial`].
-fn threads() -> usize {
+pub(crate) fn threads() -> usize {
     if SERIAL.get() {
         1
     } else {
@@ -92,12 +92,19 @@ fn threads() -> usize {
 /// Borrows a contiguous CPU tensor's elements, or `None`.
 fn with_slice<T: candle_core::WithDType, R>(t: &Tensor, f: impl FnOnce(&[T]) -> R) -> Option<R> {
     let (storage, layout) = t.storage_and_layout();
-    let Storage::Cpu(cpu) = &*storage else {
+    Some(f(cpu_slice(&storage, layout)?))
+}
+
+/// The elements of a contiguous CPU tensor from its (locked) storage and layout, or `None`.
+fn cpu_slice<'a, T: candle_core::WithDType>(
+    storage: &'a Storage,
+    layout: &candle_core::Layout,
+) -> Option<&'a [T]> {
+    let Storage::Cpu(cpu) = storage else {
         return None;
     };
     let (start, end) = layout.contiguous_offsets()?;
-    let data = cpu.as_slice::<T>().ok()?;
-    Some(f(&data[start..end]))
+    cpu.as_slice::<T>().ok()?.get(start..end)
 }
 
 trait Act: Copy + Send + Sync + 'static {
@@ -292,43 +299,70 @@ fn dense_vec<T: candle_core::WithDType + Act>(
 ) -> Option<Vec<T>> {
     let (inp, out) = weight_t.dims2().ok()?;
     let rows = x.elem_count() / inp.max(1);
-    let mut dst: Vec<T> = with_slice::<T, _>(bias, |b| {
-        let mut dst = Vec::with_capacity(rows * out);
-        for _ in 0..rows {
-            dst.extend_from_slice(b);
-        }
-        dst
-    })?;
-    let threads = threads();
-    let parallelism = if threads > 1 && rows * out * inp > 1 << 16 {
-        gemm::Parallelism::Rayon(threads)
-    } else {
-        gemm::Parallelism::None
-    };
+    let mut dst = Vec::new();
     with_slice::<T, _>(x, |xs| {
         with_slice::<T, _>(weight_t, |ws| {
-            if xs.len() != rows * inp || ws.len() != inp * out || dst.len() != rows * out {
-                return None;
-            }
-            // SAFETY: dst is rows × out, xs rows × inp, ws inp × out, all row-major and
-            // contiguous (lengths checked above); the strides describe exactly those buffers.
-            unsafe {
-                matmul_into(
-                    (rows, out, inp),
-                    dst.as_mut_ptr(),
+            with_slice::<T, _>(bias, |bs| {
+                let dense = Dense {
+                    w: ws,
+                    bias: bs,
+                    act,
+                    inp,
                     out,
-                    true,
-                    Operand::rows(xs.as_ptr(), inp),
-                    Operand::rows(ws.as_ptr(), out),
-                    T::one(),
-                    parallelism,
-                )
-            };
-            Some(())
+                };
+                dense.apply(xs, rows, threads(), &mut dst)
+            })
         })
-    })???;
-    apply_activation(&mut dst, act, threads);
+    })????;
     Some(dst)
+}
+
+/// A Linear layer's weights borrowed as slices: `w` `[inp, out]` row-major (`Wᵀ`), `bias`
+/// `[out]`, and the activation after it.
+struct Dense<'a, T> {
+    w: &'a [T],
+    bias: &'a [T],
+    act: Option<Activation>,
+    inp: usize,
+    out: usize,
+}
+
+impl<T: candle_core::WithDType + Act> Dense<'_, T> {
+    /// `dst ← act(src @ w + bias)` for `rows` rows of `src` (row-major, `inp` wide); `dst` is
+    /// refilled (its allocation reused). The GEMM splits over `threads` when large. `None`
+    /// when the lengths do not match the shapes.
+    fn apply(&self, src: &[T], rows: usize, threads: usize, dst: &mut Vec<T>) -> Option<()> {
+        let (inp, out) = (self.inp, self.out);
+        if src.len() != rows * inp || self.w.len() != inp * out || self.bias.len() != out {
+            return None;
+        }
+        dst.clear();
+        dst.reserve(rows * out);
+        for _ in 0..rows {
+            dst.extend_from_slice(self.bias);
+        }
+        let parallelism = if threads > 1 && rows * out * inp > 1 << 16 {
+            gemm::Parallelism::Rayon(threads)
+        } else {
+            gemm::Parallelism::None
+        };
+        // SAFETY: dst is rows × out, src rows × inp, w inp × out, all row-major and
+        // contiguous (lengths checked above); the strides describe exactly those buffers.
+        unsafe {
+            matmul_into(
+                (rows, out, inp),
+                dst.as_mut_ptr(),
+                out,
+                true,
+                Operand::rows(src.as_ptr(), inp),
+                Operand::rows(self.w.as_ptr(), out),
+                T::one(),
+                parallelism,
+            )
+        };
+        apply_activation(dst, self.act, threads);
+        Some(())
+    }
 }
 
 /// `act(x @ weight_t + bias)` for contiguous CPU f32/f64 tensors; `None` elsewhere.
@@ -373,29 +407,10 @@ fn layer_norm_typed<T: candle_core::WithDType>(
                 } else {
                     out.copy_from_slice(row);
                 }
-                let mut sum = [0f64; LANES];
-                let mut chunks = out.chunks_exact(LANES);
-                for chunk in &mut chunks {
-                    for (a, v) in sum.iter_mut().zip(chunk) {
-                        *a += v.to_f64();
-                    }
-                }
-                let rest: f64 = chunks.remainder().iter().map(|v| v.to_f64()).sum();
-                let mean = (sum.iter().sum::<f64>() + rest) / d as f64;
-                let mut sq = [0f64; LANES];
-                let mut chunks = out.chunks_exact(LANES);
-                for chunk in &mut chunks {
-                    for (a, v) in sq.iter_mut().zip(chunk) {
-                        let c = v.to_f64() - mean;
-                        *a += c * c;
-                    }
-                }
-                let rest: f64 = chunks
-                    .remainder()
-                    .iter()
-                    .map(|v| (v.to_f64() - mean).powi(2))
-                    .sum();
-                let var = (sq.iter().sum::<f64>() + rest) / d as f64;
+                let sum = |a: f64, b: f64| a + b;
+                let mean = lanes_map_reduce(out, 0.0, |v| v.to_f64(), sum) / d as f64;
+                let centred = |v: T| (v.to_f64() - mean) * (v.to_f64() - mean);
+                let var = lanes_map_reduce(out, 0.0, centred, sum) / d as f64;
                 let rstd = 1.0 / (var + eps).sqrt();
                 for (o, (w, b)) in out.iter_mut().zip(w.iter().zip(&b)) {
                     *o = T::from_f64((o.to_f64() - mean) * rstd * w + b);
@@ -468,23 +483,20 @@ pub(crate) type DenseLayer<'a> = (&'a Tensor, &'a Tensor, Option<Activation>);
 const MLP_MAX_ROWS: usize = 320;
 
 fn mlp_max_typed<T: Float>(x: &Tensor, layers: &[DenseLayer<'_>], steps: usize) -> Option<Tensor> {
-    /// One layer's weights as slices' copies (a few thousand values).
-    struct Dense<T> {
-        w: Vec<T>,
-        bias: Vec<T>,
-        act: Option<Activation>,
-        inp: usize,
-        out: usize,
-    }
-    let mut weights: Vec<Dense<T>> = Vec::new();
-    for &(w, b, act) in layers {
+    // The layers' storages stay locked (read) while their slices are in use.
+    let locked: Vec<_> = layers
+        .iter()
+        .map(|(w, b, _)| (w.storage_and_layout(), b.storage_and_layout()))
+        .collect();
+    let mut weights: Vec<Dense<'_, T>> = Vec::with_capacity(layers.len());
+    for (&(w, _, act), ((ws, wl), (bs, bl))) in layers.iter().zip(&locked) {
         let (inp, out) = w.dims2().ok()?;
-        if b.elem_count() != out || weights.last().is_some_and(|l| l.out != inp) {
+        if weights.last().is_some_and(|l| l.out != inp) {
             return None;
         }
         weights.push(Dense {
-            w: with_slice::<T, _>(w, |w| w.to_vec())?,
-            bias: with_slice::<T, _>(b, |b| b.to_vec())?,
+            w: cpu_slice(ws, wl)?,
+            bias: cpu_slice(bs, bl)?,
             act,
             inp,
             out,
@@ -505,68 +517,40 @@ fn mlp_max_typed<T: Float>(x: &Tensor, layers: &[DenseLayer<'_>], steps: usize) 
     let threads = threads();
     let out = with_slice::<T, _>(x, |xs| {
         let mut out = vec![T::zero(); groups * last_out];
-        // One task: `dst` holds the maxima of the groups from `g0` on; `bufs` is scratch.
-        let task = |bufs: &mut [Vec<T>; 2], (chunk, dst): (usize, &mut [T])| {
+        // One task: `dst` holds the maxima of the groups from `g0` on; `bufs` is scratch, each
+        // layer reading the previous one's buffer and writing the other.
+        let task = |bufs: &mut [Vec<T>; 2], (chunk, dst): (usize, &mut [T])| -> Option<()> {
             let g0 = chunk * per_task;
             let rows = (dst.len() / last_out) * steps;
             let input = &xs[g0 * group_len..g0 * group_len + rows * first_in];
             let [even, odd] = bufs;
             for (li, layer) in weights.iter().enumerate() {
-                let Dense {
-                    w,
-                    bias,
-                    act,
-                    inp,
-                    out,
-                } = layer;
-                // Layer li reads the previous layer's buffer and writes the other one.
-                let (src, next): (&[T], &mut Vec<T>) = match (li, li % 2) {
-                    (0, _) => (input, even),
-                    (_, 0) => (odd.as_slice(), even),
-                    _ => (even.as_slice(), odd),
-                };
-                next.clear();
-                for _ in 0..rows {
-                    next.extend_from_slice(bias);
+                match (li, li % 2) {
+                    (0, _) => layer.apply(input, rows, 1, even)?,
+                    (_, 0) => layer.apply(odd, rows, 1, even)?,
+                    _ => layer.apply(even, rows, 1, odd)?,
                 }
-                // SAFETY: `next` is rows × out, `src` rows × inp, `w` inp × out, all
-                // row-major and contiguous.
-                unsafe {
-                    matmul_into(
-                        (rows, *out, *inp),
-                        next.as_mut_ptr(),
-                        *out,
-                        true,
-                        Operand::rows(src.as_ptr(), *inp),
-                        Operand::rows(w.as_ptr(), *out),
-                        T::one(),
-                        gemm::Parallelism::None,
-                    )
-                };
-                apply_activation(next, *act, 1);
             }
-            let last = if weights.len() % 2 == 1 {
-                &*even
-            } else {
-                &*odd
-            };
+            let last = if weights.len() % 2 == 1 { even } else { odd };
             for (g, dst) in dst.chunks_exact_mut(last_out).enumerate() {
                 max_rows(&last[g * steps * last_out..(g + 1) * steps * last_out], dst);
             }
+            Some(())
         };
         let scratch = || [Vec::new(), Vec::new()];
-        if threads > 1 && groups > per_task {
+        let done = if threads > 1 && groups > per_task {
             out.par_chunks_mut(per_task * last_out)
                 .enumerate()
-                .for_each_init(scratch, task);
+                .map_init(scratch, task)
+                .collect::<Option<()>>()
         } else {
             let mut bufs = scratch();
-            for c in out.chunks_mut(per_task * last_out).enumerate() {
-                task(&mut bufs, c);
-            }
-        }
-        out
-    })?;
+            out.chunks_mut(per_task * last_out)
+                .enumerate()
+                .try_for_each(|c| task(&mut bufs, c))
+        };
+        done.map(|()| out)
+    })??;
     let mut shape = dims[..dims.len() - 2].to_vec();
     shape.push(last_out);
     Tensor::from_vec(out, shape, x.device()).ok()
@@ -719,15 +703,6 @@ pub(crate) fn future_frame(traj: &Tensor, current: &Tensor) -> Result<Option<Ten
     })
 }
 
-/// Borrows one or two contiguous CPU f32 tensors' elements, or `None`.
-fn with_f32<R>(ts: &[&Tensor], f: impl FnOnce(&[&[f32]]) -> R) -> Option<R> {
-    match ts {
-        [a] => with_slice::<f32, _>(a, |a| f(&[a])),
-        [a, b] => with_slice::<f32, _>(a, |a| with_slice::<f32, _>(b, |b| f(&[a, b])))?,
-        _ => None,
-    }
-}
-
 /// The decoders' `to_scene_frame` on the CPU in f32: `gmm` `[N, M, T, 4]`, `state` `[N, S ≥ 3]`;
 /// each (x, y) rotated by +yaw and moved by the state's (x, y), the scales kept. The same
 /// arithmetic as the candle ops (`x·c − y·s + x0`, `x·s + y·c + y0`). `None` elsewhere.
@@ -741,20 +716,22 @@ pub(crate) fn scene_frame(gmm: &Tensor, state: &Tensor) -> Result<Option<Tensor>
         return Ok(None);
     }
     let (gmm, state) = (gmm.contiguous()?, state.contiguous()?);
-    let out = with_f32(&[&gmm, &state], |parts| {
-        let (gs, ss) = (parts[0], parts[1]);
-        let mut out = gs.to_vec();
-        for (a, rows) in out.chunks_exact_mut(m * t * 4).enumerate() {
-            let (x0, y0, yaw) = (ss[a * sf], ss[a * sf + 1], ss[a * sf + 2]);
-            let (c, s) = yaw.cos_sin();
-            for r in rows.chunks_exact_mut(4) {
-                let (x, y) = (r[0], r[1]);
-                r[0] = (x * c - y * s) + x0;
-                r[1] = (x * s + y * c) + y0;
+    let out = with_slice::<f32, _>(&gmm, |gs| {
+        with_slice::<f32, _>(&state, |ss| {
+            let mut out = gs.to_vec();
+            for (a, rows) in out.chunks_exact_mut(m * t * 4).enumerate() {
+                let (x0, y0, yaw) = (ss[a * sf], ss[a * sf + 1], ss[a * sf + 2]);
+                let (c, s) = yaw.cos_sin();
+                for r in rows.chunks_exact_mut(4) {
+                    let (x, y) = (r[0], r[1]);
+                    r[0] = (x * c - y * s) + x0;
+                    r[1] = (x * s + y * c) + y0;
+                }
             }
-        }
-        out
-    });
+            out
+        })
+    })
+    .flatten();
     Ok(match out {
         Some(out) => Some(Tensor::from_vec(out, (n, m, t, 4), gmm.device())?),
         None => None,
@@ -776,28 +753,30 @@ pub(crate) fn proposal_states(gmm: &Tensor, current: &Tensor, dt: f64) -> Result
     }
     let (gmm, current) = (gmm.contiguous()?, current.contiguous()?);
     let (mul, add) = ((1.0 / dt) as f32, 0.0f32);
-    let out = with_f32(&[&gmm, &current], |parts| {
-        let (gs, cs) = (parts[0], parts[1]);
-        let mut out = vec![0f32; b * n * m * t * 10];
-        for (k, (dst, src)) in out
-            .chunks_exact_mut(t * 10)
-            .zip(gs.chunks_exact(t * 4))
-            .enumerate()
-        {
-            let agent = &cs[(k / m) * cf..][..cf];
-            let (mut px, mut py) = (agent[0], agent[1]);
-            for (d, g) in dst.chunks_exact_mut(10).zip(src.chunks_exact(4)) {
-                let (dx, dy) = (g[0] - px, g[1] - py);
-                d[..4].copy_from_slice(g);
-                d[4] = dy.atan2(dx.max(1e-3));
-                d[5] = dx * mul + add;
-                d[6] = dy * mul + add;
-                d[7..10].copy_from_slice(&agent[5..8]);
-                (px, py) = (g[0], g[1]);
+    let out = with_slice::<f32, _>(&gmm, |gs| {
+        with_slice::<f32, _>(&current, |cs| {
+            let mut out = vec![0f32; b * n * m * t * 10];
+            for (k, (dst, src)) in out
+                .chunks_exact_mut(t * 10)
+                .zip(gs.chunks_exact(t * 4))
+                .enumerate()
+            {
+                let agent = &cs[(k / m) * cf..][..cf];
+                let (mut px, mut py) = (agent[0], agent[1]);
+                for (d, g) in dst.chunks_exact_mut(10).zip(src.chunks_exact(4)) {
+                    let (dx, dy) = (g[0] - px, g[1] - py);
+                    d[..4].copy_from_slice(g);
+                    d[4] = dy.atan2(dx.max(1e-3));
+                    d[5] = dx * mul + add;
+                    d[6] = dy * mul + add;
+                    d[7..10].copy_from_slice(&agent[5..8]);
+                    (px, py) = (g[0], g[1]);
+                }
             }
-        }
-        out
-    });
+            out
+        })
+    })
+    .flatten();
     Ok(match out {
         Some(out) => Some(Tensor::from_vec(out, (b, n, m, t, 10), gmm.device())?),
         None => None,
@@ -1042,15 +1021,26 @@ const LANES: usize = 16;
 /// rounding of the one-by-one sum.
 #[inline(always)]
 fn lanes_reduce<T: Copy>(row: &[T], init: T, f: impl Fn(T, T) -> T) -> T {
+    lanes_map_reduce(row, init, |v| v, f)
+}
+
+/// [`lanes_reduce`] of `map` of each element (e.g. a sum in f64 of f32 values).
+#[inline(always)]
+fn lanes_map_reduce<T: Copy, A: Copy>(
+    row: &[T],
+    init: A,
+    map: impl Fn(T) -> A,
+    f: impl Fn(A, A) -> A,
+) -> A {
     let mut acc = [init; LANES];
     let mut chunks = row.chunks_exact(LANES);
     for chunk in &mut chunks {
         for (a, &v) in acc.iter_mut().zip(chunk) {
-            *a = f(*a, v);
+            *a = f(*a, map(v));
         }
     }
     for (a, &v) in acc.iter_mut().zip(chunks.remainder()) {
-        *a = f(*a, v);
+        *a = f(*a, map(v));
     }
     acc.into_iter().fold(init, f)
 }

@@ -227,25 +227,26 @@ impl LayerNorm {
 
     /// Normalises over the last dimension.
     pub fn forward(&self, x: &Tensor) -> Result<Tensor> {
-        let x = x.contiguous()?;
-        if self.kernels.fast()
-            && let Some(y) = super::kernels::layer_norm(&x, None, &self.weight, &self.bias, LN_EPS)?
-        {
-            return Ok(y);
-        }
-        self.forward_generic(&x)
+        self.normalise(x, None)
     }
 
     /// `forward(x + residual)`: on the CPU the sum is formed row by row inside the kernel.
     pub fn forward_residual(&self, x: &Tensor, residual: &Tensor) -> Result<Tensor> {
+        self.normalise(x, Some(residual))
+    }
+
+    fn normalise(&self, x: &Tensor, residual: Option<&Tensor>) -> Result<Tensor> {
         let x = x.contiguous()?;
         if self.kernels.fast()
             && let Some(y) =
-                super::kernels::layer_norm(&x, Some(residual), &self.weight, &self.bias, LN_EPS)?
+                super::kernels::layer_norm(&x, residual, &self.weight, &self.bias, LN_EPS)?
         {
             return Ok(y);
         }
-        self.forward_generic(&(x + residual)?)
+        match residual {
+            Some(r) => self.forward_generic(&(x + r)?),
+            None => self.forward_generic(&x),
+        }
     }
 
     fn forward_generic(&self, x: &Tensor) -> Result<Tensor> {
