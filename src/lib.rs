@@ -24,6 +24,7 @@ pub mod pipeline;
 pub mod predictor;
 pub mod render;
 pub mod scene;
+pub mod session;
 pub mod submit;
 pub mod womd;
 

@@ -19,6 +19,7 @@ mod geometry;
 pub mod input;
 mod json;
 pub mod lanes;
+mod map;
 pub mod map_index;
 mod nearest;
 mod npz;
@@ -27,6 +28,7 @@ mod validate;
 
 pub use builder::{NpzArray, NpzData, PairArrays, SceneBuilder};
 pub use input::ScenarioInput;
+pub use map::HdMap;
 pub use json::SceneJson;
 pub use pairs::{AgentPair, PairMode, select_pairs};
 

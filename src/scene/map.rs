@@ -1,0 +1,49 @@
+//! [`HdMap`]: the static part of a [`ScenarioInput`] — lanes with their graph, road lines and
+//! edges, crosswalks, stop signs — as an autonomy stack loads it once at start-up (from WOMD,
+//! a Lanelet2 file or its own HD map) and hands it to a [`crate::session::Session`].
+
+use super::input::{Crosswalk, Lane, RoadEdge, RoadLine, ScenarioInput, StopSign};
+use serde::{Deserialize, Serialize};
+
+/// A static HD map in one global metric frame, with the conventions of [`ScenarioInput`]
+/// (ids unique per kind, map order kept, lane speed limits in mph).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct HdMap {
+    /// Lane centre lines with their graph, in map order.
+    pub lanes: Vec<Lane>,
+    /// Painted road lines (lane boundaries).
+    pub road_lines: Vec<RoadLine>,
+    /// Road edges (lane boundaries).
+    pub road_edges: Vec<RoadEdge>,
+    /// Crosswalk polygons, in map order.
+    pub crosswalks: Vec<Crosswalk>,
+    /// Stop signs.
+    pub stop_signs: Vec<StopSign>,
+}
+
+impl HdMap {
+    /// The map part of a scenario (a copy of its five map fields).
+    pub fn from_scenario(scenario: &ScenarioInput) -> Self {
+        HdMap {
+            lanes: scenario.lanes.clone(),
+            road_lines: scenario.road_lines.clone(),
+            road_edges: scenario.road_edges.clone(),
+            crosswalks: scenario.crosswalks.clone(),
+            stop_signs: scenario.stop_signs.clone(),
+        }
+    }
+
+    /// A scenario with this map and no tracks, signals or targets (the form `jam map` writes).
+    pub fn into_scenario(self, scenario_id: impl Into<String>) -> ScenarioInput {
+        ScenarioInput {
+            scenario_id: scenario_id.into(),
+            current_time_index: crate::scene::HISTORY - 1,
+            lanes: self.lanes,
+            road_lines: self.road_lines,
+            road_edges: self.road_edges,
+            crosswalks: self.crosswalks,
+            stop_signs: self.stop_signs,
+            ..ScenarioInput::default()
+        }
+    }
+}
