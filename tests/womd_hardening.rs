@@ -411,7 +411,7 @@ fn a_long_lane_beside_a_long_boundary_is_matched_exactly_and_fast() {
         line_type: 2,
         polyline: (0..n).map(|j| point(0.5 * j as f64 + 0.25, 3.0)).collect(),
     }];
-    let map = quickly(5, || MapIndex::new(&input, 10).unwrap());
+    let map = quickly(5, || MapIndex::new(&input).unwrap());
     for (i, row) in map.lanes[0].rows.iter().enumerate() {
         let j = i.saturating_sub(1);
         assert_eq!(row[3], (0.5 * j as f64 + 0.25) as f32, "lane point {i}");
@@ -442,7 +442,7 @@ fn boundary_matching_that_cannot_prune_is_refused_by_its_budget() {
             })
             .collect(),
     }];
-    let e = quickly(10, || err(MapIndex::new(&input, 10).map(|_| ())));
+    let e = quickly(10, || err(MapIndex::new(&input).map(|_| ())));
     let msg = limit(e, "MAX_BOUNDARY_MATCH_WORK");
     assert!(msg.contains("scenario hostile: lane 2"), "{msg}");
     let e = err(SceneBuilder::new(&input).map(|_| ()));
@@ -467,7 +467,7 @@ fn boundary_matching_on_the_shared_maps_equals_the_brute_force() {
             .next()
             .unwrap()
             .unwrap();
-        let map = MapIndex::new(&input, 10).unwrap();
+        let map = MapIndex::new(&input).unwrap();
         // Road lines, then road edges overriding a line with the same id, as the builder.
         let mut roads = std::collections::HashMap::new();
         for (id, polyline) in input

@@ -62,7 +62,7 @@ use super::input::ScenarioInput;
 use super::lanes::{
     AgentPose, CROSSWALK_SLOTS, LANE_SEQUENCE_POINTS, LANE_SEQUENCES, agent_crosswalks, agent_lanes,
 };
-use super::map_index::{CROSSWALK_RING_POINTS, LANE_COLUMNS, MapIndex};
+use super::map_index::{CROSSWALK_RING_POINTS, LANE_COLUMNS, MapIndex, SignalStates};
 use super::pairs::{AgentPair, PairMode, select_pairs, state_at};
 use super::validate::check_scenario;
 use super::{
@@ -71,6 +71,7 @@ use super::{
 };
 use crate::error::{Error, Result};
 use candle_core::{Device, Tensor};
+use std::collections::HashMap;
 use std::path::Path;
 
 /// One pair's arrays exactly as the reference writes them to its `.npz` file (full resolution,
@@ -106,7 +107,36 @@ pub struct PairArrays {
 /// Builds the reference's arrays and [`Scene`]s for the pairs of one scenario.
 pub struct SceneBuilder<'a> {
     input: &'a ScenarioInput,
-    map: MapIndex,
+    map: MapRef<'a>,
+    signals: SignalStates,
+}
+
+/// The builder's map: its own (indexed from the scenario) or one indexed once and shared.
+enum MapRef<'a> {
+    Owned(Box<MapIndex>),
+    Shared(&'a MapIndex),
+}
+
+impl std::ops::Deref for MapRef<'_> {
+    type Target = MapIndex;
+    fn deref(&self) -> &MapIndex {
+        match self {
+            MapRef::Owned(map) => map,
+            MapRef::Shared(map) => map,
+        }
+    }
+}
+
+/// The raw (global-frame) lane and crosswalk arrays of the target agents built so far, by
+/// track index: they depend only on the agent's own state at the current step, so pairs that
+/// share an agent share them. Hold one per builder (track indices are the builder's).
+#[derive(Debug, Default)]
+pub struct AgentMapCache {
+    by_track: HashMap<usize, (Vec<f32>, Vec<f32>)>,
+    /// Agents whose arrays were reused.
+    pub hits: usize,
+    /// Agents whose arrays were searched.
+    pub misses: usize,
 }
 
 impl<'a> SceneBuilder<'a> {
@@ -114,9 +144,24 @@ impl<'a> SceneBuilder<'a> {
     /// unique track ids) and indexes its map (once; shared by every pair).
     pub fn new(input: &'a ScenarioInput) -> Result<Self> {
         check_scenario(input)?;
+        let map = MapIndex::new(input)?;
+        let signals = current_signals(input, &map);
         Ok(SceneBuilder {
             input,
-            map: MapIndex::new(input, input.current_time_index)?,
+            map: MapRef::Owned(Box::new(map)),
+            signals,
+        })
+    }
+
+    /// A builder for the tracks and signals of `input` on a map indexed before (the map
+    /// fields of `input` are not read): what a [`crate::session::Session`] does every frame.
+    /// The same checks as [`SceneBuilder::new`] apply to `input`.
+    pub fn with_map(input: &'a ScenarioInput, map: &'a MapIndex) -> Result<Self> {
+        check_scenario(input)?;
+        Ok(SceneBuilder {
+            input,
+            map: MapRef::Shared(map),
+            signals: current_signals(input, map),
         })
     }
 
@@ -133,10 +178,11 @@ impl<'a> SceneBuilder<'a> {
     /// Every pair of the scenario in `mode`, each built or with its own error. The outer error
     /// is for the scenario as a whole (no pair can be chosen).
     pub fn build_all(&self, mode: PairMode) -> Result<Vec<(AgentPair, Result<PairArrays>)>> {
+        let mut cache = AgentMapCache::default();
         Ok(self
             .pairs(mode)?
             .into_iter()
-            .map(|pair| (pair, self.build(pair, mode)))
+            .map(|pair| (pair, self.build_cached(pair, mode, &mut cache)))
             .collect())
     }
 
@@ -151,6 +197,17 @@ impl<'a> SceneBuilder<'a> {
     /// current step, or with x exactly 0 there (the reference's imputer then indexes past the
     /// history and crashes); a lane graph search over its depth or work limit.
     pub fn build(&self, pair: AgentPair, mode: PairMode) -> Result<PairArrays> {
+        self.build_cached(pair, mode, &mut AgentMapCache::default())
+    }
+
+    /// [`SceneBuilder::build`], reusing (and adding to) the target agents' map arrays in
+    /// `cache`: the same arrays, bit for bit, without searching an agent's lanes twice.
+    pub fn build_cached(
+        &self,
+        pair: AgentPair,
+        mode: PairMode,
+        cache: &mut AgentMapCache,
+    ) -> Result<PairArrays> {
         let input = self.input;
         let name = pair.file_stem(&input.scenario_id);
         let current = input.current_time_index;
@@ -193,7 +250,7 @@ impl<'a> SceneBuilder<'a> {
             Vec::with_capacity(PREDICTED * LANE_SEQUENCES * LANE_SEQUENCE_POINTS * LANE_COLUMNS);
         let mut map_crosswalks =
             Vec::with_capacity(PREDICTED * CROSSWALK_SLOTS * CROSSWALK_RING_POINTS * 3);
-        for agent in ego.chunks_exact(HISTORY * STATE_DIM) {
+        for (agent, &track) in ego.chunks_exact(HISTORY * STATE_DIM).zip(&pair.agents) {
             let now = &agent[(HISTORY - 1) * STATE_DIM..];
             let pose = AgentPose {
                 x: now[0],
@@ -201,8 +258,18 @@ impl<'a> SceneBuilder<'a> {
                 heading: now[2],
                 object_type: now[8] as i32,
             };
-            map_lanes.extend(agent_lanes(&self.map, &pose)?);
-            map_crosswalks.extend(agent_crosswalks(&self.map, &pose));
+            if let Some((lanes, crosswalks)) = cache.by_track.get(&track) {
+                cache.hits += 1;
+                map_lanes.extend_from_slice(lanes);
+                map_crosswalks.extend_from_slice(crosswalks);
+            } else {
+                cache.misses += 1;
+                let lanes = agent_lanes(&self.map, &self.signals, &pose)?;
+                let crosswalks = agent_crosswalks(&self.map, &pose);
+                map_lanes.extend_from_slice(&lanes);
+                map_crosswalks.extend_from_slice(&crosswalks);
+                cache.by_track.insert(track, (lanes, crosswalks));
+            }
         }
         let (mut gt, gt_valid) = match mode {
             PairMode::Training => {
@@ -263,6 +330,16 @@ impl<'a> SceneBuilder<'a> {
             gt_valid,
         })
     }
+}
+
+/// The signal states of `input` at its current step (none when it has no such step).
+fn current_signals(input: &ScenarioInput, map: &MapIndex) -> SignalStates {
+    let signals = input
+        .traffic_signals
+        .get(input.current_time_index)
+        .map(Vec::as_slice)
+        .unwrap_or(&[]);
+    SignalStates::new(map, signals)
 }
 
 /// The reference's `map_norm` on one lane (columns 0..9): centre-line positions and headings,

@@ -8,7 +8,8 @@
 //! resample to 300 points. Crosswalks: those whose polygon meets a trapezoid ahead of the agent.
 
 use super::geometry::{nearest_index, point_polyline_distance, polygons_intersect, resample_index};
-use super::map_index::{CROSSWALK_RING_POINTS, LANE_COLUMNS, MapIndex};
+use super::map_index::{CROSSWALK_RING_POINTS, LANE_COLUMNS, MapIndex, SignalStates};
+use super::spatial::bounding_box;
 use crate::error::Result;
 use crate::limits::{MAX_LANE_SEARCH_DEPTH, MAX_LANE_SEARCH_WORK, check};
 use std::collections::HashMap;
@@ -77,23 +78,33 @@ impl StartLanes {
     }
 }
 
+/// How far (m, by box) the lane search looks: beyond the widest radius of either rule (49 m
+/// for vehicles, 50 m for pedestrians), with a margin for rounding.
+const SEARCH_BOX: f64 = 51.0;
+
 /// The lanes near the agent, with their start indices. Non-pedestrians: every lane with a point
 /// within r (r = 3.5, 7, …, 49 m, the first r that finds any), from its first such point.
 /// Pedestrians: every lane of ≥ 2 points whose polyline is closer than r (r = 5, 10, …, 50 m),
 /// from index 0.
+///
+/// Only the lanes the grid files within [`SEARCH_BOX`] are looked at, in map order: a lane
+/// farther away cannot be found by either rule, so the result is the reference's scan over
+/// every lane of the map.
 fn reference_lanes(map: &MapIndex, agent: &AgentPose) -> StartLanes {
     let p = agent.xy();
+    let candidates = map.lane_grid.near(p, SEARCH_BOX);
     let mut found = StartLanes::default();
     if agent.object_type == 2 {
-        let distances: Vec<Option<f64>> = map
-            .lanes
+        let distances: Vec<(usize, f64)> = candidates
             .iter()
-            .map(|l| (l.xy.len() > 1).then(|| point_polyline_distance(p, &l.xy)))
+            .map(|&lane| (lane, &map.lanes[lane].xy))
+            .filter(|(_, xy)| xy.len() > 1)
+            .map(|(lane, xy)| (lane, point_polyline_distance(p, xy)))
             .collect();
         for step in 1..=10 {
             let threshold = 5.0 * step as f64;
-            for (lane, d) in distances.iter().enumerate() {
-                if d.is_some_and(|d| d < threshold) {
+            for &(lane, d) in &distances {
+                if d < threshold {
                     found.set(lane, 0);
                 }
             }
@@ -102,16 +113,22 @@ fn reference_lanes(map: &MapIndex, agent: &AgentPose) -> StartLanes {
             }
         }
     } else {
-        let distances: Vec<Vec<f64>> = map
-            .lanes
+        let distances: Vec<(usize, Vec<f64>)> = candidates
             .iter()
-            .map(|l| l.xy.iter().map(|&q| super::geometry::dist(p, q)).collect())
+            .map(|&lane| {
+                let d = map.lanes[lane]
+                    .xy
+                    .iter()
+                    .map(|&q| super::geometry::dist(p, q))
+                    .collect();
+                (lane, d)
+            })
             .collect();
         for step in 1..=14 {
             let threshold = 3.5 * step as f64;
-            for (lane, d) in distances.iter().enumerate() {
+            for (lane, d) in &distances {
                 if let Some(k) = d.iter().position(|&d| d <= threshold) {
-                    found.set(lane, k);
+                    found.set(*lane, k);
                 }
             }
             if !found.is_empty() {
@@ -250,7 +267,7 @@ fn remove_overlapping(
 ///
 /// Fails when the lane-sequence search goes deeper than [`MAX_LANE_SEARCH_DEPTH`] lanes or
 /// takes more than [`MAX_LANE_SEARCH_WORK`] (a lane graph whose paths explode).
-pub fn agent_lanes(map: &MapIndex, agent: &AgentPose) -> Result<Vec<f32>> {
+pub fn agent_lanes(map: &MapIndex, signals: &SignalStates, agent: &AgentPose) -> Result<Vec<f32>> {
     let mut starts = reference_lanes(map, agent);
     let mut search = Search { map, work: 0 };
     let mut sequences = Vec::new();
@@ -281,9 +298,12 @@ pub fn agent_lanes(map: &MapIndex, agent: &AgentPose) -> Result<Vec<f32>> {
                 break;
             }
             let start = starts.get(lane).unwrap_or(0);
-            let rows = map.lanes[lane].rows.get(start..).unwrap_or(&[]);
+            let indexed = &map.lanes[lane];
+            let rows = indexed.rows.get(start..).unwrap_or(&[]);
             let room = LANE_CACHE_POINTS - cache.len();
+            let first = cache.len();
             cache.extend_from_slice(&rows[..rows.len().min(room)]);
+            signals.apply(indexed, start, &mut cache[first..]);
         }
         for (k, row) in slot.chunks_exact_mut(LANE_COLUMNS).enumerate() {
             let i = resample_index(k, cache.len(), LANE_SEQUENCE_POINTS);
@@ -315,14 +335,20 @@ fn detection_region(agent: &AgentPose) -> [[f64; 2]; 4] {
 }
 
 /// `map_crosswalks[agent]` before normalization: `[4 × 100 × 3]` flat, float32 — the first 4
-/// crosswalks (map order) meeting the detection region.
+/// crosswalks (map order) meeting the detection region. Only the crosswalks whose bounding box
+/// meets the region's are tested (a polygon outside that box cannot meet the region).
 pub fn agent_crosswalks(map: &MapIndex, agent: &AgentPose) -> Vec<f32> {
     let region = detection_region(agent);
     let stride = CROSSWALK_RING_POINTS * 3;
     let mut out = vec![0f32; CROSSWALK_SLOTS * stride];
+    let Some(region_box) = bounding_box(region) else {
+        return out;
+    };
     let hits = map
-        .crosswalks
-        .iter()
+        .crosswalk_grid
+        .query(&region_box)
+        .into_iter()
+        .map(|i| &map.crosswalks[i])
         .filter(|c| polygons_intersect(&region, &c.polygon));
     for (slot, crosswalk) in out.chunks_exact_mut(stride).zip(hits) {
         for (dst, src) in slot.chunks_exact_mut(3).zip(&crosswalk.ring) {

@@ -7,8 +7,13 @@
 //! 17-column attribute row; a lane sequence is then a copy of precomputed rows.
 
 use super::geometry::{polyline_headings, resample_index};
-use super::input::{Lane, LaneNeighbor, MapPoint, ScenarioInput, all_finite};
+use super::input::{
+    Crosswalk, Lane, LaneNeighbor, MapPoint, RoadEdge, RoadLine, ScenarioInput, StopSign,
+    TrafficSignal, all_finite,
+};
+use super::map::HdMap;
 use super::nearest::NearestIndex;
+use super::spatial::Grid;
 use crate::error::Result;
 use crate::limits::{MAX_BOUNDARY_MATCH_WORK, MAX_CROSSWALK_RING_POINTS, check};
 use std::collections::{HashMap, HashSet};
@@ -31,12 +36,15 @@ pub struct IndexedLane {
     pub xy: Vec<[f64; 2]>,
     /// Exit lanes as indices into [`MapIndex::lanes`]; ids not in the map are dropped.
     pub exits: Vec<usize>,
+    /// Entry lanes' ids, as given (a signal on this lane also applies to them).
+    pub entry_lanes: Vec<i64>,
     /// Left neighbours, as given.
     pub left_neighbors: Vec<LaneNeighbor>,
     /// Right neighbours, as given.
     pub right_neighbors: Vec<LaneNeighbor>,
     /// The 17 attribute columns of each point, as the reference's lane cache holds them
-    /// (rounded to float32, which the reference does before normalization).
+    /// (rounded to float32, which the reference does before normalization), with the signal
+    /// columns 13 and 14 zero (see [`SignalStates`]).
     pub rows: Vec<[f32; LANE_COLUMNS]>,
 }
 
@@ -59,11 +67,10 @@ struct Road {
 
 /// What a lane's attribute rows are computed from, besides the lane.
 struct LaneContext<'m> {
-    scenario_id: &'m str,
+    /// Names the map in errors (a scenario id).
+    name: &'m str,
     /// Road lines and edges by id (an edge overrides a line with the same id).
     roads: HashMap<i64, Road>,
-    /// Signal state and stop point by controlled lane id.
-    signals: HashMap<i64, (i32, [f64; 2])>,
     /// Lanes controlled by a stop sign.
     stop_sign_lanes: HashSet<i64>,
     lane_by_id: &'m HashMap<i64, usize>,
@@ -74,7 +81,6 @@ impl LaneContext<'_> {
     fn index_lane(&self, lane: &Lane, work: &mut u64) -> Result<IndexedLane> {
         let xy = xy(&lane.polyline);
         let headings = polyline_headings(&xy);
-        let signal = self.signals.get(&lane.id).copied();
         let stop_sign = self.stop_sign_lanes.contains(&lane.id);
         let mut rows = Vec::with_capacity(xy.len());
         for k in 0..xy.len() {
@@ -100,7 +106,7 @@ impl LaneContext<'_> {
                         "MAX_BOUNDARY_MATCH_WORK",
                         MAX_BOUNDARY_MATCH_WORK,
                         "nearest-boundary-point search work",
-                        format_args!("scenario {}: lane {}", self.scenario_id, lane.id),
+                        format_args!("{}: lane {}", self.name, lane.id),
                         *work,
                     )?;
                     let Some(n) = nearest else { continue };
@@ -116,13 +122,9 @@ impl LaneContext<'_> {
                 }
             }
             row[9] = lane.speed_limit_mph / MPH_PER_MPS;
+            // Columns 13 and 14 (signal state, near its stop point) change with the signals:
+            // `SignalStates::apply` fills them when a sequence copies these rows.
             row[15] = lane.interpolating as u8 as f64;
-            if let Some((state, stop)) = signal {
-                row[13] = state as f64;
-                if super::geometry::dist(stop, xy[k]) < STOP_POINT_RADIUS {
-                    row[14] = 1.0;
-                }
-            }
             row[16] = stop_sign as u8 as f64;
             rows.push(row.map(|v| v as f32));
         }
@@ -134,6 +136,7 @@ impl LaneContext<'_> {
                 .iter()
                 .filter_map(|id| self.lane_by_id.get(id).copied())
                 .collect(),
+            entry_lanes: lane.entry_lanes.clone(),
             left_neighbors: lane.left_neighbors.clone(),
             right_neighbors: lane.right_neighbors.clone(),
             rows,
@@ -151,6 +154,92 @@ pub struct MapIndex {
     /// Crosswalks in map order; polygons of fewer than 3 vertices (on which the reference
     /// crashes) and degenerate ones (non-finite, or absurdly large) are left out.
     pub crosswalks: Vec<IndexedCrosswalk>,
+    /// `lanes` by cell (each segment of the centre line).
+    pub lane_grid: Grid,
+    /// `crosswalks` by cell (polygon bounding boxes).
+    pub crosswalk_grid: Grid,
+}
+
+/// The map part of a scenario, borrowed: what [`MapIndex`] is built from.
+#[derive(Clone, Debug)]
+pub struct MapParts<'a> {
+    /// Names the map in errors (`scenario <id>`, `map <name>`).
+    pub name: String,
+    /// Lanes.
+    pub lanes: &'a [Lane],
+    /// Road lines.
+    pub road_lines: &'a [RoadLine],
+    /// Road edges.
+    pub road_edges: &'a [RoadEdge],
+    /// Crosswalks.
+    pub crosswalks: &'a [Crosswalk],
+    /// Stop signs.
+    pub stop_signs: &'a [StopSign],
+}
+
+impl<'a> MapParts<'a> {
+    /// The map of a scenario.
+    pub fn of_scenario(input: &'a ScenarioInput) -> Self {
+        MapParts {
+            name: format!("scenario {}", input.scenario_id),
+            lanes: &input.lanes,
+            road_lines: &input.road_lines,
+            road_edges: &input.road_edges,
+            crosswalks: &input.crosswalks,
+            stop_signs: &input.stop_signs,
+        }
+    }
+
+    /// A static HD map, named `name` in errors.
+    pub fn of_map(map: &'a HdMap, name: &str) -> Self {
+        MapParts {
+            name: format!("map {name}"),
+            lanes: &map.lanes,
+            road_lines: &map.road_lines,
+            road_edges: &map.road_edges,
+            crosswalks: &map.crosswalks,
+            stop_signs: &map.stop_signs,
+        }
+    }
+}
+
+/// The traffic-signal states at one step, by controlled lane: the columns 13 (state) and 14
+/// (within 3 m of the stop point) of the lane rows, which [`MapIndex`] leaves zero.
+#[derive(Clone, Debug, Default)]
+pub struct SignalStates {
+    by_lane: HashMap<i64, (i32, [f64; 2])>,
+}
+
+impl SignalStates {
+    /// The reference's rule: each signal's state and stop point go to its lane and that lane's
+    /// entry lanes; later entries overwrite earlier ones. Signals with a non-finite stop point
+    /// are left out.
+    pub fn new(map: &MapIndex, signals: &[TrafficSignal]) -> Self {
+        let mut by_lane = HashMap::new();
+        for signal in signals.iter().filter(|s| s.stop_point.is_finite()) {
+            let value = (signal.state, [signal.stop_point.x, signal.stop_point.y]);
+            by_lane.insert(signal.lane, value);
+            if let Some(&i) = map.lane_by_id.get(&signal.lane) {
+                for &entry in &map.lanes[i].entry_lanes {
+                    by_lane.insert(entry, value);
+                }
+            }
+        }
+        SignalStates { by_lane }
+    }
+
+    /// Fills the signal columns of `rows`, the rows of `lane` from polyline index `start` on.
+    pub fn apply(&self, lane: &IndexedLane, start: usize, rows: &mut [[f32; LANE_COLUMNS]]) {
+        let Some(&(state, stop)) = self.by_lane.get(&lane.id) else {
+            return;
+        };
+        for (row, &p) in rows.iter_mut().zip(&lane.xy[start.min(lane.xy.len())..]) {
+            row[13] = state as f64 as f32;
+            if super::geometry::dist(stop, p) < STOP_POINT_RADIUS {
+                row[14] = 1.0;
+            }
+        }
+    }
 }
 
 fn xy(points: &[MapPoint]) -> Vec<[f64; 2]> {
@@ -224,20 +313,26 @@ fn crosswalk_ring(polygon: &[[f64; 2]]) -> Option<Vec<[f32; 3]>> {
 }
 
 impl MapIndex {
-    /// Indexes the map of `input`, reading signals at step `current` (the reference's t = 10).
+    /// Indexes the map of a scenario (see [`MapIndex::from_parts`]).
+    pub fn new(input: &ScenarioInput) -> Result<Self> {
+        Self::from_parts(MapParts::of_scenario(input))
+    }
+
+    /// Indexes a map: each lane point's attribute rows, the lane graph, the crosswalk rings
+    /// and the spatial grids.
     ///
     /// Features with a non-finite number are left out (the rule of [`crate::scene::input`]).
     /// Fails when matching lane points to their nearest boundary points would take more than
     /// [`MAX_BOUNDARY_MATCH_WORK`].
-    pub fn new(input: &ScenarioInput, current: usize) -> Result<Self> {
-        let (lanes, lane_by_id) = dedup_lanes(&input.lanes);
+    pub fn from_parts(parts: MapParts<'_>) -> Result<Self> {
+        let (lanes, lane_by_id) = dedup_lanes(parts.lanes);
 
         let mut roads: HashMap<i64, Road> = HashMap::new();
-        let lines = input
+        let lines = parts
             .road_lines
             .iter()
             .map(|r| (r.id, r.line_type, &r.polyline));
-        let edges = input
+        let edges = parts
             .road_edges
             .iter()
             .map(|r| (r.id, r.edge_type, &r.polyline));
@@ -258,21 +353,7 @@ impl MapIndex {
                 },
             );
         }
-
-        // Signal states at the current step, copied onto each controlled lane's entry lanes;
-        // later entries overwrite earlier ones.
-        let mut signals: HashMap<i64, (i32, [f64; 2])> = HashMap::new();
-        let current_signals = input.traffic_signals.get(current).into_iter().flatten();
-        for signal in current_signals.filter(|s| s.stop_point.is_finite()) {
-            let value = (signal.state, [signal.stop_point.x, signal.stop_point.y]);
-            signals.insert(signal.lane, value);
-            if let Some(&i) = lane_by_id.get(&signal.lane) {
-                for &entry in &lanes[i].entry_lanes {
-                    signals.insert(entry, value);
-                }
-            }
-        }
-        let stop_sign_lanes: HashSet<i64> = input
+        let stop_sign_lanes: HashSet<i64> = parts
             .stop_signs
             .iter()
             .filter(|s| s.position.is_finite())
@@ -280,9 +361,8 @@ impl MapIndex {
             .collect();
 
         let context = LaneContext {
-            scenario_id: &input.scenario_id,
+            name: &parts.name,
             roads,
-            signals,
             stop_sign_lanes,
             lane_by_id: &lane_by_id,
         };
@@ -293,7 +373,7 @@ impl MapIndex {
             .map(|lane| context.index_lane(lane, &mut work))
             .collect::<Result<Vec<_>>>()?;
 
-        let crosswalks = input
+        let crosswalks: Vec<IndexedCrosswalk> = parts
             .crosswalks
             .iter()
             .filter(|c| c.polygon.len() >= 3 && all_finite(&c.polygon))
@@ -304,10 +384,20 @@ impl MapIndex {
             })
             .collect();
 
+        let mut lane_grid = Grid::new();
+        for lane in &indexed {
+            lane_grid.add_polyline(&lane.xy);
+        }
+        let mut crosswalk_grid = Grid::new();
+        for crosswalk in &crosswalks {
+            crosswalk_grid.add_polygon(&crosswalk.polygon);
+        }
         Ok(MapIndex {
             lanes: indexed,
             lane_by_id,
             crosswalks,
+            lane_grid,
+            crosswalk_grid,
         })
     }
 }

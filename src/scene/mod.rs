@@ -24,12 +24,13 @@ pub mod map_index;
 mod nearest;
 mod npz;
 pub mod pairs;
+pub mod spatial;
 mod validate;
 
-pub use builder::{NpzArray, NpzData, PairArrays, SceneBuilder};
+pub use builder::{AgentMapCache, NpzArray, NpzData, PairArrays, SceneBuilder};
 pub use input::ScenarioInput;
-pub use map::HdMap;
 pub use json::SceneJson;
+pub use map::HdMap;
 pub use pairs::{AgentPair, PairMode, select_pairs};
 
 use crate::error::{Error, Result};
