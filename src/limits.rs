@@ -198,3 +198,24 @@ pub const SUBMISSION_MEMBER_BYTES: u64 = (1 << 31) - 1;
 
 /// Most members `jam submit --check` reads from one archive.
 pub const SUBMISSION_MEMBERS: u64 = 10_000;
+
+// ---- Sessions (`jam::session`): the 10 Hz loop's frames and its city-sized map.
+
+/// Most objects in one frame: 900. A tracker reports a few hundred at most; an agent is held
+/// for the 11 steps of the history window, so a session holds at most 11 × 900 = 9 900 agents,
+/// under [`MAX_TRACKS`].
+pub const MAX_FRAME_OBJECTS: u64 = 900;
+
+/// Most traffic-signal states in one frame (as [`MAX_SIGNALS_PER_STEP`]).
+pub const MAX_FRAME_SIGNALS: u64 = MAX_SIGNALS_PER_STEP;
+
+/// Most pairs one `Session::predict` call takes (as [`MAX_SCENARIO_PAIRS`]).
+pub const MAX_SESSION_PAIRS: u64 = MAX_SCENARIO_PAIRS;
+
+/// Most features (lanes, road lines, road edges, crosswalks, stop signs) of a session's HD map:
+/// 10^7, a large city (a WOMD crop holds a few thousand).
+pub const MAX_HD_MAP_FEATURES: u64 = 10_000_000;
+
+/// Most points of a session's HD map, all features together: 5 × 10^7 (about 5 GB indexed; a
+/// WOMD crop holds a few tens of thousands, a city at WOMD's 0.5 m sampling a few million).
+pub const MAX_HD_MAP_POINTS: u64 = 50_000_000;

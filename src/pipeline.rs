@@ -135,16 +135,7 @@ pub struct PredictionFile {
 }
 
 fn agent_record(a: &AgentTrajectory) -> AgentRecord {
-    let points = a.global.as_ref().unwrap_or(&a.scene);
-    AgentRecord {
-        track_id: a.track_id,
-        x: points.iter().map(|p| p.x as f64).collect(),
-        y: points.iter().map(|p| p.y as f64).collect(),
-        heading: points.iter().map(|p| p.heading).collect(),
-        speed: points.iter().map(|p| p.speed).collect(),
-        std_x: points.iter().map(|p| p.std_x).collect(),
-        std_y: points.iter().map(|p| p.std_y).collect(),
-    }
+    points_record(a.track_id, a.global.as_ref().unwrap_or(&a.scene))
 }
 
 impl PairPrediction {
@@ -162,16 +153,37 @@ impl PairPrediction {
             pose: modes.pose,
             track_ids: scene.meta.track_ids,
             object_types: scene.meta.object_types,
-            modes: modes
-                .modes
-                .iter()
-                .map(|m| ModeRecord {
-                    index: m.index,
-                    probability: m.probability,
-                    agents: [agent_record(&m.agents[0]), agent_record(&m.agents[1])],
-                })
-                .collect(),
+            modes: mode_records(modes),
         }
+    }
+}
+
+/// The records of every joint mode, most probable first (global frame when the pose is known).
+pub fn mode_records(modes: &JointModes) -> Vec<ModeRecord> {
+    modes
+        .modes
+        .iter()
+        .map(|m| ModeRecord {
+            index: m.index,
+            probability: m.probability,
+            agents: [agent_record(&m.agents[0]), agent_record(&m.agents[1])],
+        })
+        .collect()
+}
+
+/// The record of one agent's trajectory points (in whatever frame they are).
+pub fn points_record(
+    track_id: Option<i64>,
+    points: &[crate::modes::TrajectoryPoint],
+) -> AgentRecord {
+    AgentRecord {
+        track_id,
+        x: points.iter().map(|p| p.x as f64).collect(),
+        y: points.iter().map(|p| p.y as f64).collect(),
+        heading: points.iter().map(|p| p.heading).collect(),
+        speed: points.iter().map(|p| p.speed).collect(),
+        std_x: points.iter().map(|p| p.std_x).collect(),
+        std_y: points.iter().map(|p| p.std_y).collect(),
     }
 }
 

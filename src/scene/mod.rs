@@ -25,7 +25,7 @@ mod nearest;
 mod npz;
 pub mod pairs;
 pub mod spatial;
-mod validate;
+pub(crate) mod validate;
 
 pub use builder::{AgentMapCache, NpzArray, NpzData, PairArrays, SceneBuilder};
 pub use input::ScenarioInput;

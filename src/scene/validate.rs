@@ -3,7 +3,7 @@
 //! non-finite values (documented in [`crate::scene::input`]).
 
 use super::input::{ScenarioInput, all_finite};
-use super::map_index::crosswalk_too_large;
+use super::map_index::{MapParts, crosswalk_too_large};
 use crate::error::{Error, Result};
 use crate::limits::{
     MAX_CROSSWALK_RING_POINTS, MAX_DYNAMIC_MAP_STATES, MAX_LANE_LINKS, MAX_MAP_FEATURES,
@@ -66,86 +66,11 @@ fn check_limits(input: &ScenarioInput) -> Result<()> {
         len(input.objects_of_interest.len()),
     )?;
 
-    let features = input.lanes.len()
-        + input.road_lines.len()
-        + input.road_edges.len()
-        + input.crosswalks.len()
-        + input.stop_signs.len();
-    check(
-        "MAX_MAP_FEATURES",
-        MAX_MAP_FEATURES,
-        "map features",
-        &scenario,
-        len(features),
+    check_map_limits(
+        &MapParts::of_scenario(input),
+        ("MAX_MAP_FEATURES", MAX_MAP_FEATURES),
+        ("MAX_MAP_POINTS", MAX_MAP_POINTS),
     )?;
-    let polylines = input
-        .lanes
-        .iter()
-        .map(|l| ("lane", l.id, &l.polyline))
-        .chain(
-            input
-                .road_lines
-                .iter()
-                .map(|r| ("road line", r.id, &r.polyline)),
-        )
-        .chain(
-            input
-                .road_edges
-                .iter()
-                .map(|r| ("road edge", r.id, &r.polyline)),
-        )
-        .chain(
-            input
-                .crosswalks
-                .iter()
-                .map(|c| ("crosswalk", c.id, &c.polygon)),
-        );
-    let mut points = 0;
-    for (kind, id, polyline) in polylines {
-        check(
-            "MAX_POLYLINE_POINTS",
-            MAX_POLYLINE_POINTS,
-            "points",
-            format_args!("{scenario}: {kind} {id}"),
-            len(polyline.len()),
-        )?;
-        points += len(polyline.len());
-    }
-    check(
-        "MAX_MAP_POINTS",
-        MAX_MAP_POINTS,
-        "map points (all features)",
-        &scenario,
-        points,
-    )?;
-    for lane in &input.lanes {
-        let lists = [
-            ("entry_lanes", lane.entry_lanes.len()),
-            ("exit_lanes", lane.exit_lanes.len()),
-            ("left_boundaries", lane.left_boundaries.len()),
-            ("right_boundaries", lane.right_boundaries.len()),
-            ("left_neighbors", lane.left_neighbors.len()),
-            ("right_neighbors", lane.right_neighbors.len()),
-        ];
-        for (what, n) in lists {
-            check(
-                "MAX_LANE_LINKS",
-                MAX_LANE_LINKS,
-                what,
-                format_args!("{scenario}: lane {}", lane.id),
-                len(n),
-            )?;
-        }
-    }
-    for sign in &input.stop_signs {
-        check(
-            "MAX_LANE_LINKS",
-            MAX_LANE_LINKS,
-            "stop sign lanes",
-            format_args!("{scenario}: stop sign {}", sign.id),
-            len(sign.lanes.len()),
-        )?;
-    }
     check(
         "MAX_DYNAMIC_MAP_STATES",
         MAX_DYNAMIC_MAP_STATES,
@@ -160,6 +85,96 @@ fn check_limits(input: &ScenarioInput) -> Result<()> {
             "signal lane states",
             format_args!("{scenario}: step {t}"),
             len(step.len()),
+        )?;
+    }
+    Ok(())
+}
+
+/// The limits on a map's features, points and links, with the given (name, value) limits on
+/// the feature and point counts (a scenario's or a session's HD map's).
+pub(crate) fn check_map_limits(
+    parts: &MapParts<'_>,
+    features_limit: (&'static str, u64),
+    points_limit: (&'static str, u64),
+) -> Result<()> {
+    let features = parts.lanes.len()
+        + parts.road_lines.len()
+        + parts.road_edges.len()
+        + parts.crosswalks.len()
+        + parts.stop_signs.len();
+    check(
+        features_limit.0,
+        features_limit.1,
+        "map features",
+        &parts.name,
+        len(features),
+    )?;
+    let polylines = parts
+        .lanes
+        .iter()
+        .map(|l| ("lane", l.id, &l.polyline))
+        .chain(
+            parts
+                .road_lines
+                .iter()
+                .map(|r| ("road line", r.id, &r.polyline)),
+        )
+        .chain(
+            parts
+                .road_edges
+                .iter()
+                .map(|r| ("road edge", r.id, &r.polyline)),
+        )
+        .chain(
+            parts
+                .crosswalks
+                .iter()
+                .map(|c| ("crosswalk", c.id, &c.polygon)),
+        );
+    let mut points = 0;
+    for (kind, id, polyline) in polylines {
+        check(
+            "MAX_POLYLINE_POINTS",
+            MAX_POLYLINE_POINTS,
+            "points",
+            format_args!("{}: {kind} {id}", parts.name),
+            len(polyline.len()),
+        )?;
+        points += len(polyline.len());
+    }
+    check(
+        points_limit.0,
+        points_limit.1,
+        "map points (all features)",
+        &parts.name,
+        points,
+    )?;
+    for lane in parts.lanes {
+        let lists = [
+            ("entry_lanes", lane.entry_lanes.len()),
+            ("exit_lanes", lane.exit_lanes.len()),
+            ("left_boundaries", lane.left_boundaries.len()),
+            ("right_boundaries", lane.right_boundaries.len()),
+            ("left_neighbors", lane.left_neighbors.len()),
+            ("right_neighbors", lane.right_neighbors.len()),
+        ];
+        for (what, n) in lists {
+            check(
+                "MAX_LANE_LINKS",
+                MAX_LANE_LINKS,
+                what,
+                format_args!("{}: lane {}", parts.name, lane.id),
+                len(n),
+            )?;
+        }
+    }
+    for sign in parts.stop_signs {
+        check(
+            "MAX_LANE_LINKS",
+            MAX_LANE_LINKS,
+            "stop sign lanes",
+            format_args!("{}: stop sign {}", parts.name, sign.id),
+            len(sign.lanes.len()),
         )?;
     }
     Ok(())

@@ -1,6 +1,830 @@
 //! The 10 Hz loop: a [`Session`] keeps the tracks of what a tracker reports frame by frame
-//! and a static HD map indexed once, and predicts pairs within a deadline.
+//! and a static HD map indexed once, picks the interacting pairs and predicts them within a
+//! deadline.
+//!
+//! ```no_run
+//! use jam::session::{AroundPolicy, Frame, Session, SessionOptions};
+//! use std::{sync::Arc, time::Duration};
+//! # fn tracker() -> Option<Frame> { None }
+//! let predictor = Arc::new(jam::Predictor::load("weights/jam_paper_f16.safetensors", &candle_core::Device::Cpu)?);
+//! let map = jam::scene::HdMap::default(); // from WOMD, Lanelet2 or the stack's own HD map
+//! let options = SessionOptions { deadline: Some(Duration::from_millis(80)), ..SessionOptions::default() };
+//! let mut session = Session::new(predictor, &map, options)?;
+//! session.warm_up()?;
+//! while let Some(frame) = tracker() {
+//!     session.observe(&frame)?;
+//!     let out = session.predict_around(42, &AroundPolicy::default())?;
+//!     for pair in &out.pairs {
+//!         println!("{:?}: fallback {:?}", pair.track_ids, pair.fallback());
+//!     }
+//! }
+//! # Ok::<(), jam::Error>(())
+//! ```
+//!
+//! # Frames and the grid
+//!
+//! The first frame's time starts a 10 Hz grid. A frame within [`GRID_TOLERANCE`] (±20 ms) of
+//! a grid step fills that step; a step without a frame is unobserved for every agent
+//! (`valid = 0`, WOMD's convention). Each agent keeps the states of the last 11 steps (the
+//! model's history window, the current step last). An agent that was not observed in the
+//! whole window — for more than 1.0 s — is dropped: it can no longer change any scene.
+//!
+//! [`Session::observe`] refuses a frame, with a named error and the session unchanged, when
+//! its time is not finite, is not after the previous frame's, lies off the grid or on the
+//! previous frame's step; when an id appears twice; when a number is not finite (a live
+//! frame is the tracker's own output: a NaN there is a bug to report, not data to mask); when
+//! an object type is outside WOMD's 0..=4 or a signal state outside 0..=8; and when it holds
+//! more than [`crate::limits::MAX_FRAME_OBJECTS`] objects or
+//! [`crate::limits::MAX_FRAME_SIGNALS`] signals.
+//!
+//! # Scenes: exactly the batch path's
+//!
+//! Every prediction builds its scenes with [`SceneBuilder`] on the session's map index and a
+//! scenario made of the held tracks (their 11-step windows) and the current frame's signals,
+//! so a replayed WOMD scenario gives, at its current step, the batch path's scenes bit for bit
+//! (the tests replay the shared scenarios). Distance ties among neighbours keep the order of
+//! the latest frame's objects (a WOMD frame lists them in track order, as the batch path).
+//! The map index is spatial: a frame's work depends on what is near the agents, not on the
+//! map's size, with the same lanes and crosswalks as a scan of the whole map. On a map larger
+//! than a WOMD crop, lane sequences continue along exit lanes that a crop would cut off, as
+//! the reference's search would on that larger map.
+//!
+//! # Deadline and fallbacks
+//!
+//! With [`SessionOptions::deadline`], pairs run in the given (priority) order, in batches of
+//! at most [`SessionOptions::max_batch`]; before each batch the session estimates its cost
+//! from the measured cost per pair (scene building and network; the estimate follows a rise
+//! at once and a fall slowly) and runs only as many pairs as fit in the time left. The rest
+//! are returned as constant-velocity fallbacks marked [`FallbackReason::Deadline`]. Without a
+//! measurement yet, one pair runs first (call [`Session::warm_up`] at start-up to measure
+//! before the first frame). Pairs whose agent is not observed now or was observed at fewer
+//! than [`SessionOptions::min_history_steps`] steps, and pairs whose scene cannot be built,
+//! fall back too, with that reason.
+//!
+//! # Threads
+//!
+//! A session is mutable (`observe` and `predict` take `&mut self`): one thread drives it. The
+//! [`Predictor`] is shared (`Arc`), and any number of sessions, on any threads, may use one
+//! predictor and one map index ([`Session::with_index`]) at once.
 
+mod around;
+mod fallback;
 mod frame;
+mod history;
+mod record;
 
+pub use around::{AroundPolicy, closest_approach};
+pub use fallback::{FallbackReason, constant_velocity};
 pub use frame::{Frame, Object};
+pub use history::{GRID_TOLERANCE, STEP};
+pub use record::{FrameRecord, LatencyRecord, PairRecord};
+
+use crate::error::{Error, Result};
+use crate::limits::{
+    MAX_FRAME_OBJECTS, MAX_FRAME_SIGNALS, MAX_HD_MAP_FEATURES, MAX_HD_MAP_POINTS,
+    MAX_SESSION_PAIRS, check,
+};
+use crate::modes::{JointModes, TrajectoryPoint};
+use crate::predictor::Predictor;
+use crate::scene::input::{Track, TrackState, TrafficSignal};
+use crate::scene::map_index::{MapIndex, MapParts};
+use crate::scene::validate::check_map_limits;
+use crate::scene::{
+    AgentMapCache, AgentPair, FUTURE, HISTORY, HdMap, PairMode, ScenarioInput, Scene, SceneArrays,
+    SceneBuilder, SceneMeta,
+};
+use history::{AgentHistory, grid_step};
+use std::collections::{HashMap, HashSet};
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// How a [`Session`] runs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SessionOptions {
+    /// Names the session in scene names and errors.
+    pub name: String,
+    /// The time budget of one `predict` call (scene building and network), or none.
+    pub deadline: Option<Duration>,
+    /// Most pairs in one network batch.
+    pub max_batch: usize,
+    /// Fewest observed steps among the last 11 for an agent to be predicted by the network
+    /// (the model imputes the others from the earliest observed state backwards).
+    pub min_history_steps: usize,
+}
+
+impl Default for SessionOptions {
+    /// No deadline, batches of up to 8 pairs, at least 2 observed steps (the current one and
+    /// one before: a single detection gives the network no motion of its own).
+    fn default() -> Self {
+        SessionOptions {
+            name: "session".into(),
+            deadline: None,
+            max_batch: 8,
+            min_history_steps: 2,
+        }
+    }
+}
+
+/// What [`Session::observe`] did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObserveReport {
+    /// The grid step the frame filled (0 for the first frame).
+    pub step: i64,
+    /// Steps between this frame and the previous one that had no frame.
+    pub missed_steps: i64,
+    /// Agents held after the frame.
+    pub agents: usize,
+    /// Agents dropped by this frame (unobserved for the whole window).
+    pub dropped: usize,
+}
+
+/// One pair's result.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PairResult {
+    /// Track ids of agents 0 and 1.
+    pub track_ids: [i64; 2],
+    /// The network's joint modes, or the fallback.
+    pub outcome: PairOutcome,
+}
+
+/// The network's prediction for a pair, or its fallback.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PairOutcome {
+    /// Joint modes in the map frame (`JointModes::modes[k].agents[a].global`).
+    Predicted(Box<JointModes>),
+    /// The constant-velocity extrapolation of both agents (map frame), and why.
+    Fallback {
+        /// Why the network did not run for this pair.
+        reason: FallbackReason,
+        /// Agents 0 and 1: 80 points, 0.1 s apart, from 0.1 s after now
+        /// ([`constant_velocity`]).
+        agents: [Vec<TrajectoryPoint>; 2],
+    },
+}
+
+impl PairResult {
+    /// The fallback reason, `None` when the network predicted the pair.
+    pub fn fallback(&self) -> Option<&FallbackReason> {
+        match &self.outcome {
+            PairOutcome::Predicted(_) => None,
+            PairOutcome::Fallback { reason, .. } => Some(reason),
+        }
+    }
+
+    /// The joint modes, when the network predicted the pair.
+    pub fn modes(&self) -> Option<&JointModes> {
+        match &self.outcome {
+            PairOutcome::Predicted(m) => Some(m),
+            PairOutcome::Fallback { .. } => None,
+        }
+    }
+}
+
+/// Where a `predict` call spent its time.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct PredictTiming {
+    /// Building the scenes (snapshot of the tracks, lane and crosswalk search, normalisation).
+    pub scenes: Duration,
+    /// The network.
+    pub network: Duration,
+    /// The whole call.
+    pub total: Duration,
+}
+
+/// The predictions of one frame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FramePrediction {
+    /// The time of the frame predicted from (s, the tracker's clock).
+    pub time: f64,
+    /// Its grid step.
+    pub step: i64,
+    /// One result per pair, in the order asked for (priority order).
+    pub pairs: Vec<PairResult>,
+    /// Where the time went.
+    pub timing: PredictTiming,
+}
+
+/// The 10 Hz loop's state: held tracks, the indexed map, the cost estimate (see the
+/// [module docs](self)).
+pub struct Session {
+    predictor: Arc<Predictor>,
+    map: Arc<MapIndex>,
+    options: SessionOptions,
+    origin: Option<f64>,
+    last_time: Option<f64>,
+    current: Option<i64>,
+    agents: Vec<AgentHistory>,
+    by_id: HashMap<i64, usize>,
+    latest_order: Vec<i64>,
+    signals: Vec<TrafficSignal>,
+    /// Estimated seconds per pair (scene and network).
+    pair_cost: Option<f64>,
+}
+
+impl Session {
+    /// A session on `map`: checks it against the HD-map limits
+    /// ([`crate::limits::MAX_HD_MAP_FEATURES`], [`crate::limits::MAX_HD_MAP_POINTS`]) and
+    /// indexes it once ([`Session::index_map`]).
+    pub fn new(predictor: Arc<Predictor>, map: &HdMap, options: SessionOptions) -> Result<Self> {
+        let index = Self::index_map(map, &options.name)?;
+        Self::with_index(predictor, Arc::new(index), options)
+    }
+
+    /// Checks and indexes an HD map for sessions (lane rows, lane graph, crosswalk rings, the
+    /// spatial grid): the work done once at start-up, shareable between sessions.
+    pub fn index_map(map: &HdMap, name: &str) -> Result<MapIndex> {
+        let parts = MapParts::of_map(map, name);
+        check_map_limits(
+            &parts,
+            ("MAX_HD_MAP_FEATURES", MAX_HD_MAP_FEATURES),
+            ("MAX_HD_MAP_POINTS", MAX_HD_MAP_POINTS),
+        )?;
+        MapIndex::from_parts(parts)
+    }
+
+    /// A session on a map indexed before ([`Session::index_map`]).
+    pub fn with_index(
+        predictor: Arc<Predictor>,
+        map: Arc<MapIndex>,
+        options: SessionOptions,
+    ) -> Result<Self> {
+        if options.max_batch == 0 {
+            return Err(Error::Invalid(
+                "session: max_batch must be at least 1".into(),
+            ));
+        }
+        if options.min_history_steps > HISTORY {
+            return Err(Error::Invalid(format!(
+                "session: min_history_steps is {}, more than the {HISTORY} steps of the window",
+                options.min_history_steps
+            )));
+        }
+        Ok(Session {
+            predictor,
+            map,
+            options,
+            origin: None,
+            last_time: None,
+            current: None,
+            agents: Vec::new(),
+            by_id: HashMap::new(),
+            latest_order: Vec::new(),
+            signals: Vec::new(),
+            pair_cost: None,
+        })
+    }
+
+    /// The options.
+    pub fn options(&self) -> &SessionOptions {
+        &self.options
+    }
+
+    /// Sets the time budget of each `predict` call (`None`: no deadline).
+    pub fn set_deadline(&mut self, deadline: Option<Duration>) {
+        self.options.deadline = deadline;
+    }
+
+    /// The map index (shareable with [`Session::with_index`]).
+    pub fn map_index(&self) -> &Arc<MapIndex> {
+        &self.map
+    }
+
+    /// The predictor.
+    pub fn predictor(&self) -> &Arc<Predictor> {
+        &self.predictor
+    }
+
+    /// The current estimate of one pair's cost (scene and network), once measured.
+    pub fn pair_cost(&self) -> Option<Duration> {
+        self.pair_cost.map(Duration::from_secs_f64)
+    }
+
+    /// The time and grid step of the latest frame, once one was observed.
+    pub fn now(&self) -> Option<(f64, i64)> {
+        self.last_time.zip(self.current)
+    }
+
+    /// The held agents: (track id, WOMD type, state at the current step — invalid when not
+    /// observed now), in the order of the latest frame, then the others.
+    pub fn agents(&self) -> Vec<(i64, i32, TrackState)> {
+        let Some(current) = self.current else {
+            return Vec::new();
+        };
+        self.ordered()
+            .into_iter()
+            .map(|i| {
+                let a = &self.agents[i];
+                (a.id, a.object_type, a.at(current))
+            })
+            .collect()
+    }
+
+    /// Takes one frame (see the [module docs](self) for the grid and what is refused).
+    pub fn observe(&mut self, frame: &Frame) -> Result<ObserveReport> {
+        let name = &self.options.name;
+        let time = frame.time;
+        if !time.is_finite() {
+            return Err(Error::Invalid(format!(
+                "{name}: frame time {time} is not finite"
+            )));
+        }
+        if let Some(last) = self.last_time
+            && time <= last
+        {
+            return Err(Error::Invalid(format!(
+                "{name}: frame time {time} s is not after the previous frame's {last} s \
+                 (frames must come in time order)"
+            )));
+        }
+        let step = match self.origin {
+            None => 0,
+            Some(origin) => grid_step(origin, time).ok_or_else(|| {
+                Error::Invalid(format!(
+                    "{name}: frame time {time} s is off the 10 Hz grid that started at \
+                     {origin} s by more than ±{} ms",
+                    GRID_TOLERANCE * 1000.0
+                ))
+            })?,
+        };
+        if let Some(current) = self.current
+            && step <= current
+        {
+            return Err(Error::Invalid(format!(
+                "{name}: frame time {time} s falls on grid step {step}, which the previous \
+                 frame already filled"
+            )));
+        }
+        check_frame(name, frame)?;
+
+        // Accepted: apply.
+        self.origin.get_or_insert(time);
+        let missed = self.current.map_or(0, |c| step - c - 1);
+        self.last_time = Some(time);
+        self.current = Some(step);
+        for object in &frame.objects {
+            match self.by_id.get(&object.id) {
+                Some(&i) => self.agents[i].observe(object, step),
+                None => {
+                    self.by_id.insert(object.id, self.agents.len());
+                    self.agents.push(AgentHistory::new(object, step));
+                }
+            }
+        }
+        let before = self.agents.len();
+        let oldest = step - (HISTORY as i64 - 1);
+        self.agents.retain(|a| a.last_step >= oldest);
+        let dropped = before - self.agents.len();
+        if dropped > 0 {
+            self.by_id = self
+                .agents
+                .iter()
+                .enumerate()
+                .map(|(i, a)| (a.id, i))
+                .collect();
+        }
+        self.latest_order.clear();
+        self.latest_order.extend(frame.objects.iter().map(|o| o.id));
+        self.signals.clone_from(&frame.signals);
+        Ok(ObserveReport {
+            step,
+            missed_steps: missed,
+            agents: self.agents.len(),
+            dropped,
+        })
+    }
+
+    /// Agent indices: the latest frame's objects in its order, then the other held agents.
+    fn ordered(&self) -> Vec<usize> {
+        let mut seen = vec![false; self.agents.len()];
+        let mut order = Vec::with_capacity(self.agents.len());
+        for id in &self.latest_order {
+            if let Some(&i) = self.by_id.get(id) {
+                seen[i] = true;
+                order.push(i);
+            }
+        }
+        order.extend((0..self.agents.len()).filter(|&i| !seen[i]));
+        order
+    }
+
+    /// The held tracks as a scenario at its current step (index 10): each agent's window and
+    /// the current signals; and track id → track index.
+    fn snapshot(&self, current: i64) -> (ScenarioInput, HashMap<i64, usize>) {
+        let order = self.ordered();
+        let mut index = HashMap::with_capacity(order.len());
+        let tracks = order
+            .iter()
+            .enumerate()
+            .map(|(k, &i)| {
+                let a = &self.agents[i];
+                index.insert(a.id, k);
+                Track {
+                    id: a.id,
+                    object_type: a.object_type,
+                    states: a.window(current),
+                }
+            })
+            .collect();
+        let mut traffic_signals = vec![Vec::new(); HISTORY - 1];
+        traffic_signals.push(self.signals.clone());
+        let input = ScenarioInput {
+            scenario_id: self.options.name.clone(),
+            current_time_index: HISTORY - 1,
+            tracks,
+            traffic_signals,
+            ..ScenarioInput::default()
+        };
+        (input, index)
+    }
+
+    /// The scenes [`Session::predict`] would give the network for `pairs` (each, or its
+    /// error), without a deadline: for inspection, pictures and tests.
+    pub fn scenes(&self, pairs: &[(i64, i64)]) -> Result<Vec<Result<Scene>>> {
+        let name = &self.options.name;
+        let Some(current) = self.current else {
+            return Err(Error::Invalid(format!(
+                "{name}: scenes before any frame was observed"
+            )));
+        };
+        let (input, index) = self.snapshot(current);
+        let builder = SceneBuilder::with_map(&input, &self.map)?;
+        let mut cache = AgentMapCache::default();
+        Ok(pairs
+            .iter()
+            .map(|&(a, b)| {
+                let (Some(&ia), Some(&ib)) = (index.get(&a), index.get(&b)) else {
+                    return Err(Error::Invalid(format!(
+                        "{name}: pair ({a}, {b}): a track id is not held"
+                    )));
+                };
+                let pair = AgentPair {
+                    agents: [ia, ib],
+                    interest: false,
+                };
+                let mut scene = builder
+                    .build_cached(pair, PairMode::Test, &mut cache)?
+                    .to_scene()?;
+                scene.meta.name = Some(format!("{name}_{a}_{b}"));
+                Ok(scene)
+            })
+            .collect())
+    }
+
+    /// Predicts `pairs` (track ids of agents 0 and 1, in priority order) from the latest
+    /// frame, within the deadline. Errors: no frame observed yet, an id not held, a pair of
+    /// one agent with itself, more than [`crate::limits::MAX_SESSION_PAIRS`] pairs, a failure
+    /// of the network.
+    pub fn predict(&mut self, pairs: &[(i64, i64)]) -> Result<FramePrediction> {
+        let start = Instant::now();
+        let name = self.options.name.clone();
+        let name = name.as_str();
+        check(
+            "MAX_SESSION_PAIRS",
+            MAX_SESSION_PAIRS,
+            "pairs",
+            format_args!("{name}: predict"),
+            pairs.len() as u64,
+        )?;
+        let (Some(time), Some(current)) = (self.last_time, self.current) else {
+            return Err(Error::Invalid(format!(
+                "{name}: predict before any frame was observed"
+            )));
+        };
+        for &(a, b) in pairs {
+            for id in [a, b] {
+                if !self.by_id.contains_key(&id) {
+                    return Err(Error::Invalid(format!(
+                        "{name}: track id {id} is not held (never observed, or dropped after \
+                         1.0 s unobserved)"
+                    )));
+                }
+            }
+            if a == b {
+                return Err(Error::Invalid(format!(
+                    "{name}: pair ({a}, {b}) pairs an agent with itself"
+                )));
+            }
+        }
+
+        let (input, index) = self.snapshot(current);
+        let map = Arc::clone(&self.map);
+        let builder = SceneBuilder::with_map(&input, &map)?;
+        let mut results: Vec<Option<PairResult>> = vec![None; pairs.len()];
+        let mut runnable = Vec::with_capacity(pairs.len());
+        for (i, &(a, b)) in pairs.iter().enumerate() {
+            match self.ineligible(a, b, current) {
+                Some(reason) => results[i] = Some(self.fallback([a, b], current, reason)),
+                None => runnable.push(i),
+            }
+        }
+        let mut timing = PredictTiming::default();
+        timing.scenes += start.elapsed();
+
+        let mut cache = AgentMapCache::default();
+        let mut next = 0;
+        while next < runnable.len() {
+            let left = runnable.len() - next;
+            let n = self.batch_size(left, start);
+            if n == 0 {
+                break;
+            }
+            let batch_start = Instant::now();
+            let mut scenes = Vec::with_capacity(n);
+            let mut slots = Vec::with_capacity(n);
+            for &i in &runnable[next..next + n] {
+                let (a, b) = pairs[i];
+                let pair = AgentPair {
+                    agents: [index[&a], index[&b]],
+                    interest: false,
+                };
+                let built = builder
+                    .build_cached(pair, PairMode::Test, &mut cache)
+                    .and_then(|arrays| arrays.to_scene());
+                match built {
+                    Ok(mut scene) => {
+                        scene.meta.name = Some(format!("{name}_{a}_{b}"));
+                        scenes.push(scene);
+                        slots.push(i);
+                    }
+                    Err(e) => {
+                        let reason = FallbackReason::Scene {
+                            error: e.to_string(),
+                        };
+                        results[i] = Some(self.fallback([a, b], current, reason));
+                    }
+                }
+            }
+            let scenes_done = Instant::now();
+            timing.scenes += scenes_done - batch_start;
+            if !scenes.is_empty() {
+                let modes = self.predictor.predict_batch(&scenes)?;
+                for (i, m) in slots.into_iter().zip(modes) {
+                    let (a, b) = pairs[i];
+                    results[i] = Some(PairResult {
+                        track_ids: [a, b],
+                        outcome: PairOutcome::Predicted(Box::new(m)),
+                    });
+                }
+            }
+            timing.network += scenes_done.elapsed();
+            self.learn_cost(batch_start.elapsed(), n);
+            next += n;
+        }
+        for &i in &runnable[next..] {
+            let (a, b) = pairs[i];
+            results[i] = Some(self.fallback([a, b], current, FallbackReason::Deadline));
+        }
+        timing.total = start.elapsed();
+        Ok(FramePrediction {
+            time,
+            step: current,
+            pairs: results.into_iter().flatten().collect(),
+            timing,
+        })
+    }
+
+    /// Predicts the ego with its `policy.k` most relevant agents (the rule of
+    /// [`AroundPolicy`]), ego as agent 0, most relevant first. Errors as
+    /// [`Session::predict`], and an ego that is not observed at the current step.
+    pub fn predict_around(&mut self, ego: i64, policy: &AroundPolicy) -> Result<FramePrediction> {
+        let pairs = self.pairs_around(ego, policy)?;
+        self.predict(&pairs)
+    }
+
+    /// The pairs [`Session::predict_around`] would predict, most relevant first.
+    pub fn pairs_around(&self, ego: i64, policy: &AroundPolicy) -> Result<Vec<(i64, i64)>> {
+        let name = &self.options.name;
+        let Some(current) = self.current else {
+            return Err(Error::Invalid(format!(
+                "{name}: predict before any frame was observed"
+            )));
+        };
+        let ego_state = self
+            .by_id
+            .get(&ego)
+            .map(|&i| self.agents[i].at(current))
+            .filter(|s| s.valid)
+            .ok_or_else(|| {
+                Error::Invalid(format!(
+                    "{name}: the ego, track id {ego}, is not observed at the current step"
+                ))
+            })?;
+        let others = self
+            .agents
+            .iter()
+            .filter(|a| a.id != ego)
+            .map(|a| (a.id, a.at(current)));
+        Ok(around::rank(&ego_state, others, policy)
+            .into_iter()
+            .map(|other| (ego, other))
+            .collect())
+    }
+
+    /// Runs one synthetic pair through the network to measure the cost per pair (and warm
+    /// the caches) before the first frame's deadline. Returns the time it took.
+    pub fn warm_up(&mut self) -> Result<Duration> {
+        let start = Instant::now();
+        self.predictor.predict(&warm_up_scene()?)?;
+        let took = start.elapsed();
+        self.learn_cost(took, 1);
+        Ok(took)
+    }
+
+    /// Why the network cannot run for (a, b), if it cannot.
+    fn ineligible(&self, a: i64, b: i64, current: i64) -> Option<FallbackReason> {
+        for id in [a, b] {
+            let agent = &self.agents[self.by_id[&id]];
+            if !agent.at(current).valid {
+                return Some(FallbackReason::NoCurrentState { track_id: id });
+            }
+            let observed = agent.observed_steps(current);
+            if observed < self.options.min_history_steps {
+                return Some(FallbackReason::ShortHistory {
+                    track_id: id,
+                    observed_steps: observed,
+                });
+            }
+        }
+        None
+    }
+
+    /// The constant-velocity fallback of a pair, from each agent's latest observation.
+    fn fallback(&self, ids: [i64; 2], current: i64, reason: FallbackReason) -> PairResult {
+        let agents = ids.map(|id| {
+            let agent = &self.agents[self.by_id[&id]];
+            let last = agent.last_step.min(current);
+            let age = (current - last) as f64 * STEP;
+            constant_velocity(&agent.at(last), age, FUTURE)
+        });
+        PairResult {
+            track_ids: ids,
+            outcome: PairOutcome::Fallback { reason, agents },
+        }
+    }
+
+    /// How many of the `left` pairs the next batch takes: all that fit the time left by the
+    /// cost estimate (with a 10 % margin), at most `max_batch`; one when nothing was measured
+    /// yet and time is left; all (up to `max_batch`) without a deadline.
+    fn batch_size(&self, left: usize, start: Instant) -> usize {
+        let cap = left.min(self.options.max_batch);
+        let Some(deadline) = self.options.deadline else {
+            return cap;
+        };
+        let remaining = deadline.saturating_sub(start.elapsed()).as_secs_f64();
+        if remaining <= 0.0 {
+            return 0;
+        }
+        match self.pair_cost {
+            None => 1,
+            Some(cost) => ((remaining / (cost * 1.1)).floor() as usize).min(cap),
+        }
+    }
+
+    /// Updates the cost per pair from a batch of `n` that took `took`: up at once, down by a
+    /// fifth of the difference.
+    fn learn_cost(&mut self, took: Duration, n: usize) {
+        let per = took.as_secs_f64() / n.max(1) as f64;
+        self.pair_cost = Some(match self.pair_cost {
+            Some(old) if per < old => 0.8 * old + 0.2 * per,
+            _ => per,
+        });
+    }
+}
+
+/// The frames a tracker would have reported for a recorded scenario: one per step, at
+/// `0.1 × step` s, with the objects valid at that step (in track order; states with a
+/// non-finite value left out, as the batch path treats them as invalid) and the step's
+/// signal states.
+pub fn scenario_frames(input: &ScenarioInput) -> Vec<Frame> {
+    let steps = input
+        .tracks
+        .iter()
+        .map(|t| t.states.len())
+        .max()
+        .unwrap_or(0);
+    (0..steps)
+        .map(|step| Frame {
+            time: step as f64 * STEP,
+            objects: input
+                .tracks
+                .iter()
+                .filter_map(|t| {
+                    let s = t.states.get(step)?;
+                    (s.valid && s.is_finite()).then_some(Object {
+                        id: t.id,
+                        object_type: t.object_type,
+                        x: s.x,
+                        y: s.y,
+                        z: s.z,
+                        heading: s.heading,
+                        vx: s.vx,
+                        vy: s.vy,
+                        length: s.length,
+                        width: s.width,
+                        height: s.height,
+                    })
+                })
+                .collect(),
+            signals: input.traffic_signals.get(step).cloned().unwrap_or_default(),
+        })
+        .collect()
+}
+
+/// Checks a frame's contents (nothing of the session is read or changed).
+fn check_frame(name: &str, frame: &Frame) -> Result<()> {
+    let what = format!("{name}: frame at {} s", frame.time);
+    check(
+        "MAX_FRAME_OBJECTS",
+        MAX_FRAME_OBJECTS,
+        "objects",
+        &what,
+        frame.objects.len() as u64,
+    )?;
+    check(
+        "MAX_FRAME_SIGNALS",
+        MAX_FRAME_SIGNALS,
+        "signal states",
+        &what,
+        frame.signals.len() as u64,
+    )?;
+    let mut ids = HashSet::with_capacity(frame.objects.len());
+    for (i, o) in frame.objects.iter().enumerate() {
+        if !ids.insert(o.id) {
+            return Err(Error::Invalid(format!(
+                "{what}: track id {} appears twice (object {i})",
+                o.id
+            )));
+        }
+        if !(0..=4).contains(&o.object_type) {
+            return Err(Error::Category {
+                what: format!("{what}: object {i} (track id {}) type", o.id),
+                index: vec![i],
+                value: o.object_type as f32,
+                limit: 5,
+            });
+        }
+        let values = [
+            ("x", o.x as f32, o.x.is_finite()),
+            ("y", o.y as f32, o.y.is_finite()),
+            ("z", o.z as f32, o.z.is_finite()),
+            ("heading", o.heading, o.heading.is_finite()),
+            ("vx", o.vx, o.vx.is_finite()),
+            ("vy", o.vy, o.vy.is_finite()),
+            ("length", o.length, o.length.is_finite()),
+            ("width", o.width, o.width.is_finite()),
+            ("height", o.height, o.height.is_finite()),
+        ];
+        if let Some((field, value, _)) = values.iter().find(|v| !v.2) {
+            return Err(Error::NonFinite {
+                what: format!("{what}: object {i} (track id {}) {field}", o.id),
+                index: vec![i],
+                value: *value,
+            });
+        }
+    }
+    for (i, s) in frame.signals.iter().enumerate() {
+        if !(0..=8).contains(&s.state) {
+            return Err(Error::Category {
+                what: format!("{what}: signal {i} (lane {}) state", s.lane),
+                index: vec![i],
+                value: s.state as f32,
+                limit: 9,
+            });
+        }
+        let p = &s.stop_point;
+        if let Some(v) = [p.x, p.y, p.z].into_iter().find(|v| !v.is_finite()) {
+            return Err(Error::NonFinite {
+                what: format!("{what}: signal {i} (lane {}) stop point", s.lane),
+                index: vec![i],
+                value: v as f32,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// A plain two-vehicle scene for [`Session::warm_up`]: both driving along x at 10 m/s, 10 m
+/// apart, no map.
+fn warm_up_scene() -> Result<Scene> {
+    use crate::scene::{
+        CROSSWALK_DIM, CROSSWALK_POINTS, CROSSWALKS, LANE_DIM, LANE_POINTS, LANES, NEIGHBORS,
+        PREDICTED, STATE_DIM,
+    };
+    let row = |x: f32| [x, 0.0, 0.0, 10.0, 0.0, 4.5, 2.0, 1.5, 1.0];
+    let agent = |x0: f32| -> Vec<f32> {
+        (0..HISTORY)
+            .flat_map(|t| row(x0 + (t as f32 - 10.0)))
+            .collect()
+    };
+    let mut neighbors_state = vec![0f32; NEIGHBORS * HISTORY * STATE_DIM];
+    neighbors_state[..HISTORY * STATE_DIM].copy_from_slice(&agent(10.0));
+    Scene::new(
+        SceneArrays {
+            ego_state: agent(0.0),
+            neighbors_state,
+            map_lanes: vec![0.0; PREDICTED * LANES * LANE_POINTS * LANE_DIM],
+            map_crosswalks: vec![0.0; PREDICTED * CROSSWALKS * CROSSWALK_POINTS * CROSSWALK_DIM],
+        },
+        SceneMeta::default(),
+    )
+}
