@@ -742,3 +742,55 @@ fn a_session_map_is_checked_against_the_hd_map_limits() {
         .to_string();
     assert!(e.contains("MAX_POLYLINE_POINTS"), "{e}");
 }
+
+#[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
+fn jam_replay_at_step_10_equals_jam_predict_number_for_number() {
+    let dir = tempfile::tempdir().unwrap();
+    let scenario = common::fixture("womd/womd_scenario_input.tfrecord").unwrap();
+    let jam = env!("CARGO_BIN_EXE_jam");
+    for test_mode in [false, true] {
+        let flag: &[&str] = if test_mode { &["--test-mode"] } else { &[] };
+        let replay = dir.path().join("replay.jsonl");
+        let predict = dir.path().join("predict.json");
+        let status = std::process::Command::new(jam)
+            .arg("replay")
+            .arg(&scenario)
+            .args(flag)
+            .args(["--last-step", "12", "--out"])
+            .arg(&replay)
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let status = std::process::Command::new(jam)
+            .args(["predict", "--scenario"])
+            .arg(&scenario)
+            .args(flag)
+            .arg("--out")
+            .arg(&predict)
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let lines: Vec<serde_json::Value> = std::fs::read_to_string(&replay)
+            .unwrap()
+            .lines()
+            .map(|l| serde_json::from_str(l).unwrap())
+            .collect();
+        assert_eq!(lines.len(), 3, "steps 10..=12");
+        let first = &lines[0];
+        assert_eq!(first["step"], 10);
+        let predicted: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&predict).unwrap()).unwrap();
+        let expected = predicted["predictions"].as_array().unwrap();
+        let got = first["pairs"].as_array().unwrap();
+        assert_eq!(got.len(), expected.len());
+        for (g, e) in got.iter().zip(expected) {
+            assert_eq!(g["track_ids"], e["track_ids"]);
+            assert_eq!(g["fallback"], serde_json::Value::Null);
+            assert_eq!(g["modes"], e["modes"], "pair {}", e["pair"]);
+        }
+    }
+}

@@ -299,6 +299,11 @@ impl Session {
         self.pair_cost.map(Duration::from_secs_f64)
     }
 
+    /// Whether the session holds track `id` (observed within the last 11 steps).
+    pub fn holds(&self, id: i64) -> bool {
+        self.by_id.contains_key(&id)
+    }
+
     /// The time and grid step of the latest frame, once one was observed.
     pub fn now(&self) -> Option<(f64, i64)> {
         self.last_time.zip(self.current)

@@ -8,6 +8,7 @@ mod metrics;
 mod predict;
 mod preprocess;
 mod render;
+mod replay;
 mod submit;
 
 use clap::{Parser, Subcommand};
@@ -41,6 +42,9 @@ enum Command {
     Render(render::Args),
     /// Build the reference preprocessing's per-pair `.npz` files from a WOMD scenario TFRecord.
     Preprocess(preprocess::Args),
+    /// Feed WOMD scenarios through a `Session` frame by frame, as a stack would, predicting at
+    /// every step from the 11th on; print the latency per frame.
+    Replay(replay::Args),
     /// Write a Waymo interaction-challenge submission (a tar.gz of MotionChallengeSubmission
     /// protos) for WOMD scenario files, or check one (--check).
     Submit(submit::Args),
@@ -57,6 +61,7 @@ fn main() -> ExitCode {
         Command::Predict(args) => predict::run(args),
         Command::Preprocess(args) => preprocess::run(args),
         Command::Render(args) => render::run(args),
+        Command::Replay(args) => replay::run(args),
         Command::Submit(args) => submit::run(args),
     };
     match result {
