@@ -794,3 +794,100 @@ fn jam_replay_at_step_10_equals_jam_predict_number_for_number() {
         }
     }
 }
+
+/// The session's scenes for `pairs` after the scenario's steps 0..=`step`, on `map`.
+fn scenes_on(
+    map: &HdMap,
+    input: &ScenarioInput,
+    pairs: &[(i64, i64)],
+    step: usize,
+) -> Vec<jam::Result<Scene>> {
+    let mut session = Session::new(predictor(), map, SessionOptions::default()).unwrap();
+    for f in &scenario_frames(input)[..=step] {
+        session.observe(f).unwrap();
+    }
+    session.scenes(pairs).unwrap()
+}
+
+fn assert_same_scenes(a: &[jam::Result<Scene>], b: &[jam::Result<Scene>], what: &str) {
+    assert_eq!(a.len(), b.len());
+    for (i, (a, b)) in a.iter().zip(b).enumerate() {
+        match (a, b) {
+            (Ok(a), Ok(b)) => assert_scenes_equal(a, b, &format!("{what}, pair {i}")),
+            (Err(_), Err(_)) => {}
+            _ => panic!("{what}, pair {i}: built on one map only"),
+        }
+    }
+}
+
+#[test]
+fn a_city_sized_map_of_100_tiles_gives_the_single_tiles_scenes() {
+    let input = synthetic();
+    let pairs = id_pairs(&input, PairMode::Training);
+    let tile = HdMap::from_scenario(&input);
+    let city = tile.tiled(100);
+    assert_eq!(city.lanes.len(), 100 * tile.lanes.len());
+    for step in [10, 50] {
+        assert_same_scenes(
+            &scenes_on(&tile, &input, &pairs, step),
+            &scenes_on(&city, &input, &pairs, step),
+            &format!("step {step}"),
+        );
+    }
+}
+
+#[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
+fn womd_on_a_city_sized_map_of_100_tiles() {
+    let input = &womd_scenarios()[0];
+    let pairs = id_pairs(input, PairMode::Training);
+    let tile = HdMap::from_scenario(input);
+    let city = tile.tiled(100);
+    let start = std::time::Instant::now();
+    Session::index_map(&city, "city").unwrap();
+    eprintln!(
+        "city map ({} lanes): indexed in {:.2} s",
+        city.lanes.len(),
+        start.elapsed().as_secs_f64()
+    );
+    assert_same_scenes(
+        &scenes_on(&tile, input, &pairs, 10),
+        &scenes_on(&city, input, &pairs, 10),
+        "womd step 10",
+    );
+}
+
+#[test]
+fn a_map_larger_than_a_crop_continues_the_lanes_a_crop_cuts_off() {
+    // The documented difference: on a crop, an approach lane whose exit lane lies outside the
+    // crop ends there; on the whole map the lane sequence continues along the exit. Agent
+    // 1000 drives on lane 100 (exits 200, 201).
+    let input = synthetic();
+    let pairs = [(1000, 1004)];
+    let whole = HdMap::from_scenario(&input);
+    let mut crop = whole.clone();
+    crop.lanes.retain(|l| l.id < 200);
+    let on_whole = scenes_on(&whole, &input, &pairs, 10).remove(0).unwrap();
+    let on_crop = scenes_on(&crop, &input, &pairs, 10).remove(0).unwrap();
+    // Agent 0's lanes: count the real (x ≠ 0) points of its 6 lane slots.
+    let points = |s: &Scene| {
+        s.map_lanes()[..6 * 100 * 17]
+            .chunks_exact(17)
+            .filter(|p| p[0] != 0.0)
+            .count()
+    };
+    assert!(
+        points(&on_whole) > points(&on_crop),
+        "whole map {} points, crop {}",
+        points(&on_whole),
+        points(&on_crop)
+    );
+    // Where the crop has a lane, its first points are those of the whole map's sequence.
+    assert_eq!(
+        bits(&on_whole.map_lanes()[..17]),
+        bits(&on_crop.map_lanes()[..17])
+    );
+}
