@@ -216,6 +216,11 @@ pub const MAX_SESSION_PAIRS: u64 = MAX_SCENARIO_PAIRS;
 /// 10^7, a large city (a WOMD crop holds a few thousand).
 pub const MAX_HD_MAP_FEATURES: u64 = 10_000_000;
 
+/// Largest HD-map JSON file ([`crate::scene::HdMap::read`]: the `ScenarioInput` JSON of a
+/// map, or an `HdMap`'s): 4 GiB, a city-sized map. Parsed, it takes about as much memory as its
+/// text.
+pub const HD_MAP_JSON_MAX_BYTES: u64 = 4 << 30;
+
 /// Most points of a session's HD map, all features together: 5 × 10^7 (about 5 GB indexed; a
 /// WOMD crop holds a few tens of thousands, a city at WOMD's 0.5 m sampling a few million).
 pub const MAX_HD_MAP_POINTS: u64 = 50_000_000;

@@ -10,6 +10,11 @@
  *   JamScenario   tracks, map, signals jam_scenario_new, _add_*, _clear_dynamic, _free
  *   JamResult     one pair's modes    jam_predict, _batch, _tensors, _scene_file;
  *                                     jam_result_info, _mode, _proposal, _raw, _free
+ *   JamSession    the 10 Hz loop      jam_session_new, _new_from_map_file, _observe,
+ *                                     _predict, _predict_around, _set_deadline_ms,
+ *                                     _warm_up, _free
+ *   JamSessionResult  one cycle's pairs  jam_session_result_info, _pair, _free (a predicted
+ *                                     pair is a borrowed JamResult)
  *
  * UNITS AND FRAMES
  *   Inputs are in one global, metric, right-handed frame (a map frame such as UTM or the HD
@@ -31,7 +36,8 @@
  *   - Everything passed in (arrays, strings, JamLane and its arrays) is copied or only read
  *     during the call; the caller keeps its memory and may free it when the call returns.
  *   - What a result hands out (JamMode.agents, JamProposal.points, the JamRawOutputs arrays)
- *     is borrowed from it and valid until the result is freed. A result does not borrow from
+ *     is borrowed from it and valid until the result is freed; likewise a session result's
+ *     JamSessionPair (its JamResult, reason text and fallback points: never free them). A result does not borrow from
  *     the predictor or the scenario: handles may be freed in any order.
  *   - The string of jam_last_error() is valid until the next jam call on the same thread;
  *     jam_version() and jam_status_name() return static strings.
@@ -53,6 +59,11 @@
  *     thread, no prediction from it meanwhile); predictions only read it, so several
  *     threads may predict from one scenario at once.
  *   - JamResult is immutable: any number of threads may read one result at once.
+ *   - JamSession is driven by one thread at a time: every jam_session_* call on a session
+ *     needs exclusive access to it (it may move between threads between calls). Any number
+ *     of sessions, on any threads, may share one predictor (and run at the same time); a
+ *     session holds its own reference to the model. JamSessionResult is immutable and may be
+ *     read from any thread.
  *   - A handle may be freed only when no call is using it, on any thread.
  *   - The last error is per thread.
  *   - The network's matrix products run on one process-wide pool of worker threads
@@ -298,9 +309,48 @@ typedef int32_t JamStatus;
 #endif // __cplusplus
 
 /**
+ * Why the network did not predict a pair of a session result.
+ */
+enum JamFallbackReason
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : int32_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  /**
+   * Not a fallback: the network predicted the pair.
+   */
+  JAM_FALLBACK_NONE = 0,
+  /**
+   * The pair would not have finished within the deadline.
+   */
+  JAM_FALLBACK_DEADLINE = 1,
+  /**
+   * An agent (`JamSessionPair.fallback_track_id`) was observed at fewer steps of the last
+   * 11 than `min_history_steps` (`JamSessionPair.observed_steps`).
+   */
+  JAM_FALLBACK_SHORT_HISTORY = 2,
+  /**
+   * An agent (`JamSessionPair.fallback_track_id`) is not observed at the current step.
+   */
+  JAM_FALLBACK_NO_CURRENT_STATE = 3,
+  /**
+   * The pair's scene could not be built (the reason text holds the error).
+   */
+  JAM_FALLBACK_SCENE = 4,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum JamFallbackReason JamFallbackReason;
+#else
+typedef int32_t JamFallbackReason;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
+/**
  * A loaded JAM model (opaque). Immutable once loaded: any number of threads may predict with
  * the same `const JamPredictor *` at the same time. Free it with `jam_predictor_free`, after
- * every call that uses it has returned.
+ * every call that uses it has returned. Sessions made from it hold their own reference to
+ * the model, so it may be freed before them.
  */
 typedef struct JamPredictor JamPredictor;
 
@@ -318,6 +368,24 @@ typedef struct JamResult JamResult;
  * one scenario at once while nobody adds to it. Free it with `jam_scenario_free`.
  */
 typedef struct JamScenario JamScenario;
+
+/**
+ * A tracker session (opaque): the tracks of the frames observed so far (each agent's last
+ * 11 steps on a 10 Hz grid), a static HD map indexed once at creation, and the measured cost
+ * per pair that the deadline is planned with. One thread drives a session at a time (every
+ * `jam_session_*` call needs exclusive access to it); it may move between threads. The
+ * predictor it was made from is shared: any number of sessions, on any threads, may use one
+ * predictor at once. The session holds its own reference to the model, so the predictor may
+ * be freed before it. Free it with `jam_session_free`.
+ */
+typedef struct JamSession JamSession;
+
+/**
+ * The predictions of one `jam_session_predict*` call (opaque): one entry per pair, in the
+ * order asked for. Immutable: any number of threads may read it at once; it does not borrow
+ * from the session. Free it with `jam_session_result_free`.
+ */
+typedef struct JamSessionResult JamSessionResult;
 
 /**
  * A predictor's configuration, read from its weights.
@@ -783,6 +851,224 @@ typedef struct JamRawOutputs {
   size_t future_steps;
 } JamRawOutputs;
 
+/**
+ * How a session runs. `jam_session_options_default()` gives the defaults; a NULL options
+ * pointer means them too.
+ */
+typedef struct JamSessionOptions {
+  /**
+   * Time budget of one `jam_session_predict*` call in milliseconds (scene building and
+   * network); negative: no deadline (the default). Pairs that would not finish in time
+   * are returned as constant-velocity fallbacks (`JAM_FALLBACK_DEADLINE`).
+   */
+  double deadline_ms;
+  /**
+   * Most pairs in one network batch (at least 1; default 8).
+   */
+  size_t max_batch;
+  /**
+   * Fewest observed steps among the last 11 for an agent to be predicted by the network
+   * (0..11; default 2). Pairs with an agent observed less fall back
+   * (`JAM_FALLBACK_SHORT_HISTORY`).
+   */
+  size_t min_history_steps;
+} JamSessionOptions;
+
+/**
+ * How `jam_session_predict_around` picks the ego's partners: every other agent observed now
+ * within `max_distance` of the ego, ranked by its closest approach to the ego over the next
+ * `horizon` seconds at constant velocities (ties: nearer now, then lower id); the first `k`
+ * are paired with the ego as agent 0. `jam_around_policy_default()`: k = 4, 60 m, 8 s.
+ */
+typedef struct JamAroundPolicy {
+  /**
+   * Partners to pick (pairs to predict).
+   */
+  size_t k;
+  /**
+   * Only agents within this distance (m) of the ego now are considered (>= 0).
+   */
+  double max_distance;
+  /**
+   * Look-ahead of the ranking (s; finite, >= 0).
+   */
+  double horizon;
+} JamAroundPolicy;
+
+/**
+ * One tracked object of a frame, in the map's global frame. Positions are kept in double
+ * precision; the other values are read as the model's float32.
+ */
+typedef struct JamObject {
+  /**
+   * Track id, stable across frames (each id at most once per frame).
+   */
+  int64_t id;
+  /**
+   * Object type, `JAM_OBJECT_*` (0..4).
+   */
+  int32_t object_type;
+  /**
+   * Box centre x (m).
+   */
+  double x;
+  /**
+   * Box centre y (m).
+   */
+  double y;
+  /**
+   * Box centre z (m).
+   */
+  double z;
+  /**
+   * Heading (rad, counter-clockwise from +x).
+   */
+  double heading;
+  /**
+   * Velocity x (m/s, global frame).
+   */
+  double vx;
+  /**
+   * Velocity y (m/s, global frame).
+   */
+  double vy;
+  /**
+   * Box length (m).
+   */
+  double length;
+  /**
+   * Box width (m).
+   */
+  double width;
+  /**
+   * Box height (m).
+   */
+  double height;
+} JamObject;
+
+/**
+ * The state of the traffic signal controlling a lane, in a frame.
+ */
+typedef struct JamSignal {
+  /**
+   * Id of the controlled lane.
+   */
+  int64_t lane_id;
+  /**
+   * `JAM_SIGNAL_*` (0..8).
+   */
+  int32_t state;
+  /**
+   * Where the stop line crosses the lane.
+   */
+  struct JamMapPoint stop_point;
+} JamSignal;
+
+/**
+ * What `jam_session_observe` did with a frame.
+ */
+typedef struct JamObserveReport {
+  /**
+   * The grid step the frame filled (0 for the first frame; step k is k·0.1 s after it).
+   */
+  int64_t step;
+  /**
+   * Steps between this frame and the previous one that had no frame (their agents are
+   * unobserved there).
+   */
+  int64_t missed_steps;
+  /**
+   * Agents held after the frame.
+   */
+  size_t agents;
+  /**
+   * Agents dropped by this frame (unobserved for the whole 1.1 s window).
+   */
+  size_t dropped;
+} JamObserveReport;
+
+/**
+ * What a session result holds.
+ */
+typedef struct JamSessionResultInfo {
+  /**
+   * The time of the frame predicted from (s, the tracker's clock).
+   */
+  double time;
+  /**
+   * Its grid step.
+   */
+  int64_t step;
+  /**
+   * Pairs (`jam_session_result_pair` indices 0..num_pairs-1), in the order asked for.
+   */
+  size_t num_pairs;
+  /**
+   * Pairs the network predicted (the others are fallbacks).
+   */
+  size_t num_predicted;
+  /**
+   * Milliseconds spent building scenes.
+   */
+  double scenes_ms;
+  /**
+   * Milliseconds spent in the network.
+   */
+  double network_ms;
+  /**
+   * Milliseconds of the whole call.
+   */
+  double total_ms;
+} JamSessionResultInfo;
+
+/**
+ * One pair of a session result. Everything it points to is owned by the session result and
+ * valid until that is freed.
+ */
+typedef struct JamSessionPair {
+  /**
+   * Track ids of agents 0 and 1.
+   */
+  int64_t track_ids[2];
+  /**
+   * Whether the network predicted the pair (`result` is then set).
+   */
+  bool predicted;
+  /**
+   * The prediction (global frame), read with the `jam_result_*` functions; NULL for a
+   * fallback. Borrowed from the session result: never pass it to `jam_result_free`.
+   */
+  const struct JamResult *result;
+  /**
+   * `JAM_FALLBACK_NONE` when predicted, else why not.
+   */
+  JamFallbackReason fallback;
+  /**
+   * The agent the reason is about (`JAM_FALLBACK_SHORT_HISTORY`,
+   * `JAM_FALLBACK_NO_CURRENT_STATE`); 0 otherwise.
+   */
+  int64_t fallback_track_id;
+  /**
+   * Its observed steps among the last 11 (`JAM_FALLBACK_SHORT_HISTORY`); 0 otherwise.
+   */
+  size_t observed_steps;
+  /**
+   * The reason as text (NUL-terminated UTF-8), "" when predicted. Never NULL.
+   */
+  const char *reason;
+  /**
+   * Points per fallback trajectory (80), 0 when predicted.
+   */
+  size_t num_steps;
+  /**
+   * Fallbacks: per agent (0, 1) `num_steps` points of the constant-velocity
+   * extrapolation of its last observation, 0.1 s apart, the first 0.1 s after now, in the
+   * global frame (heading and speed as observed, sigma_x = sigma_y = 0). NULL when
+   * predicted.
+   */
+  const struct JamPoint *fallback_agents[2];
+} JamSessionPair;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1141,6 +1427,192 @@ JamStatus jam_result_raw(const struct JamResult *result, struct JamRawOutputs *o
  * function and has not been freed; no other call is using the result.
  */
 JamStatus jam_result_free(struct JamResult **result);
+
+/**
+ * The defaults of `JamSessionOptions`: no deadline (-1), batches of up to 8 pairs, at least
+ * 2 observed steps.
+ */
+struct JamSessionOptions jam_session_options_default(void);
+
+/**
+ * The defaults of `JamAroundPolicy`: k = 4 partners within 60 m, ranked over 8 s.
+ */
+struct JamAroundPolicy jam_around_policy_default(void);
+
+/**
+ * Creates a session on the map of `map_source`: its lanes, road lines, road edges,
+ * crosswalks and stop signs (its tracks and signal states are not used), copied, checked and
+ * indexed once here, so that no later call pays for the map's size. `options` may be NULL
+ * (the defaults). The scenario may be changed or freed afterwards; the session does not
+ * borrow from it or from the predictor.
+ *
+ * On success `*out` receives the session, owned by the caller (free it with
+ * `jam_session_free`). Errors: `JAM_ERROR_NULL_ARGUMENT` (`predictor`, `map_source`,
+ * `out`); `JAM_ERROR_INVALID_INPUT`: options out of range (a NaN or infinite deadline,
+ * `max_batch` 0, `min_history_steps` above 11), a map over the HD-map limits, a lane graph
+ * that cannot be indexed.
+ *
+ * # Safety
+ * `predictor` and `map_source` are NULL or live handles (nobody changes `map_source` during
+ * the call); `options` is NULL or points to a readable `JamSessionOptions`; `out` is NULL or
+ * points to writable memory for a pointer.
+ */
+JamStatus jam_session_new(const struct JamPredictor *predictor,
+                          const struct JamScenario *map_source,
+                          const struct JamSessionOptions *options,
+                          struct JamSession **out);
+
+/**
+ * Creates a session on the map in the file `path`: a `.json` file holding a
+ * `jam::ScenarioInput` (what `jam map` writes; only its map is read) or a `jam::HdMap`, or a
+ * WOMD Scenario `.tfrecord` file (the map of its first scenario). Otherwise as
+ * `jam_session_new`.
+ *
+ * Errors: `JAM_ERROR_NULL_ARGUMENT` (`predictor`, `path`, `out`); `JAM_ERROR_INVALID_INPUT`:
+ * a missing, unreadable or invalid file, another extension, and as `jam_session_new`.
+ *
+ * # Safety
+ * `predictor` is NULL or a live predictor; `path` is NULL or a NUL-terminated string;
+ * `options` is NULL or points to a readable `JamSessionOptions`; `out` is NULL or points to
+ * writable memory for a pointer.
+ */
+JamStatus jam_session_new_from_map_file(const struct JamPredictor *predictor,
+                                        const char *path,
+                                        const struct JamSessionOptions *options,
+                                        struct JamSession **out);
+
+/**
+ * Frees a session and sets `*session` to NULL. `session` NULL or `*session` NULL is a no-op
+ * (`JAM_OK`). Results it returned stay valid (they own their data).
+ *
+ * # Safety
+ * `session` is NULL or points to a pointer that is NULL or came from `jam_session_new*` and
+ * has not been freed; no other call is using the session.
+ */
+JamStatus jam_session_free(struct JamSession **session);
+
+/**
+ * Takes one frame of the tracker: the objects seen at `time` (seconds, any epoch) and the
+ * traffic-signal states then. The first frame starts a 10 Hz grid; a frame must lie within
+ * ±20 ms of a later grid step than the previous frame's (steps without a frame are
+ * unobserved for every agent). Each agent keeps its last 11 steps; an agent unobserved for
+ * the whole window is dropped.
+ *
+ * On success `*out` (when `out` is not NULL) receives what the frame did. A refused frame
+ * leaves the session exactly as it was. Errors: `JAM_ERROR_NULL_ARGUMENT` (`session`, or an
+ * array NULL with a nonzero length); `JAM_ERROR_INVALID_INPUT`: a time that is not finite,
+ * not after the previous frame's, off the grid, or on the previous frame's step; an id twice;
+ * a non-finite number (also after the conversion to float32); an object type outside 0..4 or
+ * a signal state outside 0..8; more than 900 objects or too many signals.
+ *
+ * # Safety
+ * `session` is NULL or a live session used by no other thread during the call; `objects`
+ * and `signals` are NULL or point to `objects_len` / `signals_len` readable elements; `out`
+ * is NULL or points to a writable `JamObserveReport`.
+ */
+JamStatus jam_session_observe(struct JamSession *session,
+                              double time,
+                              const struct JamObject *objects,
+                              size_t objects_len,
+                              const struct JamSignal *signals,
+                              size_t signals_len,
+                              struct JamObserveReport *out);
+
+/**
+ * Predicts `pairs_len` pairs from the latest frame: `pairs` holds 2·`pairs_len` track ids,
+ * agent 0 then agent 1 of each pair, in priority order (under a deadline the first ones run
+ * first). Pairs the network cannot or has no time to predict are constant-velocity
+ * fallbacks with the reason. Scenes are the reference preprocessing's (the batch path's, bit
+ * for bit, for a replayed scenario); pairs run in batches of at most `max_batch`.
+ *
+ * On success `*out` receives a new session result, owned by the caller (free it with
+ * `jam_session_result_free`). Errors: `JAM_ERROR_NULL_ARGUMENT`; `JAM_ERROR_INVALID_INPUT`:
+ * no frame observed yet, an id that is not held (never observed, or dropped), a pair of an
+ * agent with itself, more than 256 pairs; `JAM_ERROR_INFERENCE`.
+ *
+ * # Safety
+ * `session` is NULL or a live session used by no other thread during the call; `pairs` is
+ * NULL or points to 2·`pairs_len` readable ids; `out` is NULL or points to writable memory
+ * for a pointer.
+ */
+JamStatus jam_session_predict(struct JamSession *session,
+                              const int64_t *pairs,
+                              size_t pairs_len,
+                              struct JamSessionResult **out);
+
+/**
+ * Predicts the ego `ego` (track id) with its most relevant partners by `policy` (NULL: the
+ * defaults, `jam_around_policy_default()`), the ego as agent 0 of every pair, most relevant
+ * first. Otherwise as `jam_session_predict`; also `JAM_ERROR_INVALID_INPUT` for an ego not
+ * observed at the current step and a policy with a NaN or negative `max_distance` or a
+ * negative or non-finite `horizon`. No partner in range gives a result with no pairs.
+ *
+ * # Safety
+ * `session` is NULL or a live session used by no other thread during the call; `policy` is
+ * NULL or points to a readable `JamAroundPolicy`; `out` is NULL or points to writable memory
+ * for a pointer.
+ */
+JamStatus jam_session_predict_around(struct JamSession *session,
+                                     int64_t ego,
+                                     const struct JamAroundPolicy *policy,
+                                     struct JamSessionResult **out);
+
+/**
+ * Sets the time budget of each later `jam_session_predict*` call, in milliseconds; a
+ * negative value removes the deadline. 0 gives only fallbacks (`JAM_FALLBACK_DEADLINE`).
+ * Errors: `JAM_ERROR_NULL_ARGUMENT`; `JAM_ERROR_INVALID_INPUT` (NaN, infinite or too large;
+ * the deadline is then unchanged).
+ *
+ * # Safety
+ * `session` is NULL or a live session used by no other thread during the call.
+ */
+JamStatus jam_session_set_deadline_ms(struct JamSession *session, double deadline_ms);
+
+/**
+ * Runs one synthetic pair through the network to measure the cost per pair (and warm the
+ * caches), so that the first frame's deadline is planned with a measurement; call it at
+ * start-up. On success `*took_ms` (when `took_ms` is not NULL) receives the milliseconds it
+ * took. Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INFERENCE`.
+ *
+ * # Safety
+ * `session` is NULL or a live session used by no other thread during the call; `took_ms`
+ * is NULL or points to a writable double.
+ */
+JamStatus jam_session_warm_up(struct JamSession *session, double *took_ms);
+
+/**
+ * Writes what the session result holds (frame time and step, pair counts, timing) to
+ * `*out`. Errors: `JAM_ERROR_NULL_ARGUMENT`.
+ *
+ * # Safety
+ * `result` is NULL or a live session result; `out` is NULL or points to a writable
+ * `JamSessionResultInfo`.
+ */
+JamStatus jam_session_result_info(const struct JamSessionResult *result,
+                                  struct JamSessionResultInfo *out);
+
+/**
+ * Writes pair `index` (in the order asked for) to `*out`; what it points to belongs to the
+ * session result. Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (`index` >=
+ * the number of pairs).
+ *
+ * # Safety
+ * `result` is NULL or a live session result; `out` is NULL or points to a writable
+ * `JamSessionPair`.
+ */
+JamStatus jam_session_result_pair(const struct JamSessionResult *result,
+                                  size_t index,
+                                  struct JamSessionPair *out);
+
+/**
+ * Frees a session result and sets `*result` to NULL; every pointer it handed out (also the
+ * pairs' `JamResult`s) becomes invalid. `result` NULL or `*result` NULL is a no-op.
+ *
+ * # Safety
+ * `result` is NULL or points to a pointer that is NULL or came from `jam_session_predict*`
+ * and has not been freed; no other call is using the result.
+ */
+JamStatus jam_session_result_free(struct JamSessionResult **result);
 
 #ifdef __cplusplus
 }  // extern "C"

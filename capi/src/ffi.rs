@@ -30,6 +30,18 @@ pub(crate) unsafe fn arg<'a, T>(ptr: *const T, name: &str) -> Result<&'a T> {
     Ok(unsafe { &*ptr })
 }
 
+/// An optional shared reference from a C pointer: NULL is `None`.
+///
+/// # Safety
+/// As [`arg`].
+pub(crate) unsafe fn opt_arg<'a, T>(ptr: *const T, name: &str) -> Result<Option<&'a T>> {
+    if ptr.is_null() {
+        return Ok(None);
+    }
+    // SAFETY: the caller's contract, passed on.
+    unsafe { arg(ptr, name) }.map(Some)
+}
+
 /// An exclusive reference from a C pointer; NULL is `JAM_ERROR_NULL_ARGUMENT` naming `name`.
 ///
 /// # Safety

@@ -26,6 +26,9 @@ pub mod predict;
 /// Reading a result.
 pub mod result;
 
+/// The 10 Hz loop: a tracker session.
+pub mod session;
+
 /// Pointer checks.
 pub mod ffi;
 
@@ -46,6 +49,10 @@ const _: () = {
     shared_across_threads::<predictor::JamPredictor>();
     shared_across_threads::<scenario::JamScenario>();
     shared_across_threads::<result::JamResult>();
+    shared_across_threads::<session::JamSessionResult>();
+    // A session is driven by one thread at a time, and may move between threads.
+    const fn movable_across_threads<T: Send>() {}
+    movable_across_threads::<session::JamSession>();
 };
 
 const VERSION: &CStr =

@@ -4,6 +4,7 @@ use crate::ffi::{Out, arg, free_handle, into_handle, path, slice};
 use crate::status::{Failure, JamStatus, boundary};
 use candle_core::Device;
 use std::ffi::{c_char, c_void};
+use std::sync::Arc;
 
 /// Seconds between two steps: the model's 10 Hz, as a double (`jam::modes::STEP_SECONDS` is
 /// the same value in f32; a unit test checks it).
@@ -11,9 +12,10 @@ const STEP_SECONDS: f64 = 0.1;
 
 /// A loaded JAM model (opaque). Immutable once loaded: any number of threads may predict with
 /// the same `const JamPredictor *` at the same time. Free it with `jam_predictor_free`, after
-/// every call that uses it has returned.
+/// every call that uses it has returned. Sessions made from it hold their own reference to
+/// the model, so it may be freed before them.
 pub struct JamPredictor {
-    pub(crate) inner: jam_core::Predictor,
+    pub(crate) inner: Arc<jam_core::Predictor>,
 }
 
 /// A predictor's configuration, read from its weights.
@@ -57,7 +59,11 @@ pub unsafe extern "C" fn jam_predictor_load(
         let out = Out::new(out, "out")?;
         let inner = jam_core::Predictor::load(&path, &Device::Cpu).map_err(Failure::weights)?;
         // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
-        unsafe { out.write(into_handle(JamPredictor { inner })) };
+        unsafe {
+            out.write(into_handle(JamPredictor {
+                inner: Arc::new(inner),
+            }))
+        };
         Ok(())
     })
 }
@@ -90,7 +96,11 @@ pub unsafe extern "C" fn jam_predictor_load_buffer(
         }
         .map_err(Failure::weights)?;
         // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
-        unsafe { out.write(into_handle(JamPredictor { inner })) };
+        unsafe {
+            out.write(into_handle(JamPredictor {
+                inner: Arc::new(inner),
+            }))
+        };
         Ok(())
     })
 }

@@ -168,6 +168,11 @@ fn points(trajectory: &[TrajectoryPoint], pose: Option<&Pose>) -> Vec<JamPoint> 
     trajectory.iter().map(|p| point(p, pose)).collect()
 }
 
+/// Map-frame points (a session's fallbacks) as the C API reports them.
+pub(crate) fn map_points(trajectory: &[TrajectoryPoint]) -> Vec<JamPoint> {
+    points(trajectory, None)
+}
+
 impl JamResult {
     /// The C view of one prediction.
     pub(crate) fn new(modes: JointModes) -> JamResult {

@@ -591,9 +591,23 @@ impl Session {
         self.predict(&pairs)
     }
 
-    /// The pairs [`Session::predict_around`] would predict, most relevant first.
+    /// The pairs [`Session::predict_around`] would predict, most relevant first. Errors: a
+    /// policy whose horizon is not finite and >= 0 or whose max_distance is NaN or negative,
+    /// no frame observed yet, an ego not observed now.
     pub fn pairs_around(&self, ego: i64, policy: &AroundPolicy) -> Result<Vec<(i64, i64)>> {
         let name = &self.options.name;
+        if !(policy.horizon.is_finite() && policy.horizon >= 0.0) {
+            return Err(Error::Invalid(format!(
+                "{name}: the around policy's horizon {} s is not a finite number >= 0",
+                policy.horizon
+            )));
+        }
+        if policy.max_distance.is_nan() || policy.max_distance < 0.0 {
+            return Err(Error::Invalid(format!(
+                "{name}: the around policy's max_distance {} m is not a number >= 0",
+                policy.max_distance
+            )));
+        }
         let Some(current) = self.current else {
             return Err(Error::Invalid(format!(
                 "{name}: predict before any frame was observed"
