@@ -13,16 +13,30 @@
  *       const JamPoint &end = mode.agent(0).back();                 // global frame, 8 s ahead
  *   }
  *
+ * In a 10 Hz loop (jam::Session: the map indexed once, frames in, a deadline):
+ *
+ *   jam::Session session(predictor, map, options);                  // or Session::from_map_file
+ *   session.warm_up();                                              // measures the cost per pair
+ *   session.set_deadline(std::chrono::milliseconds(80));
+ *   for (;;) {                                                      // every tracker frame:
+ *       session.observe(frame.time, frame.objects, frame.signals); // std::vector<JamObject>, ...
+ *       jam::SessionResult out = session.predict_around(ego_id);    // k = 4 within 60 m
+ *       for (const jam::SessionPair &pair : out.pairs())
+ *           if (pair.predicted()) use(pair.result().mode(0));       // else pair.fallback_agent(a)
+ *   }
+ *
  * Ownership, lifetimes, units, frames and threads are those of jam.h: a Predictor may be used
  * from many threads at once through const references; a Scenario needs exclusive access while
- * it is changed; Mode, Proposal and the spans of Raw borrow from their Result and are valid
- * while it lives. Handles are move-only.
+ * it is changed; a Session is driven by one thread at a time; Mode, Proposal and the spans of
+ * Raw borrow from their Result (or ResultView's owner) and are valid while it lives, and a
+ * SessionPair borrows from its SessionResult. Handles are move-only.
  */
 #ifndef JAM_HPP
 #define JAM_HPP
 
 #include "jam.h"
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
@@ -142,16 +156,17 @@ struct Raw {
     std::size_t marginal_modes, joint_modes, future_steps;
 };
 
-/** One pair's prediction; immutable, readable from many threads at once. */
-class Result {
+/** A read-only view of one pair's prediction (a Result, or a predicted pair of a
+ * SessionResult): valid while what it views lives. Readable from many threads at once. */
+class ResultView {
 public:
-    /** Takes ownership of a result from the C API. */
-    explicit Result(JamResult *raw) noexcept : handle_(raw) {}
+    /** Views a result owned elsewhere. */
+    explicit ResultView(const JamResult *raw) noexcept : raw_(raw) {}
 
     /** Sizes, track ids and pose. */
     JamResultInfo info() const {
         JamResultInfo info;
-        detail::check(jam_result_info(handle_.get(), &info));
+        detail::check(jam_result_info(raw_, &info));
         return info;
     }
     /** K. */
@@ -162,7 +177,7 @@ public:
     /** Joint mode `rank` (0 = most probable); jam::Error past the last. */
     Mode mode(std::size_t rank) const {
         JamMode m;
-        detail::check(jam_result_mode(handle_.get(), rank, &m));
+        detail::check(jam_result_mode(raw_, rank, &m));
         const std::size_t t = num_steps();
         return Mode{m.probability, m.index, {Span<JamPoint>(m.agents[0], t), Span<JamPoint>(m.agents[1], t)}};
     }
@@ -170,14 +185,14 @@ public:
     /** Marginal proposal `rank` of agent `agent`; jam::Error when out of range. */
     Proposal proposal(std::size_t agent, std::size_t rank) const {
         JamProposal p;
-        detail::check(jam_result_proposal(handle_.get(), agent, rank, &p));
+        detail::check(jam_result_proposal(raw_, agent, rank, &p));
         return Proposal{p.probability, p.index, Span<JamPoint>(p.points, num_steps())};
     }
 
     /** The raw tensors. */
     Raw raw() const {
         JamRawOutputs r;
-        detail::check(jam_result_raw(handle_.get(), &r));
+        detail::check(jam_result_raw(raw_, &r));
         return Raw{Span<float>(r.marginal_interactions, r.marginal_interactions_len),
                    Span<float>(r.marginal_scores, r.marginal_scores_len),
                    Span<float>(r.joint_interactions, r.joint_interactions_len),
@@ -187,8 +202,27 @@ public:
                    r.future_steps};
     }
 
-    /** The C handle, still owned by this object. */
-    const JamResult *get() const noexcept { return handle_.get(); }
+    /** The C handle (not owned by the view). */
+    const JamResult *get() const noexcept { return raw_; }
+
+protected:
+    const JamResult *raw_;
+};
+
+/** One pair's prediction, owned; immutable, readable from many threads at once. */
+class Result : public ResultView {
+public:
+    /** Takes ownership of a result from the C API. */
+    explicit Result(JamResult *raw) noexcept : ResultView(raw), handle_(raw) {}
+    Result(Result &&other) noexcept
+        : ResultView(std::exchange(other.raw_, nullptr)), handle_(std::move(other.handle_)) {}
+    Result &operator=(Result &&other) noexcept {
+        if (this != &other) {
+            handle_ = std::move(other.handle_);
+            raw_ = std::exchange(other.raw_, nullptr);
+        }
+        return *this;
+    }
 
 private:
     detail::Handle<JamResult, jam_result_free> handle_;
@@ -352,6 +386,166 @@ private:
         return results;
     }
 
+    Handle handle_;
+};
+
+/** One pair of a SessionResult (borrowed from it): the network's prediction, or a
+ * constant-velocity fallback with the reason. */
+class SessionPair {
+public:
+    explicit SessionPair(const JamSessionPair &pair) noexcept : pair_(pair) {}
+
+    /** Track id of agent `a` (0 or 1). */
+    std::int64_t track_id(std::size_t a) const {
+        if (a > 1) {
+            throw std::out_of_range("jam::SessionPair::track_id: the agent is 0 or 1");
+        }
+        return pair_.track_ids[a];
+    }
+    /** Whether the network predicted the pair. */
+    bool predicted() const noexcept { return pair_.predicted; }
+    /** The prediction; jam::Error (JAM_ERROR_INVALID_INPUT) for a fallback. */
+    ResultView result() const {
+        if (!pair_.predicted) {
+            throw Error(JAM_ERROR_INVALID_INPUT, "the pair is a fallback: " + reason());
+        }
+        return ResultView(pair_.result);
+    }
+    /** JAM_FALLBACK_NONE when predicted, else why not. */
+    JamFallbackReason fallback() const noexcept { return pair_.fallback; }
+    /** The reason as text ("" when predicted). */
+    std::string reason() const { return pair_.reason; }
+    /** Agent `a`'s fallback trajectory (global frame); empty when predicted. */
+    Span<JamPoint> fallback_agent(std::size_t a) const {
+        if (a > 1) {
+            throw std::out_of_range("jam::SessionPair::fallback_agent: the agent is 0 or 1");
+        }
+        return Span<JamPoint>(pair_.fallback_agents[a], pair_.num_steps);
+    }
+    /** The C struct. */
+    const JamSessionPair &get() const noexcept { return pair_; }
+
+private:
+    JamSessionPair pair_;
+};
+
+/** The pairs of one Session::predict call, in the order asked for; owned, immutable. */
+class SessionResult {
+public:
+    /** Takes ownership of a session result from the C API. */
+    explicit SessionResult(JamSessionResult *raw) noexcept : handle_(raw) {}
+
+    /** Frame time and step, counts, timing. */
+    JamSessionResultInfo info() const {
+        JamSessionResultInfo info;
+        detail::check(jam_session_result_info(handle_.get(), &info));
+        return info;
+    }
+    /** Pairs. */
+    std::size_t size() const { return info().num_pairs; }
+    /** Pair `i` (borrowed from this result); jam::Error past the last. */
+    SessionPair pair(std::size_t i) const {
+        JamSessionPair p;
+        detail::check(jam_session_result_pair(handle_.get(), i, &p));
+        return SessionPair(p);
+    }
+    /** Every pair. */
+    std::vector<SessionPair> pairs() const {
+        std::vector<SessionPair> out;
+        const std::size_t n = size();
+        out.reserve(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            out.push_back(pair(i));
+        }
+        return out;
+    }
+
+    /** The C handle, still owned by this object. */
+    const JamSessionResult *get() const noexcept { return handle_.get(); }
+
+private:
+    detail::Handle<JamSessionResult, jam_session_result_free> handle_;
+};
+
+/** The 10 Hz loop: tracker frames in, predictions within a deadline out, on an HD map
+ * indexed once. Driven by one thread at a time; any number of sessions may share one
+ * Predictor (which a session keeps alive itself). */
+class Session {
+public:
+    /** A session on the map of `map_source` (its tracks are not used). */
+    Session(const Predictor &predictor, const Scenario &map_source,
+            const JamSessionOptions &options = jam_session_options_default()) {
+        JamSession *raw = nullptr;
+        detail::check(jam_session_new(predictor.get(), map_source.get(), &options, &raw));
+        handle_ = Handle(raw);
+    }
+
+    /** A session on a map file: ScenarioInput / HdMap JSON, or a WOMD .tfrecord. */
+    static Session from_map_file(const Predictor &predictor, const std::string &path,
+                                 const JamSessionOptions &options = jam_session_options_default()) {
+        JamSession *raw = nullptr;
+        detail::check(jam_session_new_from_map_file(predictor.get(), path.c_str(), &options, &raw));
+        return Session(Handle(raw));
+    }
+
+    /** Takes one frame (objects seen at `time` s, signal states); a refused frame throws
+     * jam::Error and leaves the session unchanged. */
+    JamObserveReport observe(double time, const JamObject *objects, std::size_t objects_len,
+                             const JamSignal *signals = nullptr, std::size_t signals_len = 0) {
+        JamObserveReport report;
+        detail::check(jam_session_observe(handle_.get(), time, objects, objects_len, signals,
+                                          signals_len, &report));
+        return report;
+    }
+    /** Takes one frame from vectors. */
+    JamObserveReport observe(double time, const std::vector<JamObject> &objects,
+                             const std::vector<JamSignal> &signals = {}) {
+        return observe(time, objects.data(), objects.size(), signals.data(), signals.size());
+    }
+
+    /** Predicts `pairs` (track ids, priority order) from the latest frame. */
+    SessionResult predict(const std::vector<JamTrackPair> &pairs) {
+        std::vector<std::int64_t> ids;
+        ids.reserve(2 * pairs.size());
+        for (const JamTrackPair &p : pairs) {
+            ids.push_back(p.agent0);
+            ids.push_back(p.agent1);
+        }
+        JamSessionResult *raw = nullptr;
+        detail::check(jam_session_predict(handle_.get(), ids.data(), pairs.size(), &raw));
+        return SessionResult(raw);
+    }
+
+    /** Predicts the ego with its most relevant partners (`policy`). */
+    SessionResult predict_around(std::int64_t ego,
+                                 const JamAroundPolicy &policy = jam_around_policy_default()) {
+        JamSessionResult *raw = nullptr;
+        detail::check(jam_session_predict_around(handle_.get(), ego, &policy, &raw));
+        return SessionResult(raw);
+    }
+
+    /** Sets the time budget of each predict call. */
+    template <typename Rep, typename Period>
+    void set_deadline(std::chrono::duration<Rep, Period> deadline) {
+        const double ms = std::chrono::duration<double, std::milli>(deadline).count();
+        detail::check(jam_session_set_deadline_ms(handle_.get(), ms < 0.0 ? 0.0 : ms));
+    }
+    /** Removes the deadline. */
+    void clear_deadline() { detail::check(jam_session_set_deadline_ms(handle_.get(), -1.0)); }
+
+    /** Measures the cost per pair before the first frame; returns the milliseconds it took. */
+    double warm_up() {
+        double ms = 0.0;
+        detail::check(jam_session_warm_up(handle_.get(), &ms));
+        return ms;
+    }
+
+    /** The C handle, still owned by this object. */
+    JamSession *get() const noexcept { return handle_.get(); }
+
+private:
+    using Handle = detail::Handle<JamSession, jam_session_free>;
+    explicit Session(Handle handle) noexcept : handle_(std::move(handle)) {}
     Handle handle_;
 };
 

@@ -402,3 +402,265 @@ fn cxx_wrapper() {
         &[],
     );
 }
+
+// ---- The session API (`tests/c/session.c`, `tests/c/session.cpp`).
+
+/// Appends a `FramePrediction` of the Rust `Session` as `session.c`'s reader expects it
+/// (`tests/c/support.c`): per pair the ids, then the pose (f64 bits), the modes' probabilities
+/// (f32 bits) and indices and the four raw arrays (f32 bits), or the fallback's reason code
+/// and points (x, y, heading, speed as f32 bits).
+fn write_expected(
+    out: &mut String,
+    section: &str,
+    prediction: &jam_core::session::FramePrediction,
+) {
+    use jam_core::session::{FallbackReason, PairOutcome};
+    writeln!(out, "{section} {}", prediction.pairs.len()).unwrap();
+    for p in &prediction.pairs {
+        let [a, b] = p.track_ids;
+        match &p.outcome {
+            PairOutcome::Predicted(m) => {
+                let pose = m.pose.expect("a session scene has a pose");
+                write!(
+                    out,
+                    "pair {a} {b} 1 {} {} {} {}",
+                    pose.x.to_bits(),
+                    pose.y.to_bits(),
+                    pose.heading.to_bits(),
+                    m.modes.len()
+                )
+                .unwrap();
+                for mode in &m.modes {
+                    write!(out, " {} {}", mode.probability.to_bits(), mode.index).unwrap();
+                }
+                for array in [
+                    &m.raw.marginal_interactions,
+                    &m.raw.marginal_scores,
+                    &m.raw.joint_interactions,
+                    &m.raw.joint_scores,
+                ] {
+                    write!(out, " {}", array.len()).unwrap();
+                    for v in array.iter() {
+                        write!(out, " {}", v.to_bits()).unwrap();
+                    }
+                }
+            }
+            PairOutcome::Fallback { reason, agents } => {
+                let code = match reason {
+                    FallbackReason::Deadline => 1,
+                    FallbackReason::ShortHistory { .. } => 2,
+                    FallbackReason::NoCurrentState { .. } => 3,
+                    FallbackReason::Scene { .. } => 4,
+                };
+                write!(out, "pair {a} {b} 0 {code} {}", agents[0].len()).unwrap();
+                for q in agents.iter().flatten() {
+                    write!(
+                        out,
+                        " {} {} {} {}",
+                        q.x.to_bits(),
+                        q.y.to_bits(),
+                        q.heading.to_bits(),
+                        q.speed.to_bits()
+                    )
+                    .unwrap();
+                }
+            }
+        }
+        out.push('\n');
+    }
+}
+
+/// The shared WOMD scenario as a tracker would report it (`jam::session::scenario_frames`:
+/// the objects valid at each step in track order, at 0.1·step s), steps 0..=10, and what the
+/// Rust `Session` (shipped weights, default options, the scenario's map) predicts at step 10:
+/// the scenario's buildable training pairs (at most 8: one batch), the pairs around the
+/// first agent to predict, and the pairs under a zero deadline. Returns the file's text.
+fn session_text(input: &ScenarioInput) -> String {
+    use jam_core::scene::{AgentPair, HdMap, PairMode, SceneBuilder};
+    use jam_core::session::{AroundPolicy, Session, SessionOptions, scenario_frames};
+    let predictor = std::sync::Arc::new(
+        jam_core::Predictor::load(shipped_weights(), &Device::Cpu).expect("shipped weights"),
+    );
+    let frames = scenario_frames(input);
+    let mut text = String::new();
+    // Every value in its shortest round-trip form as a double: the float32 ones convert back
+    // exactly.
+    for f in &frames[..=10] {
+        writeln!(
+            text,
+            "frame {} {} {}",
+            f.time,
+            f.objects.len(),
+            f.signals.len()
+        )
+        .unwrap();
+        for o in &f.objects {
+            writeln!(
+                text,
+                "{} {} {} {} {} {} {} {} {} {} {}",
+                o.id,
+                o.object_type,
+                o.x,
+                o.y,
+                o.z,
+                f64::from(o.heading),
+                f64::from(o.vx),
+                f64::from(o.vy),
+                f64::from(o.length),
+                f64::from(o.width),
+                f64::from(o.height)
+            )
+            .unwrap();
+        }
+        for s in &f.signals {
+            let p = &s.stop_point;
+            writeln!(text, "{} {} {} {} {}", s.lane, s.state, p.x, p.y, p.z).unwrap();
+        }
+    }
+    let builder = SceneBuilder::new(input).unwrap();
+    let mut pairs: Vec<(i64, i64)> = builder
+        .pairs(PairMode::Training)
+        .unwrap()
+        .into_iter()
+        .filter(|p| {
+            let pair = AgentPair {
+                agents: p.agents,
+                interest: false,
+            };
+            builder.build(pair, PairMode::Test).is_ok()
+        })
+        .map(|p| (input.tracks[p.agents[0]].id, input.tracks[p.agents[1]].id))
+        .collect();
+    pairs.truncate(8);
+    assert!(!pairs.is_empty(), "no buildable pair");
+    write!(text, "pairs {}", pairs.len()).unwrap();
+    for (a, b) in &pairs {
+        write!(text, " {a} {b}").unwrap();
+    }
+    let ego = input.tracks[input.tracks_to_predict[0]].id;
+    writeln!(text, "\nego {ego}").unwrap();
+
+    let map = HdMap::from_scenario(input);
+    let mut session = Session::new(predictor, &map, SessionOptions::default()).unwrap();
+    for f in &frames[..=10] {
+        session.observe(f).unwrap();
+    }
+    let out = session.predict(&pairs).unwrap();
+    assert!(
+        out.pairs.iter().all(|p| p.fallback().is_none()),
+        "the Rust session fell back"
+    );
+    write_expected(&mut text, "expect_pairs", &out);
+    let around = session
+        .predict_around(ego, &AroundPolicy::default())
+        .unwrap();
+    assert!(!around.pairs.is_empty(), "no pair around the ego");
+    write_expected(&mut text, "expect_around", &around);
+    session.set_deadline(Some(std::time::Duration::ZERO));
+    write_expected(
+        &mut text,
+        "expect_deadline",
+        &session.predict(&pairs).unwrap(),
+    );
+    text.push_str("end\n");
+    text
+}
+
+/// The session files of the shared WOMD scenario in `dir`: the frames and the Rust
+/// `Session`'s results (`session.txt`) and the map as `ScenarioInput` JSON (`map.json`, the
+/// form `jam map` writes). Returns (tfrecord, map.json, session.txt).
+fn womd_session_files(
+    dir: &Path,
+) -> Option<(std::path::PathBuf, std::path::PathBuf, std::path::PathBuf)> {
+    let tf = fixture("womd/womd_scenario_input.tfrecord")?;
+    let input = jam_core::womd::read_scenarios(&tf)
+        .unwrap()
+        .next()
+        .unwrap()
+        .unwrap();
+    let json = dir.join("map.json");
+    let map = jam_core::scene::HdMap::from_scenario(&input).into_scenario(&input.scenario_id);
+    std::fs::write(&json, serde_json::to_string(&map).unwrap()).unwrap();
+    let file = dir.join("session.txt");
+    std::fs::write(&file, session_text(&input)).unwrap();
+    Some((tf, json, file))
+}
+
+/// A replay of the shared WOMD scenario through `jam_session_*` (maps from the `.tfrecord` and
+/// from `ScenarioInput` JSON) against the Rust `Session`, bit for bit, at step 10: the pairs,
+/// the pairs around an ego, a zero deadline, the pairs again without it.
+#[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
+fn c_session_womd_replay() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some((tf, json, file)) = womd_session_files(dir.path()) else {
+        return;
+    };
+    let exe = build_c("session", &["session.c"], Link::Static, &[], dir.path());
+    run(
+        &exe,
+        &[
+            OsStr::new("womd"),
+            os(&shipped_weights()),
+            os(&tf),
+            os(&json),
+            os(&file),
+        ],
+        &[],
+        &[],
+    );
+}
+
+/// The session on the demo scenario's `JamScenario` map against `jam_predict_batch`, fallback
+/// reasons and points, and misuse (`tests/c/session.c demo`); also under AddressSanitizer.
+#[test]
+fn c_session_demo_and_misuse() {
+    let dir = tempfile::tempdir().unwrap();
+    let exe = build_c("session", &["session.c"], Link::Static, &[], dir.path());
+    run(
+        &exe,
+        &[OsStr::new("demo"), os(&shipped_weights())],
+        &[],
+        &[],
+    );
+    let flags = ["-fsanitize=address", "-fno-omit-frame-pointer"];
+    let asan = build_c(
+        "session-asan",
+        &["session.c"],
+        Link::Static,
+        &flags,
+        dir.path(),
+    );
+    run(
+        &asan,
+        &[OsStr::new("demo"), os(&shipped_weights())],
+        &[],
+        &[(
+            "ASAN_OPTIONS",
+            "detect_leaks=1:abort_on_error=0:exitcode=23",
+        )],
+    );
+}
+
+/// The same WOMD replay through the C++ wrapper's `jam::Session` (`tests/c/session.cpp`).
+#[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
+fn cxx_session_womd_replay() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some((tf, _json, file)) = womd_session_files(dir.path()) else {
+        return;
+    };
+    let exe = build_cxx("session-cxx", "session.cpp", Link::Static, dir.path());
+    run(
+        &exe,
+        &[os(&shipped_weights()), os(&tf), os(&file)],
+        &[],
+        &[],
+    );
+}

@@ -117,6 +117,47 @@ void add_demo_dynamic(JamScenario *scenario) {
     MUST(jam_scenario_add_traffic_signal(scenario, 3, JAM_SIGNAL_STOP, global_point(16.0, 0.0)));
 }
 
+void demo_frame(int t, JamObject *objects, size_t *n) {
+    static const long long ids[DEMO_NUM_TRACKS] = {DEMO_EGO,    DEMO_CROSSING, DEMO_PEDESTRIAN,
+                                                   DEMO_PARKED, DEMO_CYCLIST,  DEMO_LOST};
+    static const int types[DEMO_NUM_TRACKS] = {JAM_OBJECT_VEHICLE,    JAM_OBJECT_VEHICLE,
+                                               JAM_OBJECT_PEDESTRIAN, JAM_OBJECT_VEHICLE,
+                                               JAM_OBJECT_CYCLIST,    JAM_OBJECT_VEHICLE};
+    size_t i;
+    *n = 0;
+    for (i = 0; i < DEMO_NUM_TRACKS; i++) {
+        JamTrackState states[JAM_HISTORY_STEPS];
+        JamTrackState s;
+        JamObject *o;
+        demo_track_states(ids[i], states);
+        s = states[t];
+        if (!s.valid) {
+            continue;
+        }
+        o = &objects[(*n)++];
+        o->id = ids[i];
+        o->object_type = types[i];
+        o->x = s.x;
+        o->y = s.y;
+        o->z = s.z;
+        o->heading = s.heading;
+        o->vx = s.vx;
+        o->vy = s.vy;
+        o->length = s.length;
+        o->width = s.width;
+        o->height = s.height;
+    }
+}
+
+void demo_signals(JamSignal *out) {
+    out[0].lane_id = 1;
+    out[0].state = JAM_SIGNAL_GO;
+    out[0].stop_point = global_point(0.0, 0.0);
+    out[1].lane_id = 3;
+    out[1].state = JAM_SIGNAL_STOP;
+    out[1].stop_point = global_point(16.0, 0.0);
+}
+
 void add_demo_scenario(JamScenario *scenario) {
     JamMapPoint l1[121], l2[121], l3[121], l4[121], l5[51], l7[241], yellow[121], edge[121];
     JamMapPoint crosswalk[4];
@@ -646,4 +687,271 @@ void free_scenario_file(ScenarioFile *file) {
     free(file->map_lanes.data);
     free(file->map_crosswalks.data);
     memset(file, 0, sizeof *file);
+}
+
+/* ---- Session files ------------------------------------------------------------------- */
+
+static unsigned int *read_bits(FILE *f, size_t n) {
+    size_t i;
+    unsigned int *out = (unsigned int *)calloc(n ? n : 1, sizeof *out);
+    if (out == NULL) {
+        return NULL;
+    }
+    for (i = 0; i < n; i++) {
+        if (fscanf(f, "%u", &out[i]) != 1) {
+            free(out);
+            return NULL;
+        }
+    }
+    return out;
+}
+
+static int read_expected(FILE *f, ExpectedSet *set) {
+    size_t n, i, r, k;
+    if (fscanf(f, "%zu", &n) != 1) {
+        return 1;
+    }
+    set->len = n;
+    set->pairs = (ExpectedPair *)calloc(n ? n : 1, sizeof *set->pairs);
+    if (set->pairs == NULL) {
+        return 1;
+    }
+    for (i = 0; i < n; i++) {
+        ExpectedPair *e = &set->pairs[i];
+        char word[16];
+        if (fscanf(f, "%15s %lld %lld %d", word, &e->ids[0], &e->ids[1], &e->predicted) != 4 ||
+            strcmp(word, "pair") != 0) {
+            return 1;
+        }
+        if (e->predicted) {
+            if (fscanf(f, "%llu %llu %llu %zu", &e->pose[0], &e->pose[1], &e->pose[2],
+                       &e->num_modes) != 4) {
+                return 1;
+            }
+            e->probability = (unsigned int *)calloc(e->num_modes + 1, sizeof(unsigned int));
+            e->index = (size_t *)calloc(e->num_modes + 1, sizeof(size_t));
+            if (e->probability == NULL || e->index == NULL) {
+                return 1;
+            }
+            for (k = 0; k < e->num_modes; k++) {
+                if (fscanf(f, "%u %zu", &e->probability[k], &e->index[k]) != 2) {
+                    return 1;
+                }
+            }
+            for (r = 0; r < 4; r++) {
+                if (fscanf(f, "%zu", &e->raw_len[r]) != 1 ||
+                    (e->raw[r] = read_bits(f, e->raw_len[r])) == NULL) {
+                    return 1;
+                }
+            }
+        } else {
+            if (fscanf(f, "%d %zu", &e->fallback, &e->num_steps) != 2 ||
+                (e->points = read_bits(f, 2 * e->num_steps * 4)) == NULL) {
+                return 1;
+            }
+        }
+    }
+    return 0;
+}
+
+int read_session_file(const char *path, SessionFile *out) {
+    char word[32];
+    int ok = 1;
+    FILE *f = fopen(path, "r");
+    memset(out, 0, sizeof *out);
+    if (f == NULL) {
+        return 1;
+    }
+    while (ok && fscanf(f, "%31s", word) == 1) {
+        if (strcmp(word, "frame") == 0) {
+            SessionFrame *grown = (SessionFrame *)realloc(
+                out->frames, (out->num_frames + 1) * sizeof *out->frames);
+            SessionFrame *fr;
+            size_t i;
+            ok = grown != NULL;
+            if (!ok) {
+                break;
+            }
+            out->frames = grown;
+            fr = &out->frames[out->num_frames++];
+            memset(fr, 0, sizeof *fr);
+            ok = fscanf(f, "%lf %zu %zu", &fr->time, &fr->num_objects, &fr->num_signals) == 3;
+            if (!ok) {
+                break;
+            }
+            fr->objects = (JamObject *)calloc(fr->num_objects + 1, sizeof *fr->objects);
+            fr->signals = (JamSignal *)calloc(fr->num_signals + 1, sizeof *fr->signals);
+            ok = fr->objects != NULL && fr->signals != NULL;
+            for (i = 0; ok && i < fr->num_objects; i++) {
+                JamObject *o = &fr->objects[i];
+                long long id;
+                ok = fscanf(f, "%lld %d %lf %lf %lf %lf %lf %lf %lf %lf %lf", &id,
+                            &o->object_type, &o->x, &o->y, &o->z, &o->heading, &o->vx, &o->vy,
+                            &o->length, &o->width, &o->height) == 11;
+                o->id = id;
+            }
+            for (i = 0; ok && i < fr->num_signals; i++) {
+                JamSignal *s = &fr->signals[i];
+                long long lane;
+                ok = fscanf(f, "%lld %d %lf %lf %lf", &lane, &s->state, &s->stop_point.x,
+                            &s->stop_point.y, &s->stop_point.z) == 5;
+                s->lane_id = lane;
+            }
+        } else if (strcmp(word, "pairs") == 0) {
+            size_t i;
+            ok = fscanf(f, "%zu", &out->num_pairs) == 1;
+            out->pairs = (long long *)calloc(2 * out->num_pairs + 1, sizeof(long long));
+            ok = ok && out->pairs != NULL;
+            for (i = 0; ok && i < 2 * out->num_pairs; i++) {
+                ok = fscanf(f, "%lld", &out->pairs[i]) == 1;
+            }
+        } else if (strcmp(word, "ego") == 0) {
+            ok = fscanf(f, "%lld", &out->ego) == 1;
+        } else if (strcmp(word, "expect_pairs") == 0) {
+            ok = read_expected(f, &out->expect_pairs) == 0;
+        } else if (strcmp(word, "expect_around") == 0) {
+            ok = read_expected(f, &out->expect_around) == 0;
+        } else if (strcmp(word, "expect_deadline") == 0) {
+            ok = read_expected(f, &out->expect_deadline) == 0;
+        } else if (strcmp(word, "end") == 0) {
+            break;
+        } else {
+            fprintf(stderr, "%s: unknown record %s\n", path, word);
+            ok = 0;
+        }
+    }
+    fclose(f);
+    return ok ? 0 : 1;
+}
+
+static void free_expected(ExpectedSet *set) {
+    size_t i, r;
+    for (i = 0; i < set->len; i++) {
+        ExpectedPair *e = &set->pairs[i];
+        free(e->probability);
+        free(e->index);
+        for (r = 0; r < 4; r++) {
+            free(e->raw[r]);
+        }
+        free(e->points);
+    }
+    free(set->pairs);
+    set->pairs = NULL;
+    set->len = 0;
+}
+
+void free_session_file(SessionFile *file) {
+    size_t i;
+    for (i = 0; i < file->num_frames; i++) {
+        free(file->frames[i].objects);
+        free(file->frames[i].signals);
+    }
+    free(file->frames);
+    free(file->pairs);
+    free_expected(&file->expect_pairs);
+    free_expected(&file->expect_around);
+    free_expected(&file->expect_deadline);
+    memset(file, 0, sizeof *file);
+}
+
+static unsigned int float_bits(float v) {
+    unsigned int b;
+    memcpy(&b, &v, sizeof b);
+    return b;
+}
+
+/* Differences between `n` floats and their expected bit patterns. */
+static size_t bit_differences(const float *got, const unsigned int *want, size_t n) {
+    size_t i, d = 0;
+    for (i = 0; i < n; i++) {
+        d += float_bits(got[i]) != want[i];
+    }
+    return d;
+}
+
+int compare_session_result(const JamSessionResult *result, const ExpectedSet *expected,
+                           const char *what) {
+    JamSessionResultInfo info;
+    size_t i, k, a, t;
+    int before = test_failures;
+    MUST(jam_session_result_info(result, &info));
+    CHECK(info.num_pairs == expected->len, "%s: %zu pairs, expected %zu", what, info.num_pairs,
+          expected->len);
+    for (i = 0; i < info.num_pairs && i < expected->len; i++) {
+        const ExpectedPair *e = &expected->pairs[i];
+        JamSessionPair p;
+        MUST(jam_session_result_pair(result, i, &p));
+        CHECK(p.track_ids[0] == e->ids[0] && p.track_ids[1] == e->ids[1],
+              "%s: pair %zu is (%lld, %lld), expected (%lld, %lld)", what, i,
+              (long long)p.track_ids[0], (long long)p.track_ids[1], e->ids[0], e->ids[1]);
+        CHECK((int)p.predicted == e->predicted, "%s: pair %zu predicted %d, expected %d (%s)",
+              what, i, (int)p.predicted, e->predicted, p.reason);
+        if (p.predicted != (e->predicted != 0)) {
+            continue;
+        }
+        if (e->predicted) {
+            JamResultInfo ri;
+            JamRawOutputs raw;
+            const float *arrays[4];
+            size_t lens[4];
+            unsigned long long pose[3];
+            CHECK(p.result != NULL && p.fallback == JAM_FALLBACK_NONE && p.reason[0] == '\0' &&
+                      p.num_steps == 0 && p.fallback_agents[0] == NULL,
+                  "%s: pair %zu: a predicted pair's fallback fields", what, i);
+            MUST(jam_result_info(p.result, &ri));
+            CHECK(ri.has_track_ids && ri.track_ids[0] == p.track_ids[0] &&
+                      ri.track_ids[1] == p.track_ids[1],
+                  "%s: pair %zu: the result's track ids", what, i);
+            memcpy(&pose[0], &ri.pose.x, 8);
+            memcpy(&pose[1], &ri.pose.y, 8);
+            memcpy(&pose[2], &ri.pose.heading, 8);
+            CHECK(ri.has_pose && pose[0] == e->pose[0] && pose[1] == e->pose[1] &&
+                      pose[2] == e->pose[2],
+                  "%s: pair %zu: pose (%.17g, %.17g, %.17g)", what, i, ri.pose.x, ri.pose.y,
+                  ri.pose.heading);
+            CHECK(ri.num_modes == e->num_modes, "%s: pair %zu: %zu modes, expected %zu", what, i,
+                  ri.num_modes, e->num_modes);
+            for (k = 0; k < ri.num_modes && k < e->num_modes; k++) {
+                JamMode m;
+                MUST(jam_result_mode(p.result, k, &m));
+                CHECK(float_bits(m.probability) == e->probability[k] && m.index == e->index[k],
+                      "%s: pair %zu, mode %zu: p = %.9g (index %zu)", what, i, k,
+                      (double)m.probability, m.index);
+            }
+            MUST(jam_result_raw(p.result, &raw));
+            arrays[0] = raw.marginal_interactions;
+            lens[0] = raw.marginal_interactions_len;
+            arrays[1] = raw.marginal_scores;
+            lens[1] = raw.marginal_scores_len;
+            arrays[2] = raw.joint_interactions;
+            lens[2] = raw.joint_interactions_len;
+            arrays[3] = raw.joint_scores;
+            lens[3] = raw.joint_scores_len;
+            for (k = 0; k < 4; k++) {
+                CHECK(lens[k] == e->raw_len[k] &&
+                          bit_differences(arrays[k], e->raw[k], lens[k]) == 0,
+                      "%s: pair %zu: raw array %zu differs (%zu values, expected %zu)", what, i,
+                      k, lens[k], e->raw_len[k]);
+            }
+        } else {
+            CHECK(p.result == NULL && (int)p.fallback == e->fallback && p.reason[0] != '\0',
+                  "%s: pair %zu: fallback %d (%s), expected %d", what, i, (int)p.fallback,
+                  p.reason, e->fallback);
+            CHECK(p.num_steps == e->num_steps, "%s: pair %zu: %zu fallback steps", what, i,
+                  p.num_steps);
+            for (a = 0; a < 2 && p.num_steps == e->num_steps; a++) {
+                size_t d = 0;
+                for (t = 0; t < p.num_steps; t++) {
+                    const JamPoint *q = &p.fallback_agents[a][t];
+                    const unsigned int *w = &e->points[(a * p.num_steps + t) * 4];
+                    d += float_bits((float)q->x) != w[0] || float_bits((float)q->y) != w[1] ||
+                         float_bits(q->heading) != w[2] || float_bits(q->speed) != w[3] ||
+                         q->sigma_x != 0.0f || q->sigma_y != 0.0f;
+                }
+                CHECK(d == 0, "%s: pair %zu, agent %zu: %zu fallback points differ", what, i, a,
+                      d);
+            }
+        }
+    }
+    return test_failures - before;
 }

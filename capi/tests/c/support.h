@@ -67,6 +67,17 @@ void add_demo_dynamic(JamScenario *scenario);
 /* The demo's tracks' states: `out` receives JAM_HISTORY_STEPS states of track `id`. */
 void demo_track_states(long long id, JamTrackState *out);
 
+/* Tracks in the demo. */
+#define DEMO_NUM_TRACKS 6
+
+/* The demo as a tracker frame at step `t` (0..10, time 0.1 t s): the tracks valid then, in the
+ * order add_demo_dynamic adds them; `*n` receives their number (at most DEMO_NUM_TRACKS). */
+void demo_frame(int t, JamObject *objects, size_t *n);
+
+/* The demo's two traffic-signal states (those add_demo_dynamic adds). */
+#define DEMO_NUM_SIGNALS 2
+void demo_signals(JamSignal *out);
+
 /* 1 when two results hold the same numbers bit for bit, else 0 (and prints the first
  * difference, prefixed by `what`). */
 int results_identical(const JamResult *a, const JamResult *b, const char *what);
@@ -101,6 +112,59 @@ typedef struct ScenarioFile {
  * `scenario` through the public add-functions. 0 on success. */
 int read_scenario_file(const char *path, JamScenario *scenario, ScenarioFile *out);
 void free_scenario_file(ScenarioFile *file);
+
+/* ---- Session files: tracker frames and the Rust session's results (written by c_api.rs) */
+
+/* One pair as the Rust Session gave it: float32 values as their bit patterns. */
+typedef struct ExpectedPair {
+    long long ids[2];
+    int predicted;
+    /* Predicted: the pose (float64 bits), the modes by rank, the four raw arrays. */
+    unsigned long long pose[3];
+    size_t num_modes;
+    unsigned int *probability; /* [num_modes] */
+    size_t *index;             /* [num_modes] */
+    size_t raw_len[4];         /* marginal_interactions, marginal_scores, joint_interactions, */
+    unsigned int *raw[4];      /* joint_scores */
+    /* Fallbacks: the reason code and per agent num_steps points (x, y, heading, speed). */
+    int fallback;
+    size_t num_steps;
+    unsigned int *points; /* [2][num_steps][4] */
+} ExpectedPair;
+
+typedef struct ExpectedSet {
+    size_t len;
+    ExpectedPair *pairs;
+} ExpectedSet;
+
+typedef struct SessionFrame {
+    double time;
+    size_t num_objects;
+    JamObject *objects;
+    size_t num_signals;
+    JamSignal *signals;
+} SessionFrame;
+
+typedef struct SessionFile {
+    size_t num_frames;
+    SessionFrame *frames;
+    size_t num_pairs;
+    long long *pairs; /* [num_pairs][2] */
+    long long ego;
+    ExpectedSet expect_pairs;    /* predict(pairs) after the last frame */
+    ExpectedSet expect_around;   /* predict_around(ego, defaults) */
+    ExpectedSet expect_deadline; /* predict(pairs) with a zero deadline */
+} SessionFile;
+
+/* Reads a session file; 0 on success. */
+int read_session_file(const char *path, SessionFile *out);
+void free_session_file(SessionFile *file);
+
+/* The number of differences (each reported with CHECK) between a session result and the
+ * expected pairs: ids, predicted or not, pose, mode probabilities and indices, raw outputs;
+ * fallback reasons and points. Bit for bit. */
+int compare_session_result(const JamSessionResult *result, const ExpectedSet *expected,
+                           const char *what);
 
 #ifdef __cplusplus
 }
