@@ -6,6 +6,7 @@ mod arrays;
 mod errors;
 mod metrics;
 mod predictor;
+mod session;
 mod submit;
 mod womd;
 
@@ -22,6 +23,7 @@ pub(crate) fn lock<T>(m: &Mutex<T>) -> MutexGuard<'_, T> {
 fn _jam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<predictor::PyPredictor>()?;
+    m.add_class::<session::PySession>()?;
     m.add_class::<womd::PyScenario>()?;
     m.add_class::<womd::PyTrack>()?;
     m.add_class::<womd::ScenarioIterator>()?;

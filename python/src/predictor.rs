@@ -10,6 +10,7 @@ use jam::{JointModes, PredictorOptions, Scene, SceneArrays, SceneMeta};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyMapping};
 use std::path::PathBuf;
+use std::sync::Arc;
 
 /// The four model inputs, each with its per-scene shape.
 const INPUTS: [(&str, &[usize]); 4] = [
@@ -28,7 +29,7 @@ const INPUTS: [(&str, &[usize]); 4] = [
 /// reproducing the reference model, and releases the GIL while predicting.
 #[pyclass(module = "jam", name = "Predictor", frozen)]
 pub struct PyPredictor {
-    inner: jam::Predictor,
+    inner: Arc<jam::Predictor>,
     weights_path: PathBuf,
 }
 
@@ -163,6 +164,11 @@ impl PyPredictor {
     pub(crate) fn inner(&self) -> &jam::Predictor {
         &self.inner
     }
+
+    /// The loaded predictor, shared (sessions hold it).
+    pub(crate) fn shared(&self) -> Arc<jam::Predictor> {
+        Arc::clone(&self.inner)
+    }
 }
 
 #[pymethods]
@@ -174,7 +180,7 @@ impl PyPredictor {
             .detach(move || jam::Predictor::load_with(&path, &PredictorOptions::default()))
             .py(py)?;
         Ok(PyPredictor {
-            inner,
+            inner: Arc::new(inner),
             weights_path,
         })
     }

@@ -97,6 +97,16 @@ impl PyScenario {
         Ok(d)
     }
 
+    /// The scenario as the frames a tracker would have reported (`jam.Session.observe`'s
+    /// arguments): one dict per step, `time` = 0.1·step s, `objects` (the tracks valid at that
+    /// step, in track order) and `signals` (the step's traffic-signal states).
+    fn frames<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        jam::session::scenario_frames(&self.input)
+            .iter()
+            .map(|f| crate::session::frame_dict(py, f))
+            .collect()
+    }
+
     fn __len__(&self) -> usize {
         self.input.tracks.len()
     }
@@ -109,6 +119,13 @@ impl PyScenario {
             self.input.tracks_to_predict,
             self.input.objects_of_interest
         )
+    }
+}
+
+impl PyScenario {
+    /// The decoded scenario.
+    pub(crate) fn input(&self) -> &ScenarioInput {
+        &self.input
     }
 }
 

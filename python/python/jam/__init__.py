@@ -2,6 +2,8 @@
 Waymo's interaction-prediction metrics, in Rust, without TensorFlow.
 
 - `jam.Predictor`: reference weights in, the reference model's output arrays out.
+- `jam.Session`: the 10 Hz loop: tracker frames in, the pairs around an ego predicted within
+  a deadline out (constant-velocity fallbacks with reasons), on an HD map indexed once.
 - `jam.womd`: Scenario TFRecords (streamed, CRC-checked) and the reference preprocessing's
   per-pair arrays, identical to its `.npz` files.
 - `jam.metrics`: a drop-in for Waymo's `py_metrics_ops.motion_metrics`, plus soft mAP and an
@@ -21,10 +23,11 @@ from jam._errors import (
     PredictionError,
     WeightsError,
 )
-from jam._jam import Predictor, __version__, submit, submit_check
+from jam._jam import Predictor, Session, __version__, submit, submit_check
 
 __all__ = [
     "Predictor",
+    "Session",
     "submit",
     "submit_check",
     "metrics",

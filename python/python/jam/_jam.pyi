@@ -58,6 +58,103 @@ class Predictor:
         """
     def __repr__(self) -> str: ...
 
+class Session:
+    """The 10 Hz loop: tracker frames in, predictions within a deadline out.
+
+    `Session(predictor, map, *, deadline_ms=None, max_batch=8, min_history_steps=2)`: `map`
+    is a `jam.womd.Scenario` (its map part: lanes, road lines and edges, crosswalks, stop
+    signs) or the path of a map file: `.json` holding a `ScenarioInput` (what `jam map`
+    writes) or an `HdMap`, or a WOMD `.tfrecord` (its first scenario's map). The map is
+    checked and indexed once, here; any number of sessions may share one predictor.
+
+    The first frame starts a 10 Hz grid; each later frame must lie within 20 ms of a later
+    grid step (steps without a frame are unobserved). Agents keep their last 11 steps and are
+    dropped after 1.1 s unobserved. Pairs whose agent is not observed now or was observed at
+    fewer than `min_history_steps` steps, whose scene cannot be built, or that would not
+    finish within `deadline_ms`, are constant-velocity fallbacks with the reason.
+
+    `predict`, `predict_around` and `warm_up` release the GIL. One thread should drive a
+    session (calls from several threads are serialised).
+    """
+
+    def __init__(
+        self,
+        predictor: Predictor,
+        map: Union[PathLike, "Scenario"],
+        *,
+        deadline_ms: Optional[float] = None,
+        max_batch: int = 8,
+        min_history_steps: int = 2,
+    ) -> None: ...
+    def observe(
+        self,
+        time: float,
+        objects: Sequence[Dict[str, Any]],
+        signals: Optional[Sequence[Dict[str, Any]]] = None,
+    ) -> Dict[str, int]:
+        """Takes one tracker frame at `time` (s, any epoch, increasing).
+
+        `objects`: a list of dicts, one per tracked object in the map's global frame, with
+        the keys `id` (int, stable across frames, once per frame), `object_type` (WOMD: 0
+        unset, 1 vehicle, 2 pedestrian, 3 cyclist, 4 other), `x`, `y` (m, float64), `z`
+        (optional, default 0), `heading` (rad), `vx`, `vy` (m/s), `length`, `width`,
+        `height` (m); the last six are read as float32. Other keys are refused.
+        `signals`: None, or a list of dicts with `lane` (lane id), `state` (WOMD 0..8) and
+        `stop_point` ((x, y) or (x, y, z)).
+
+        Returns `{"step", "missed_steps", "agents", "dropped"}`. A refused frame (time not
+        finite, not after the previous one, off the grid or on the previous step; an id
+        twice; a non-finite number; a type or state out of range; a bad key) raises
+        `jam.InvalidInputError` and leaves the session unchanged.
+        """
+    def predict(self, pairs: Sequence[Tuple[int, int]]) -> Dict[str, Any]:
+        """Predicts `pairs` ((track id of agent 0, of agent 1), priority order) from the
+        latest frame; pairs run in batches of `max_batch`.
+
+        Returns `{"time", "step", "timing": {"scenes_ms", "network_ms", "total_ms"},
+        "pairs": [...]}`, one dict per pair in the order asked for:
+
+        - `track_ids` (a, b); `predicted` (bool); `fallback`: None, or "deadline",
+          "short_history", "no_current_state", "scene"; `reason`: None or its text;
+        - `probabilities` float32 [K] (most probable first), `mode_index` int64 [K] (each
+          mode's index in the network output), `trajectories` float64 [K, 2, T, 6] (per mode
+          and agent, T points 0.1 s apart from 0.1 s after now: x, y, heading, speed,
+          sigma_x, sigma_y in the global frame);
+        - predicted pairs also: `joint_probs` float32 [K] in network order (as
+          `Predictor.predict`), `raw` (`marginal_interactions` [2, M, T, 4],
+          `marginal_scores` [2, M], `joint_interactions` [2, K, T, 4], `joint_scores`
+          [2, K], scene frame, float32: the arrays `Predictor.predict` returns for this
+          pair), `pose` (x, y, heading of the scene frame);
+        - fallbacks: one mode of probability 1, the constant-velocity extrapolation of each
+          agent's last observation (sigmas 0); `joint_probs`, `raw`, `pose` are None.
+
+        Errors (`jam.InvalidInputError`): no frame yet, an id not held, a pair of an agent
+        with itself, more than 256 pairs.
+        """
+    def predict_around(
+        self, ego: int, k: int = 4, max_distance: float = 60.0, horizon: float = 8.0
+    ) -> Dict[str, Any]:
+        """Predicts the ego (agent 0 of each pair) with its `k` most relevant partners: the
+        agents observed now within `max_distance` m, ranked by their closest approach to the
+        ego over `horizon` s at constant velocities (ties: nearer now, then lower id). As
+        `predict`; also raises for an ego not observed now."""
+    def pairs_around(
+        self, ego: int, k: int = 4, max_distance: float = 60.0, horizon: float = 8.0
+    ) -> List[Tuple[int, int]]:
+        """The pairs `predict_around` would predict, most relevant first."""
+    def warm_up(self) -> float:
+        """Runs one synthetic pair to measure the cost per pair before the first frame's
+        deadline; returns the milliseconds it took."""
+    @property
+    def deadline_ms(self) -> Optional[float]:
+        """The time budget of each predict call (ms), or None; settable (>= 0 or None)."""
+    @deadline_ms.setter
+    def deadline_ms(self, value: Optional[float]) -> None: ...
+    @property
+    def now(self) -> Optional[Tuple[float, int]]:
+        """(time, grid step) of the latest frame, None before the first."""
+    def __repr__(self) -> str: ...
+
 class Track:
     """One track of a `Scenario`."""
 
@@ -97,6 +194,11 @@ class Scenario:
         scenario (add a batch axis): `ground_truth_trajectory` float32 [A, T, 7] (x, y,
         length, width, heading, velocity x, y), `ground_truth_is_valid` bool [A, T],
         `object_type` int64 [A], `object_id` int64 [A]. Agent a is `tracks[a]`."""
+    def frames(self) -> List[Dict[str, Any]]:
+        """The scenario as the frames a tracker would have reported, `jam.Session.observe`'s
+        arguments: per step a dict with `time` (0.1 * step s), `objects` (the tracks valid
+        at that step, in track order, as `observe`'s object dicts) and `signals` (the step's
+        traffic-signal states as `observe`'s signal dicts)."""
     def __len__(self) -> int: ...
 
 class ScenarioIterator(Iterator[Scenario]):

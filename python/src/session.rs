@@ -1,0 +1,518 @@
+//! `jam.Session`: the crate's 10 Hz loop (`jam::session`) for Python — tracker frames in,
+//! predictions within a deadline out, on an HD map indexed once.
+
+use crate::arrays::output;
+use crate::errors::{IntoPy, invalid};
+use crate::lock;
+use crate::predictor::PyPredictor;
+use crate::womd::PyScenario;
+use jam::scene::HdMap;
+use jam::scene::input::{MapPoint, TrafficSignal};
+use jam::session::{
+    AroundPolicy, FallbackReason, Frame, FramePrediction, Object, PairOutcome, PairResult,
+    Session, SessionOptions,
+};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+use std::path::PathBuf;
+use std::sync::Mutex;
+use std::time::Duration;
+
+/// The keys of an object dict: (name, required).
+const OBJECT_KEYS: [(&str, bool); 11] = [
+    ("id", true),
+    ("object_type", true),
+    ("x", true),
+    ("y", true),
+    ("z", false),
+    ("heading", true),
+    ("vx", true),
+    ("vy", true),
+    ("length", true),
+    ("width", true),
+    ("height", true),
+];
+
+/// The keys of a signal dict.
+const SIGNAL_KEYS: [&str; 3] = ["lane", "state", "stop_point"];
+
+/// A tracker session on an HD map: `jam.Session(predictor, map, *, deadline_ms=None,
+/// max_batch=8, min_history_steps=2)`. The map is a `jam.womd.Scenario` (its map part) or the
+/// path of a map file (`ScenarioInput` / `HdMap` JSON, or a WOMD `.tfrecord`: its first
+/// scenario's map); it is checked and indexed once here. A session is meant to be driven by
+/// one thread (calls from several are serialised); any number of sessions may share one
+/// predictor. `predict` and `predict_around` release the GIL.
+#[pyclass(module = "jam", name = "Session", frozen)]
+pub struct PySession {
+    inner: Mutex<Session>,
+}
+
+/// A deadline in milliseconds: None is none; negative, NaN, infinite or too large is an
+/// error.
+fn deadline(py: Python<'_>, ms: Option<f64>) -> PyResult<Option<Duration>> {
+    let Some(ms) = ms else {
+        return Ok(None);
+    };
+    if !ms.is_finite() || ms < 0.0 {
+        return Err(invalid(
+            py,
+            format!("deadline_ms {ms} is not a finite number >= 0 (None: no deadline)"),
+        ));
+    }
+    Duration::try_from_secs_f64(ms / 1000.0)
+        .map(Some)
+        .map_err(|_| invalid(py, format!("deadline_ms {ms} is too large")))
+}
+
+/// `value[key]` of an object or signal dict, converted; errors name the item and the key.
+fn field<'py, T: for<'a> FromPyObject<'a, 'py>>(
+    d: &Bound<'py, PyDict>,
+    key: &str,
+    what: &dyn Fn() -> String,
+) -> PyResult<Option<T>> {
+    match d.get_item(key)? {
+        None => Ok(None),
+        Some(v) => v.extract::<T>().map(Some).map_err(|_| {
+            invalid(
+                d.py(),
+                format!(
+                    "{}: `{key}` is {}, not a {}",
+                    what(),
+                    v.get_type()
+                        .name()
+                        .map_or_else(|_| "?".into(), |n| n.to_string()),
+                    std::any::type_name::<T>()
+                ),
+            )
+        }),
+    }
+}
+
+fn required<'py, T: for<'a> FromPyObject<'a, 'py>>(
+    d: &Bound<'py, PyDict>,
+    key: &str,
+    what: &dyn Fn() -> String,
+) -> PyResult<T> {
+    field(d, key, what)?
+        .ok_or_else(|| invalid(d.py(), format!("{}: the key `{key}` is missing", what())))
+}
+
+/// Refuses keys outside `allowed` (a typo would otherwise be a silently missing field).
+fn check_keys(d: &Bound<'_, PyDict>, allowed: &[&str], what: &dyn Fn() -> String) -> PyResult<()> {
+    for key in d.keys() {
+        let name: String = key.str()?.extract()?;
+        if !allowed.contains(&name.as_str()) {
+            return Err(invalid(
+                d.py(),
+                format!(
+                    "{}: unknown key `{name}` (the keys are {})",
+                    what(),
+                    allowed.join(", ")
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+fn dict_items<'py>(
+    items: &Bound<'py, PyAny>,
+    what: &str,
+) -> PyResult<Vec<Bound<'py, PyDict>>> {
+    let py = items.py();
+    let iter = items.try_iter().map_err(|_| {
+        invalid(
+            py,
+            format!("{what}: expected a list of dicts, not {}", type_label(items)),
+        )
+    })?;
+    iter.enumerate()
+        .map(|(i, item)| {
+            let item = item?;
+            item.cast_into::<PyDict>().map_err(|e| {
+                invalid(
+                    py,
+                    format!(
+                        "{what}[{i}]: expected a dict, not {}",
+                        type_label(&e.into_inner())
+                    ),
+                )
+            })
+        })
+        .collect()
+}
+
+fn type_label(v: &Bound<'_, PyAny>) -> String {
+    v.get_type()
+        .name()
+        .map_or_else(|_| "?".into(), |n| n.to_string())
+}
+
+/// The frame of `observe`'s arguments.
+fn read_frame(
+    time: f64,
+    objects: &Bound<'_, PyAny>,
+    signals: Option<&Bound<'_, PyAny>>,
+) -> PyResult<Frame> {
+    let keys: Vec<&str> = OBJECT_KEYS.iter().map(|k| k.0).collect();
+    let mut frame = Frame {
+        time,
+        objects: Vec::new(),
+        signals: Vec::new(),
+    };
+    for (i, d) in dict_items(objects, "objects")?.iter().enumerate() {
+        let what = || format!("objects[{i}]");
+        check_keys(d, &keys, &what)?;
+        let f32_of = |key: &str| -> PyResult<f32> { Ok(required::<f64>(d, key, &what)? as f32) };
+        frame.objects.push(Object {
+            id: required(d, "id", &what)?,
+            object_type: required(d, "object_type", &what)?,
+            x: required(d, "x", &what)?,
+            y: required(d, "y", &what)?,
+            z: field(d, "z", &what)?.unwrap_or(0.0),
+            heading: f32_of("heading")?,
+            vx: f32_of("vx")?,
+            vy: f32_of("vy")?,
+            length: f32_of("length")?,
+            width: f32_of("width")?,
+            height: f32_of("height")?,
+        });
+    }
+    if let Some(signals) = signals {
+        for (i, d) in dict_items(signals, "signals")?.iter().enumerate() {
+            let what = || format!("signals[{i}]");
+            check_keys(d, &SIGNAL_KEYS, &what)?;
+            let point: Vec<f64> = required(d, "stop_point", &what)?;
+            if !(2..=3).contains(&point.len()) {
+                return Err(invalid(
+                    d.py(),
+                    format!(
+                        "{}: `stop_point` has {} values, not (x, y) or (x, y, z)",
+                        what(),
+                        point.len()
+                    ),
+                ));
+            }
+            frame.signals.push(TrafficSignal {
+                lane: required(d, "lane", &what)?,
+                state: required(d, "state", &what)?,
+                stop_point: MapPoint {
+                    x: point[0],
+                    y: point[1],
+                    z: point.get(2).copied().unwrap_or(0.0),
+                },
+            });
+        }
+    }
+    Ok(frame)
+}
+
+/// A frame as `observe` takes it (`Scenario.frames()`).
+pub(crate) fn frame_dict<'py>(py: Python<'py>, f: &Frame) -> PyResult<Bound<'py, PyDict>> {
+    let objects = PyList::empty(py);
+    for o in &f.objects {
+        let d = PyDict::new(py);
+        d.set_item("id", o.id)?;
+        d.set_item("object_type", o.object_type)?;
+        d.set_item("x", o.x)?;
+        d.set_item("y", o.y)?;
+        d.set_item("z", o.z)?;
+        d.set_item("heading", f64::from(o.heading))?;
+        d.set_item("vx", f64::from(o.vx))?;
+        d.set_item("vy", f64::from(o.vy))?;
+        d.set_item("length", f64::from(o.length))?;
+        d.set_item("width", f64::from(o.width))?;
+        d.set_item("height", f64::from(o.height))?;
+        objects.append(d)?;
+    }
+    let signals = PyList::empty(py);
+    for s in &f.signals {
+        let d = PyDict::new(py);
+        d.set_item("lane", s.lane)?;
+        d.set_item("state", s.state)?;
+        let p = &s.stop_point;
+        d.set_item("stop_point", (p.x, p.y, p.z))?;
+        signals.append(d)?;
+    }
+    let d = PyDict::new(py);
+    d.set_item("time", f.time)?;
+    d.set_item("objects", objects)?;
+    d.set_item("signals", signals)?;
+    Ok(d)
+}
+
+/// `a` wrapped into [-pi, pi), as the C API's global-frame headings.
+fn wrap_angle(a: f64) -> f64 {
+    use std::f64::consts::PI;
+    (a + PI).rem_euclid(2.0 * PI) - PI
+}
+
+/// One pair's result as a dict (see `PySession::predict`).
+fn pair_dict<'py>(py: Python<'py>, p: PairResult) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("track_ids", (p.track_ids[0], p.track_ids[1]))?;
+    match p.outcome {
+        PairOutcome::Predicted(m) => {
+            let (k, t) = (m.modes.len(), m.raw.future_len);
+            let pose = m.pose;
+            let mut trajectories = Vec::with_capacity(k * 2 * t * 6);
+            for mode in &m.modes {
+                for agent in &mode.agents {
+                    for q in &agent.scene {
+                        let (x, y, heading) = match &pose {
+                            Some(pose) => {
+                                let (x, y) = pose.to_global(f64::from(q.x), f64::from(q.y));
+                                (x, y, wrap_angle(f64::from(q.heading) + pose.heading) as f32)
+                            }
+                            None => (f64::from(q.x), f64::from(q.y), q.heading),
+                        };
+                        trajectories.extend([
+                            x,
+                            y,
+                            f64::from(heading),
+                            f64::from(q.speed),
+                            f64::from(q.std_x),
+                            f64::from(q.std_y),
+                        ]);
+                    }
+                }
+            }
+            let probabilities: Vec<f32> = m.modes.iter().map(|m| m.probability).collect();
+            let index: Vec<i64> = m.modes.iter().map(|m| m.index as i64).collect();
+            let joint_probs = m.probabilities_in_network_order();
+            let r = m.raw;
+            let (mm, km) = (r.marginal_modes, r.joint_modes);
+            let raw = PyDict::new(py);
+            raw.set_item(
+                "marginal_interactions",
+                output(py, r.marginal_interactions, &[2, mm, t, 4])?,
+            )?;
+            raw.set_item("marginal_scores", output(py, r.marginal_scores, &[2, mm])?)?;
+            raw.set_item(
+                "joint_interactions",
+                output(py, r.joint_interactions, &[2, km, t, 4])?,
+            )?;
+            raw.set_item("joint_scores", output(py, r.joint_scores, &[2, km])?)?;
+            d.set_item("predicted", true)?;
+            d.set_item("fallback", py.None())?;
+            d.set_item("reason", py.None())?;
+            d.set_item("probabilities", output(py, probabilities, &[k])?)?;
+            d.set_item("mode_index", output(py, index, &[k])?)?;
+            d.set_item("trajectories", output(py, trajectories, &[k, 2, t, 6])?)?;
+            d.set_item("joint_probs", output(py, joint_probs, &[k])?)?;
+            d.set_item("raw", raw)?;
+            d.set_item("pose", pose.map(|p| (p.x, p.y, p.heading)))?;
+        }
+        PairOutcome::Fallback { reason, agents } => {
+            let t = agents[0].len();
+            let trajectories: Vec<f64> = agents
+                .iter()
+                .flatten()
+                .flat_map(|q| {
+                    [
+                        f64::from(q.x),
+                        f64::from(q.y),
+                        f64::from(q.heading),
+                        f64::from(q.speed),
+                        f64::from(q.std_x),
+                        f64::from(q.std_y),
+                    ]
+                })
+                .collect();
+            let code = match &reason {
+                FallbackReason::Deadline => "deadline",
+                FallbackReason::ShortHistory { .. } => "short_history",
+                FallbackReason::NoCurrentState { .. } => "no_current_state",
+                FallbackReason::Scene { .. } => "scene",
+            };
+            d.set_item("predicted", false)?;
+            d.set_item("fallback", code)?;
+            d.set_item("reason", reason.to_string())?;
+            d.set_item("probabilities", output(py, vec![1f32], &[1])?)?;
+            d.set_item("mode_index", output(py, vec![0i64], &[1])?)?;
+            d.set_item("trajectories", output(py, trajectories, &[1, 2, t, 6])?)?;
+            d.set_item("joint_probs", py.None())?;
+            d.set_item("raw", py.None())?;
+            d.set_item("pose", py.None())?;
+        }
+    }
+    Ok(d)
+}
+
+fn prediction_dict(py: Python<'_>, p: FramePrediction) -> PyResult<Bound<'_, PyDict>> {
+    let ms = |d: Duration| d.as_secs_f64() * 1000.0;
+    let d = PyDict::new(py);
+    d.set_item("time", p.time)?;
+    d.set_item("step", p.step)?;
+    let timing = PyDict::new(py);
+    timing.set_item("scenes_ms", ms(p.timing.scenes))?;
+    timing.set_item("network_ms", ms(p.timing.network))?;
+    timing.set_item("total_ms", ms(p.timing.total))?;
+    d.set_item("timing", timing)?;
+    let pairs = PyList::empty(py);
+    for pair in p.pairs {
+        pairs.append(pair_dict(py, pair)?)?;
+    }
+    d.set_item("pairs", pairs)?;
+    Ok(d)
+}
+
+#[pymethods]
+impl PySession {
+    #[new]
+    #[pyo3(signature = (predictor, map, *, deadline_ms = None, max_batch = 8, min_history_steps = 2))]
+    fn new(
+        py: Python<'_>,
+        predictor: &Bound<'_, PyPredictor>,
+        map: &Bound<'_, PyAny>,
+        deadline_ms: Option<f64>,
+        max_batch: usize,
+        min_history_steps: usize,
+    ) -> PyResult<Self> {
+        let options = SessionOptions {
+            deadline: deadline(py, deadline_ms)?,
+            max_batch,
+            min_history_steps,
+            ..SessionOptions::default()
+        };
+        let predictor = predictor.get().shared();
+        let map_source = match map.cast::<PyScenario>() {
+            Ok(s) => Ok(HdMap::from_scenario(s.get().input())),
+            Err(_) => Err(map.extract::<PathBuf>().map_err(|_| {
+                invalid(
+                    py,
+                    format!(
+                        "map: expected a jam.womd.Scenario or a map file path (.json, \
+                         .tfrecord), not {}",
+                        type_label(map)
+                    ),
+                )
+            })?),
+        };
+        let session = py
+            .detach(move || {
+                let map = match map_source {
+                    Ok(map) => map,
+                    Err(path) => HdMap::read(path)?,
+                };
+                Session::new(predictor, &map, options)
+            })
+            .py(py)?;
+        Ok(PySession {
+            inner: Mutex::new(session),
+        })
+    }
+
+    /// Takes one tracker frame: `time` (s), `objects` (a list of dicts with `id`,
+    /// `object_type`, `x`, `y`, optional `z`, `heading`, `vx`, `vy`, `length`, `width`,
+    /// `height`), `signals` (None, or a list of dicts with `lane`, `state`, `stop_point`
+    /// (x, y[, z]))). Returns `{step, missed_steps, agents, dropped}`. A refused frame raises
+    /// `jam.InvalidInputError` and leaves the session unchanged.
+    #[pyo3(signature = (time, objects, signals = None))]
+    fn observe<'py>(
+        &self,
+        py: Python<'py>,
+        time: f64,
+        objects: &Bound<'py, PyAny>,
+        signals: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let frame = read_frame(time, objects, signals)?;
+        let report = py
+            .detach(|| lock(&self.inner).observe(&frame))
+            .py(py)?;
+        let d = PyDict::new(py);
+        d.set_item("step", report.step)?;
+        d.set_item("missed_steps", report.missed_steps)?;
+        d.set_item("agents", report.agents)?;
+        d.set_item("dropped", report.dropped)?;
+        Ok(d)
+    }
+
+    /// Predicts `pairs` (a list of (track id, track id), priority order) from the latest
+    /// frame, releasing the GIL. Returns `{time, step, timing, pairs}`; see the stubs for a
+    /// pair's keys.
+    fn predict<'py>(&self, py: Python<'py>, pairs: Vec<(i64, i64)>) -> PyResult<Bound<'py, PyDict>> {
+        let out = py.detach(|| lock(&self.inner).predict(&pairs)).py(py)?;
+        prediction_dict(py, out)
+    }
+
+    /// Predicts the ego with its `k` most relevant partners within `max_distance` m (ranked by
+    /// closest approach over `horizon` s), ego as agent 0, releasing the GIL.
+    #[pyo3(signature = (ego, k = 4, max_distance = 60.0, horizon = 8.0))]
+    fn predict_around<'py>(
+        &self,
+        py: Python<'py>,
+        ego: i64,
+        k: usize,
+        max_distance: f64,
+        horizon: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let policy = AroundPolicy {
+            k,
+            max_distance,
+            horizon,
+        };
+        let out = py
+            .detach(|| lock(&self.inner).predict_around(ego, &policy))
+            .py(py)?;
+        prediction_dict(py, out)
+    }
+
+    /// The pairs `predict_around` would predict, most relevant first.
+    #[pyo3(signature = (ego, k = 4, max_distance = 60.0, horizon = 8.0))]
+    fn pairs_around(
+        &self,
+        py: Python<'_>,
+        ego: i64,
+        k: usize,
+        max_distance: f64,
+        horizon: f64,
+    ) -> PyResult<Vec<(i64, i64)>> {
+        let policy = AroundPolicy {
+            k,
+            max_distance,
+            horizon,
+        };
+        py.detach(|| lock(&self.inner).pairs_around(ego, &policy))
+            .py(py)
+    }
+
+    /// Measures the cost per pair (one synthetic pair through the network) before the first
+    /// frame; returns the milliseconds it took. Releases the GIL.
+    fn warm_up(&self, py: Python<'_>) -> PyResult<f64> {
+        let took = py.detach(|| lock(&self.inner).warm_up()).py(py)?;
+        Ok(took.as_secs_f64() * 1000.0)
+    }
+
+    /// The time budget of each predict call in milliseconds, or None (no deadline).
+    #[getter]
+    fn get_deadline_ms(&self) -> Option<f64> {
+        lock(&self.inner)
+            .options()
+            .deadline
+            .map(|d| d.as_secs_f64() * 1000.0)
+    }
+
+    #[setter]
+    fn set_deadline_ms(&self, py: Python<'_>, value: Option<f64>) -> PyResult<()> {
+        let d = deadline(py, value)?;
+        lock(&self.inner).set_deadline(d);
+        Ok(())
+    }
+
+    /// (time, step) of the latest frame, or None before the first.
+    #[getter]
+    fn now(&self) -> Option<(f64, i64)> {
+        lock(&self.inner).now()
+    }
+
+    fn __repr__(&self) -> String {
+        let s = lock(&self.inner);
+        format!(
+            "jam.Session({} agents, now {:?}, deadline {:?})",
+            s.agents().len(),
+            s.now(),
+            s.options().deadline
+        )
+    }
+}
