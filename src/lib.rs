@@ -17,6 +17,7 @@ pub mod error;
 pub mod eval;
 mod formats;
 pub mod limits;
+pub mod map;
 pub mod metrics;
 pub mod model;
 pub mod modes;

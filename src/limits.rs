@@ -198,3 +198,43 @@ pub const SUBMISSION_MEMBER_BYTES: u64 = (1 << 31) - 1;
 
 /// Most members `jam submit --check` reads from one archive.
 pub const SUBMISSION_MEMBERS: u64 = 10_000;
+
+// ---- Lanelet2 maps (OSM XML) and INTERACTION track files (`jam::map`).
+//
+// A city-scale Lanelet2 map is a few hundred MB with a few million nodes; the limits sit an
+// order of magnitude above that. Counts are checked as the streaming reader meets each element,
+// before it is stored.
+
+/// Largest Lanelet2 `.osm` file read: 4 GiB.
+pub const LANELET2_MAX_FILE_BYTES: u64 = 4 << 30;
+
+/// Most nodes in a Lanelet2 file: 2^25 (about 33 million; Lanelet2's example map has 2 258).
+pub const LANELET2_MAX_NODES: u64 = 1 << 25;
+
+/// Most ways in a Lanelet2 file: 2^23.
+pub const LANELET2_MAX_WAYS: u64 = 1 << 23;
+
+/// Most relations (lanelets, areas, regulatory elements) in a Lanelet2 file: 2^22.
+pub const LANELET2_MAX_RELATIONS: u64 = 1 << 22;
+
+/// Most members of one relation: 100 000 (a lanelet has 2 to 4, a large area a few hundred).
+pub const LANELET2_MAX_MEMBERS: u64 = 100_000;
+
+/// Most node references of one way: 100 000.
+pub const LANELET2_MAX_WAY_NODES: u64 = 100_000;
+
+/// Most tags of one way or relation: 1 000.
+pub const LANELET2_MAX_TAGS: u64 = 1_000;
+
+/// Deepest XML nesting in a Lanelet2 file: 16 (`osm` › `relation` › `member` is 3).
+pub const LANELET2_MAX_DEPTH: u64 = 16;
+
+/// Largest INTERACTION track file (CSV) read: 1 GiB (a recording's file is a few MB).
+pub const INTERACTION_MAX_FILE_BYTES: u64 = 1 << 30;
+
+/// Most rows of one INTERACTION track file: 2^24.
+pub const INTERACTION_MAX_ROWS: u64 = 1 << 24;
+
+/// Most lane centre-line points the Lanelet2 conversion generates, over all lanes: 2^26
+/// (about 1.6 GB of points; Lanelet2's example map needs about 10^5 at 0.5 m).
+pub const LANELET2_MAX_LANE_POINTS: u64 = 1 << 26;

@@ -1,0 +1,256 @@
+//! Polyline geometry for the Lanelet2 conversion: Lanelet2's bound alignment, centre lines,
+//! resampling and the crossing of a stop line with a lane.
+
+/// A point (m).
+pub(crate) type P3 = [f64; 3];
+
+fn sub2(a: P3, b: P3) -> [f64; 2] {
+    [a[0] - b[0], a[1] - b[1]]
+}
+
+fn cross2(a: [f64; 2], b: [f64; 2]) -> f64 {
+    a[0] * b[1] - a[1] * b[0]
+}
+
+fn dist2(a: P3, b: P3) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+fn lerp(a: P3, b: P3, t: f64) -> P3 {
+    [
+        a[0] + (b[0] - a[0]) * t,
+        a[1] + (b[1] - a[1]) * t,
+        a[2] + (b[2] - a[2]) * t,
+    ]
+}
+
+/// Whether `p` is strictly left of the directed segment `a → b`.
+fn left_of(a: P3, b: P3, p: P3) -> bool {
+    cross2(sub2(b, a), sub2(p, a)) > 0.0
+}
+
+/// Lanelet2's signed 2-d distance of `p` from `line` (`geometry::signedDistance`): the
+/// distance to the nearest segment, positive when `p` is left of it. When the nearest point is
+/// a segment's end vertex, the side is decided as Lanelet2 decides it there (the point is on
+/// the other side when the next segment sees it so and the turn lies that way).
+pub(crate) fn signed_distance(line: &[P3], p: P3) -> f64 {
+    if line.len() < 2 {
+        return line.first().map_or(f64::INFINITY, |&q| dist2(q, p));
+    }
+    let mut best = (f64::INFINITY, 0usize, 0.0f64);
+    for i in 0..line.len() - 1 {
+        let (a, b) = (line[i], line[i + 1]);
+        let ab = sub2(b, a);
+        let len2 = ab[0] * ab[0] + ab[1] * ab[1];
+        let t = if len2 > 0.0 {
+            ((sub2(p, a)[0] * ab[0] + sub2(p, a)[1] * ab[1]) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let d = dist2(lerp(a, b, t), p);
+        if d < best.0 {
+            best = (d, i, t);
+        }
+    }
+    let (d, i, t) = best;
+    let (a, b) = (line[i], line[i + 1]);
+    let mut is_left = left_of(a, b, p);
+    if t >= 1.0 && i + 2 < line.len() {
+        let c = line[i + 2];
+        if is_left != left_of(b, c, p) && is_left == left_of(a, b, c) {
+            is_left = !is_left;
+        }
+    }
+    if is_left { d } else { -d }
+}
+
+/// The point Lanelet2's `align` takes to stand for a bound: its middle vertex when it has more
+/// than two, else the middle of its ends.
+fn middle(line: &[P3]) -> P3 {
+    if line.len() > 2 {
+        line[line.len() / 2]
+    } else {
+        lerp(line[0], line[line.len() - 1], 0.5)
+    }
+}
+
+/// Which bounds to invert, as Lanelet2's `geometry::align(left, right)`: the left one when the
+/// right bound's middle is not right of it, then the right one when the (possibly inverted)
+/// left bound's middle is not left of it.
+pub(crate) fn align(left: &[P3], right: &[P3]) -> (bool, bool) {
+    if (left.len() <= 1 && right.len() <= 1) || left.is_empty() || right.is_empty() {
+        return (false, false);
+    }
+    let invert_left = !(signed_distance(left, middle(right)) < 0.0) && left.len() > 1;
+    let left_aligned: Vec<P3> = if invert_left {
+        left.iter().rev().copied().collect()
+    } else {
+        left.to_vec()
+    };
+    let invert_right = !(signed_distance(right, middle(&left_aligned)) > 0.0) && right.len() > 1;
+    (invert_left, invert_right)
+}
+
+/// The length of a polyline (2-d).
+pub(crate) fn length(line: &[P3]) -> f64 {
+    line.windows(2).map(|w| dist2(w[0], w[1])).sum()
+}
+
+/// The point at arc length `s` along `line` (clamped to its ends); `cum` is the cumulative
+/// length at each vertex.
+fn at_length(line: &[P3], cum: &[f64], s: f64) -> P3 {
+    let k = cum.partition_point(|&c| c <= s).clamp(1, line.len() - 1);
+    let seg = cum[k] - cum[k - 1];
+    let t = if seg > 0.0 {
+        ((s - cum[k - 1]) / seg).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    lerp(line[k - 1], line[k], t)
+}
+
+fn cumulative(line: &[P3]) -> Vec<f64> {
+    let mut cum = Vec::with_capacity(line.len());
+    let mut s = 0.0;
+    cum.push(0.0);
+    for w in line.windows(2) {
+        s += dist2(w[0], w[1]);
+        cum.push(s);
+    }
+    cum
+}
+
+/// `n ≥ 2` points at equal arc-length fractions along `line` (ends included).
+fn at_fractions(line: &[P3], n: usize) -> Vec<P3> {
+    let cum = cumulative(line);
+    let total = cum[cum.len() - 1];
+    (0..n)
+        .map(|i| at_length(line, &cum, total * i as f64 / (n - 1) as f64))
+        .collect()
+}
+
+/// `line` resampled at equal spacing of at most `spacing` metres (ends kept; a line shorter
+/// than `spacing` keeps its two ends).
+pub(crate) fn resample(line: &[P3], spacing: f64) -> Vec<P3> {
+    if line.len() < 2 {
+        return line.to_vec();
+    }
+    let segments = ((length(line) / spacing).ceil() as usize).max(1);
+    at_fractions(line, segments + 1)
+}
+
+/// The centre line of a lanelet from its aligned bounds, sampled every `spacing` metres at
+/// most: the midpoints of the two bounds taken at equal fractions of their lengths, resampled.
+/// Bounds of one point each give that midpoint twice.
+pub(crate) fn centerline(left: &[P3], right: &[P3], spacing: f64) -> Vec<P3> {
+    if left.is_empty() || right.is_empty() {
+        return Vec::new();
+    }
+    let l = if left.len() == 1 {
+        vec![left[0]; 2]
+    } else {
+        left.to_vec()
+    };
+    let r = if right.len() == 1 {
+        vec![right[0]; 2]
+    } else {
+        right.to_vec()
+    };
+    let n = ((length(&l).max(length(&r)) / (spacing / 4.0)).ceil() as usize).max(1) + 1;
+    let (a, b) = (at_fractions(&l, n), at_fractions(&r, n));
+    let mid: Vec<P3> = a.iter().zip(&b).map(|(&p, &q)| lerp(p, q, 0.5)).collect();
+    resample(&mid, spacing)
+}
+
+/// The first crossing of `line` with `other` (2-d): the index of `line`'s segment and the
+/// point, or none.
+pub(crate) fn first_crossing(line: &[P3], other: &[P3]) -> Option<(usize, P3)> {
+    for i in 0..line.len().saturating_sub(1) {
+        let (a, b) = (line[i], line[i + 1]);
+        for j in 0..other.len().saturating_sub(1) {
+            let (c, d) = (other[j], other[j + 1]);
+            let r = sub2(b, a);
+            let s = sub2(d, c);
+            let denom = cross2(r, s);
+            if denom == 0.0 {
+                continue;
+            }
+            let ca = sub2(c, a);
+            let t = cross2(ca, s) / denom;
+            let u = cross2(ca, r) / denom;
+            if (0.0..=1.0).contains(&t) && (0.0..=1.0).contains(&u) {
+                return Some((i, lerp(a, b, t)));
+            }
+        }
+    }
+    None
+}
+
+/// The 2-d bounding box `[min_x, min_y, max_x, max_y]` of `line`.
+pub(crate) fn bbox(line: &[P3]) -> [f64; 4] {
+    let mut b = [
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    for p in line {
+        b[0] = b[0].min(p[0]);
+        b[1] = b[1].min(p[1]);
+        b[2] = b[2].max(p[0]);
+        b[3] = b[3].max(p[1]);
+    }
+    b
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn signed_distance_is_positive_on_the_left() {
+        let line = [[0.0, 0.0, 0.0], [10.0, 0.0, 0.0]];
+        assert_eq!(signed_distance(&line, [5.0, 2.0, 0.0]), 2.0);
+        assert_eq!(signed_distance(&line, [5.0, -3.0, 0.0]), -3.0);
+    }
+
+    #[test]
+    fn align_inverts_a_reversed_right_bound_only() {
+        let left = [[0.0, 3.0, 0.0], [5.0, 3.0, 0.0], [10.0, 3.0, 0.0]];
+        let right_reversed = [[10.0, 0.0, 0.0], [5.0, 0.0, 0.0], [0.0, 0.0, 0.0]];
+        // Lanelet2: the right bound's middle (5, 0) is right of the left bound, so the left
+        // stays; the left bound's middle (5, 3) is right of the reversed right bound, so the
+        // right is inverted.
+        assert_eq!(align(&left, &right_reversed), (false, true));
+        let right = [[0.0, 0.0, 0.0], [10.0, 0.0, 0.0]];
+        assert_eq!(align(&left, &right), (false, false));
+        // Both stored against the direction the pair implies: the left one is inverted first.
+        let left_rev: Vec<P3> = left.iter().rev().copied().collect();
+        assert_eq!(align(&left_rev, &right), (true, false));
+    }
+
+    #[test]
+    fn centerline_is_midway_and_half_a_metre_apart() {
+        let left = [[0.0, 4.0, 0.0], [10.0, 4.0, 0.0]];
+        let right = [[0.0, 0.0, 0.0], [3.0, 0.0, 0.0], [10.0, 0.0, 0.0]];
+        let c = centerline(&left, &right, 0.5);
+        assert_eq!(c.len(), 21);
+        for (i, p) in c.iter().enumerate() {
+            assert!(
+                (p[0] - 0.5 * i as f64).abs() < 1e-9 && (p[1] - 2.0).abs() < 1e-9,
+                "{p:?}"
+            );
+        }
+    }
+
+    #[test]
+    fn crossing_and_resampling() {
+        let lane = [[0.0, 0.0, 0.0], [10.0, 0.0, 0.0]];
+        let stop = [[4.0, -2.0, 0.0], [4.0, 2.0, 0.0]];
+        let (i, p) = first_crossing(&lane, &stop).unwrap();
+        assert_eq!(i, 0);
+        assert!((p[0] - 4.0).abs() < 1e-12 && p[1].abs() < 1e-12);
+        assert!(first_crossing(&lane, &[[20.0, -1.0, 0.0], [20.0, 1.0, 0.0]]).is_none());
+        assert_eq!(resample(&lane, 3.0).len(), 5);
+    }
+}
