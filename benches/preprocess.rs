@@ -6,6 +6,11 @@
 //! - `preprocess/scenario_all_pairs`: map index + all 8 training pairs; divide by 8 for the
 //!   amortized per-pair cost including the index.
 //! - `preprocess/map_index`: building the map index alone.
+//! - `lanelet2/read_mapping_example`, `lanelet2/read_and_index_mapping_example`: reading and
+//!   converting Lanelet2's example map (`tests/data/lanelet2/mapping_example.osm`), then
+//!   building the scene builder's map index on it.
+//! - `lanelet2/read_and_index_city`: the same on the map `JAM_LANELET2_CITY` names (e.g. the
+//!   example tiled 10 × 10 by `benches/tile_lanelet2.py`); skipped when unset.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use jam::scene::{PairMode, SceneBuilder};
@@ -66,10 +71,39 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
+fn lanelet2(c: &mut Criterion) {
+    use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
+    let origin = Some(GeoOrigin {
+        lat: 49.0,
+        lon: 8.4,
+    });
+    let example =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/lanelet2/mapping_example.osm");
+    let read_and_index = |path: &PathBuf| {
+        let map = Lanelet2Map::read(path, origin)?;
+        let scenario = map.map.into_scenario("bench");
+        SceneBuilder::new(&scenario).map(|_| ())
+    };
+    let mut group = c.benchmark_group("lanelet2");
+    group.bench_function("read_mapping_example", |b| {
+        b.iter(|| Lanelet2Map::read(black_box(&example), origin))
+    });
+    group.bench_function("read_and_index_mapping_example", |b| {
+        b.iter(|| read_and_index(black_box(&example)))
+    });
+    if let Some(city) = std::env::var_os("JAM_LANELET2_CITY").map(PathBuf::from) {
+        group.sample_size(10);
+        group.bench_function("read_and_index_city", |b| {
+            b.iter(|| read_and_index(black_box(&city)))
+        });
+    }
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     // No plots: criterion's plotting back end needs system fonts a bare machine lacks.
     config = Criterion::default().without_plots();
-    targets = bench
+    targets = bench, lanelet2
 }
 criterion_main!(benches);

@@ -14,6 +14,10 @@ rm -rf "$venv"
 mkdir -p "$work"
 "$python" -m venv "$venv"
 "$venv/bin/python" -m pip install --disable-pip-version-check --progress-bar off "$here" pytest
+# Lanelet2's own package, the oracle of tests/test_lanelet2.py, where PyPI has a wheel for this
+# Python (without it those tests are skipped with the reason).
+"$venv/bin/python" -m pip install --disable-pip-version-check --progress-bar off lanelet2 \
+    || echo "python/ci.sh: lanelet2 could not be installed; its tests are skipped" >&2
 # Run from outside the source tree, so that `import jam` is the installed package.
 cd "$work"
 set +e

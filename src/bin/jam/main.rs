@@ -4,6 +4,7 @@ mod bench;
 mod eval;
 mod eval_merge;
 mod export;
+mod map;
 mod metrics;
 mod predict;
 mod preprocess;
@@ -32,6 +33,8 @@ enum Command {
     EvalMerge(eval_merge::Args),
     /// Convert a reference checkpoint (.pth) to safetensors.
     ExportWeights(export::Args),
+    /// Convert a Lanelet2 map (.osm) to ScenarioInput JSON and print what it became.
+    Map(map::Args),
     /// Waymo's interaction metrics (minADE, minFDE, miss rate, overlap rate, mAP, soft mAP)
     /// of the predictions in a JSON case file.
     Metrics(metrics::MetricsArgs),
@@ -53,6 +56,7 @@ fn main() -> ExitCode {
         Command::Eval(args) => eval::run(args),
         Command::EvalMerge(args) => eval_merge::run(args),
         Command::ExportWeights(args) => export::run(args),
+        Command::Map(args) => map::run(args),
         Command::Metrics(args) => metrics::run(args),
         Command::Predict(args) => predict::run(args),
         Command::Preprocess(args) => preprocess::run(args),

@@ -20,11 +20,25 @@ const BATCH: usize = 8;
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// WOMD Scenario TFRecord: predict every pair `jam preprocess` would write.
-    #[arg(long, conflicts_with = "npz", required_unless_present = "npz")]
+    #[arg(long, conflicts_with_all = ["npz", "lanelet2"], required_unless_present_any = ["npz", "lanelet2"])]
     pub scenario: Option<PathBuf>,
     /// Reference-preprocessed pair files.
-    #[arg(long, num_args = 1..)]
+    #[arg(long, num_args = 1.., conflicts_with = "lanelet2")]
     pub npz: Vec<PathBuf>,
+    /// A Lanelet2 map (.osm): predict, on it, the agents of the INTERACTION track files
+    /// `--tracks` at `--at-ms` (each agent with 11 steps of history, paired with its nearest
+    /// such agent).
+    #[arg(long, requires_all = ["tracks", "at_ms"])]
+    pub lanelet2: Option<PathBuf>,
+    /// With --lanelet2: the map's origin LAT,LON for nodes without local_x/local_y.
+    #[arg(long, requires = "lanelet2", value_parser = crate::map::parse_origin)]
+    pub origin: Option<jam::map::lanelet2::GeoOrigin>,
+    /// With --lanelet2: INTERACTION track files (vehicle and/or pedestrian format).
+    #[arg(long, num_args = 1.., requires = "lanelet2")]
+    pub tracks: Vec<PathBuf>,
+    /// With --lanelet2: the current time (the tracks' timestamp_ms).
+    #[arg(long, requires = "lanelet2", allow_negative_numbers = true)]
+    pub at_ms: Option<i64>,
     /// Weights (safetensors or reference .pth); default: the shipped test weights.
     #[arg(long, default_value = DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
@@ -62,6 +76,50 @@ fn predict_all(
                 })),
         }
     }
+}
+
+/// The scenes of `jam predict --lanelet2`: the scenario at `--at-ms` on the map, one scene per
+/// pair of [`jam::map::interaction::full_history_pairs`] (named `<map>_<t>ms_<id a>_<id b>`).
+fn lanelet2_scenes(
+    args: &Args,
+    map: &std::path::Path,
+    file: &mut PredictionFile,
+) -> Result<Vec<(String, Scene)>> {
+    use jam::map::interaction;
+    use jam::scene::{AgentPair, SceneBuilder};
+    let l2 = crate::map::load(map, args.origin)?;
+    let frames = interaction::read_tracks(&args.tracks)?;
+    let at_ms = args.at_ms.unwrap_or_default();
+    let stem = map
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "map".into());
+    let id = format!("{stem}_{at_ms}ms");
+    let scenario = interaction::scenario_at(&l2.map, &frames, at_ms as f64 / 1000.0, &id)?;
+    let pairs = interaction::full_history_pairs(&scenario);
+    if pairs.is_empty() {
+        return Err(Error::Invalid(format!(
+            "at {at_ms} ms no two agents have 11 steps of history (100 ms apart) in the tracks"
+        )));
+    }
+    let builder = SceneBuilder::new(&scenario)?;
+    let mut scenes = Vec::new();
+    for [a, b] in pairs {
+        let (ta, tb) = (scenario.tracks[a].id, scenario.tracks[b].id);
+        let name = format!("{id}_{ta}_{tb}");
+        let pair = AgentPair {
+            agents: [a, b],
+            interest: false,
+        };
+        match builder.scene(pair, PairMode::Test) {
+            Ok(s) => scenes.push((name, s)),
+            Err(e) => file.errors.push(PairFailure {
+                pair: name,
+                error: e.to_string(),
+            }),
+        }
+    }
+    Ok(scenes)
 }
 
 /// Runs `jam predict`.
@@ -103,6 +161,9 @@ pub fn run(args: Args) -> Result<()> {
             predict_all(&predictor, scenes, &mut done, &mut file);
         }
         done.sort_by(|a, b| a.0.cmp(&b.0));
+    } else if let Some(map) = &args.lanelet2 {
+        let scenes = lanelet2_scenes(&args, map, &mut file)?;
+        predict_all(&predictor, scenes, &mut done, &mut file);
     } else {
         let mut scenes = Vec::new();
         for path in &args.npz {

@@ -30,6 +30,19 @@ pub struct Args {
     /// own lanes.
     #[arg(long, num_args = 1.., group = "input")]
     npz: Vec<PathBuf>,
+    /// A Lanelet2 map (.osm): one picture per pair `jam predict --lanelet2` predicts, with the
+    /// converted map, on the tracks of `--tracks` at `--at-ms`.
+    #[arg(long, group = "input", requires_all = ["tracks", "at_ms"])]
+    lanelet2: Option<PathBuf>,
+    /// With --lanelet2: the map's origin LAT,LON for nodes without local_x/local_y.
+    #[arg(long, requires = "lanelet2", value_parser = crate::map::parse_origin)]
+    origin: Option<jam::map::lanelet2::GeoOrigin>,
+    /// With --lanelet2: INTERACTION track files (vehicle and/or pedestrian format).
+    #[arg(long, num_args = 1.., requires = "lanelet2")]
+    tracks: Vec<PathBuf>,
+    /// With --lanelet2: the current time (the tracks' timestamp_ms).
+    #[arg(long, requires = "lanelet2", allow_negative_numbers = true)]
+    at_ms: Option<i64>,
     /// Model weights (`.safetensors`, or a reference `.pth` checkpoint) to predict with;
     /// default: the shipped untrained test weights.
     #[arg(long, default_value = DEFAULT_WEIGHTS, conflicts_with = "no_predict")]
@@ -155,6 +168,61 @@ impl Painter {
         }
     }
 
+    /// One picture per pair of the Lanelet2 map `path` with the tracks at `at_ms`.
+    fn lanelet2(
+        &mut self,
+        path: &Path,
+        origin: Option<jam::map::lanelet2::GeoOrigin>,
+        tracks: &[PathBuf],
+        at_ms: i64,
+    ) {
+        use jam::map::interaction;
+        use jam::scene::AgentPair;
+        let result = (|| {
+            let l2 = crate::map::load(path, origin)?;
+            let frames = interaction::read_tracks(tracks)?;
+            let stem = path
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "map".into());
+            let id = format!("{stem}_{at_ms}ms");
+            let scenario = interaction::scenario_at(&l2.map, &frames, at_ms as f64 / 1000.0, &id)?;
+            let pairs = interaction::full_history_pairs(&scenario);
+            if pairs.is_empty() {
+                return Err(Error::Invalid(format!(
+                    "at {at_ms} ms no two agents have 11 steps of history in the tracks"
+                )));
+            }
+            Ok((scenario, pairs))
+        })();
+        let (scenario, pairs) = match result {
+            Ok(r) => r,
+            Err(e) => return self.fail(Some(&path.display().to_string()), &e),
+        };
+        let builder = match jam::scene::SceneBuilder::new(&scenario) {
+            Ok(b) => b,
+            Err(e) => return self.fail(None, &e),
+        };
+        for [a, b] in pairs {
+            let name = format!(
+                "{}_{}_{}",
+                scenario.scenario_id, scenario.tracks[a].id, scenario.tracks[b].id
+            );
+            let pair = AgentPair {
+                agents: [a, b],
+                interest: false,
+            };
+            let result = builder.scene(pair, PairMode::Test).and_then(|scene| {
+                let prediction = self.predict(&scene)?;
+                let picture = RenderInput::from_scenario(&scenario, &scene, prediction.as_ref())?;
+                self.write(&picture, &name)
+            });
+            if let Err(e) = result {
+                self.fail(Some(&name), &e);
+            }
+        }
+    }
+
     /// The picture of one scene file, with the scene's own map.
     fn scene_file(&mut self, path: &Path, source: Source) {
         let result = source.read(path).and_then(|scene| {
@@ -199,6 +267,14 @@ pub fn run(args: Args) -> Result<()> {
     };
     for path in &args.scenario {
         painter.scenario_file(path, mode);
+    }
+    if let Some(path) = &args.lanelet2 {
+        painter.lanelet2(
+            path,
+            args.origin,
+            &args.tracks,
+            args.at_ms.unwrap_or_default(),
+        );
     }
     for path in &args.scene {
         painter.scene_file(path, Source::Json);

@@ -139,9 +139,56 @@ pub(crate) fn resample(line: &[P3], spacing: f64) -> Vec<P3> {
     at_fractions(line, segments + 1)
 }
 
+/// The nearest point of `line` (≥ 2 points) to `p` (2-d distance; z interpolated).
+fn nearest_on(line: &[P3], p: P3) -> P3 {
+    let mut best = (f64::INFINITY, line[0]);
+    for w in line.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let ab = sub2(b, a);
+        let len2 = ab[0] * ab[0] + ab[1] * ab[1];
+        let ap = sub2(p, a);
+        let t = if len2 > 0.0 {
+            ((ap[0] * ab[0] + ap[1] * ab[1]) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let q = lerp(a, b, t);
+        let d = dist2(q, p);
+        if d < best.0 {
+            best = (d, q);
+        }
+    }
+    best.1
+}
+
+/// Bisection steps that place a centre point on the bounds' midline (2^-40 of a lane's width).
+const MIDLINE_STEPS: usize = 40;
+
+/// The point of the segment `p → q` (`p` on `left`, `q` on `right`) as far from `left` as from
+/// `right`: the distance difference goes from negative at `p` to positive at `q`, and
+/// bisection finds where it changes sign.
+fn equidistant(left: &[P3], right: &[P3], p: P3, q: P3) -> P3 {
+    let f = |t: f64| {
+        let c = lerp(p, q, t);
+        dist2(nearest_on(left, c), c) - dist2(nearest_on(right, c), c)
+    };
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..MIDLINE_STEPS {
+        let mid = 0.5 * (lo + hi);
+        if f(mid) < 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lerp(p, q, 0.5 * (lo + hi))
+}
+
 /// The centre line of a lanelet from its aligned bounds, sampled every `spacing` metres at
-/// most: the midpoints of the two bounds taken at equal fractions of their lengths, resampled.
-/// Bounds of one point each give that midpoint twice.
+/// most. It starts and ends at the midpoints of the bounds' end points (as Lanelet2's centre
+/// line does). In between, the bounds are paired at equal fractions of their lengths, and on
+/// each such rung the centre point is the one as far from the left bound as from the right
+/// (the midline); the line through them is resampled.
 pub(crate) fn centerline(left: &[P3], right: &[P3], spacing: f64) -> Vec<P3> {
     if left.is_empty() || right.is_empty() {
         return Vec::new();
@@ -156,9 +203,18 @@ pub(crate) fn centerline(left: &[P3], right: &[P3], spacing: f64) -> Vec<P3> {
     } else {
         right.to_vec()
     };
-    let n = ((length(&l).max(length(&r)) / (spacing / 4.0)).ceil() as usize).max(1) + 1;
+    let n = ((length(&l).max(length(&r)) / spacing).ceil() as usize).max(1) + 1;
     let (a, b) = (at_fractions(&l, n), at_fractions(&r, n));
-    let mid: Vec<P3> = a.iter().zip(&b).map(|(&p, &q)| lerp(p, q, 0.5)).collect();
+    let last = n - 1;
+    let mid: Vec<P3> = (0..n)
+        .map(|k| {
+            if k == 0 || k == last {
+                lerp(a[k], b[k], 0.5)
+            } else {
+                equidistant(&l, &r, a[k], b[k])
+            }
+        })
+        .collect();
     resample(&mid, spacing)
 }
 

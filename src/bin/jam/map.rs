@@ -1,0 +1,133 @@
+//! `jam map`: a Lanelet2 map → `ScenarioInput` JSON, with a summary of what it became.
+//! Also the helpers the other commands use to read a Lanelet2 map and INTERACTION tracks.
+
+use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
+use jam::scene::input::{lane_type, road_line_type};
+use jam::{Error, Result};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `jam map`.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// The Lanelet2 map (.osm).
+    pub map: PathBuf,
+    /// Origin LAT,LON (degrees) for nodes without local_x/local_y tags (Lanelet2's
+    /// `UtmProjector(Origin(lat, lon))`).
+    #[arg(long, value_parser = parse_origin)]
+    pub origin: Option<GeoOrigin>,
+    /// Write the map as ScenarioInput JSON here; default: stdout (the summary then goes to
+    /// stderr).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `--origin LAT,LON`.
+pub fn parse_origin(text: &str) -> std::result::Result<GeoOrigin, String> {
+    GeoOrigin::parse(text).map_err(|e| e.to_string())
+}
+
+/// Reads a Lanelet2 map, printing its warnings on stderr.
+pub fn load(path: &Path, origin: Option<GeoOrigin>) -> Result<Lanelet2Map> {
+    let map = Lanelet2Map::read(path, origin)?;
+    for w in &map.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(map)
+}
+
+fn lane_type_name(t: i32) -> &'static str {
+    match t {
+        lane_type::FREEWAY => "freeway",
+        lane_type::SURFACE_STREET => "surface street",
+        lane_type::BIKE_LANE => "bike lane",
+        _ => "undefined",
+    }
+}
+
+fn line_type_name(t: i32) -> &'static str {
+    use road_line_type::*;
+    match t {
+        BROKEN_SINGLE_WHITE => "broken single white",
+        SOLID_SINGLE_WHITE => "solid single white",
+        SOLID_DOUBLE_WHITE => "solid double white",
+        BROKEN_SINGLE_YELLOW => "broken single yellow",
+        BROKEN_DOUBLE_YELLOW => "broken double yellow",
+        SOLID_SINGLE_YELLOW => "solid single yellow",
+        SOLID_DOUBLE_YELLOW => "solid double yellow",
+        PASSING_DOUBLE_YELLOW => "passing double yellow",
+        _ => "unknown",
+    }
+}
+
+/// The summary `jam map` prints: counts by kind and type, and what was skipped and why.
+pub fn summary(m: &Lanelet2Map) -> String {
+    let mut out = String::new();
+    let count = |items: &mut dyn Iterator<Item = &'static str>| {
+        let mut c: BTreeMap<&str, usize> = BTreeMap::new();
+        for i in items {
+            *c.entry(i).or_default() += 1;
+        }
+        c.iter()
+            .map(|(k, v)| format!("{v} {k}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let map = &m.map;
+    let reversed = map.lanes.iter().filter(|l| l.id < 0).count();
+    out += &format!(
+        "lanes: {} ({}; {} of them the reverse direction of a two-way lanelet, {} interpolating)\n",
+        map.lanes.len(),
+        count(&mut map.lanes.iter().map(|l| lane_type_name(l.lane_type))),
+        reversed,
+        map.lanes.iter().filter(|l| l.interpolating).count()
+    );
+    out += &format!(
+        "road lines: {} ({})\n",
+        map.road_lines.len(),
+        count(&mut map.road_lines.iter().map(|l| line_type_name(l.line_type)))
+    );
+    out += &format!("road edges: {}\n", map.road_edges.len());
+    out += &format!("crosswalks: {}\n", map.crosswalks.len());
+    out += &format!("stop signs: {}\n", map.stop_signs.len());
+    out += &format!(
+        "traffic lights: {} (controlling {} lanes)\n",
+        m.traffic_lights.len(),
+        m.traffic_lights
+            .iter()
+            .map(|t| t.lanes.len())
+            .sum::<usize>()
+    );
+    out += &format!("warnings: {}\n", m.warnings.len());
+    if !m.skipped.is_empty() {
+        out += "skipped:\n";
+        for (reason, n) in &m.skipped {
+            out += &format!("  {n} {reason}\n");
+        }
+    }
+    out
+}
+
+/// Runs `jam map`.
+pub fn run(args: Args) -> Result<()> {
+    let m = load(&args.map, args.origin)?;
+    let summary = summary(&m);
+    let id = args
+        .map
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "map".into());
+    let json = serde_json::to_string(&m.map.into_scenario(id))?;
+    match &args.out {
+        Some(out) => {
+            std::fs::write(out, json).map_err(|e| Error::io(out, e))?;
+            print!("{summary}");
+            println!("written: {}", out.display());
+        }
+        None => {
+            println!("{json}");
+            eprint!("{summary}");
+        }
+    }
+    Ok(())
+}
