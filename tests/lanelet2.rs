@@ -271,6 +271,18 @@ fn every_road_lanelet_is_a_lane_and_counts_match_the_tags() {
     );
 }
 
+/// Whether `p` is inside the closed ring `ring` (even-odd rule).
+fn contains(ring: &[(f64, f64)], p: (f64, f64)) -> bool {
+    let mut inside = false;
+    for w in ring.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        if (a.1 > p.1) != (b.1 > p.1) && p.0 < a.0 + (p.1 - a.1) / (b.1 - a.1) * (b.0 - a.0) {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
 /// The distance from `p` to the polyline `line`.
 fn distance_to(p: (f64, f64), line: &[(f64, f64)]) -> f64 {
     nearest(p, line).0
@@ -320,10 +332,19 @@ fn centre_lines_lie_on_the_bounds_midline() {
         };
         let left = points(Osm::members(r, "left")[0]);
         let right = points(Osm::members(r, "right")[0]);
-        let width = left
-            .iter()
-            .map(|&p| distance_to(p, &right))
-            .fold(0.0, f64::max);
+        // The lanelet's outline: the left bound, then the right bound back. The bounds run
+        // the same way when their first points are nearer each other than crosswise (by the
+        // sum of the two end gaps).
+        let d = |p: (f64, f64), q: (f64, f64)| (p.0 - q.0).hypot(p.1 - q.1);
+        let (l0, l1) = (left[0], left[left.len() - 1]);
+        let (r0, r1) = (right[0], right[right.len() - 1]);
+        let mut ring = left.clone();
+        if d(l0, r0) + d(l1, r1) <= d(l0, r1) + d(l1, r0) {
+            ring.extend(right.iter().rev());
+        } else {
+            ring.extend(right.iter());
+        }
+        ring.push(ring[0]);
         // The midline is where the distances to the two bounds are equal: a centre point's
         // distance from it is half the difference of its distances to the bounds. It is
         // defined where both bounds run alongside the point (the nearest point of each is not
@@ -332,9 +353,11 @@ fn centre_lines_lie_on_the_bounds_midline() {
         for p in &l.polyline {
             let ((dl, l_in), (dr, r_in)) =
                 (nearest((p.x, p.y), &left), nearest((p.x, p.y), &right));
+            let inside = contains(&ring, (p.x, p.y)) || distance_to((p.x, p.y), &ring) < 0.01;
             assert!(
-                dl <= width + 0.01 && dr <= width + 0.01,
-                "lane {id} leaves its bounds"
+                inside,
+                "lane {id}: centre point ({}, {}) outside the lanelet",
+                p.x, p.y
             );
             if !(l_in && r_in) {
                 continue;
