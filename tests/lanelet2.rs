@@ -38,7 +38,7 @@ fn example_text() -> &'static str {
     TEXT.get_or_init(|| std::fs::read_to_string(data("mapping_example.osm")).unwrap())
 }
 
-fn lane<'m>(m: &'m Lanelet2Map, id: i64) -> &'m Lane {
+fn lane(m: &Lanelet2Map, id: i64) -> &Lane {
     m.map
         .lanes
         .iter()
@@ -98,8 +98,7 @@ impl<'a> Osm<'a> {
 
     fn tag(node: roxmltree::Node, key: &str) -> Option<String> {
         node.children()
-            .filter(|c| c.has_tag_name("tag") && c.attribute("k") == Some(key))
-            .last()
+            .rfind(|c| c.has_tag_name("tag") && c.attribute("k") == Some(key))
             .and_then(|c| c.attribute("v").map(str::to_string))
     }
 
@@ -393,7 +392,8 @@ fn centre_lines_lie_on_the_bounds_midline() {
 fn successors_and_neighbours_of_hand_checked_lanelets() {
     let m = example();
     // (lane, successors, left, right)
-    let cases: [(i64, &[i64], Option<i64>, Option<i64>); 9] = [
+    type Case = (i64, &'static [i64], Option<i64>, Option<i64>);
+    let cases: [Case; 9] = [
         (44964, &[44970], Some(44966), Some(44962)),
         (44962, &[44968], Some(44964), None),
         (42526, &[45132], Some(45062), None),

@@ -81,13 +81,16 @@ pub(crate) fn align(left: &[P3], right: &[P3]) -> (bool, bool) {
     if (left.len() <= 1 && right.len() <= 1) || left.is_empty() || right.is_empty() {
         return (false, false);
     }
-    let invert_left = !(signed_distance(left, middle(right)) < 0.0) && left.len() > 1;
+    // NaN counts as "not right of" (inverts), as Lanelet2's `!(d < 0)` does.
+    let right_of_left = signed_distance(left, middle(right)) < 0.0;
+    let invert_left = !right_of_left && left.len() > 1;
     let left_aligned: Vec<P3> = if invert_left {
         left.iter().rev().copied().collect()
     } else {
         left.to_vec()
     };
-    let invert_right = !(signed_distance(right, middle(&left_aligned)) > 0.0) && right.len() > 1;
+    let left_of_right = signed_distance(right, middle(&left_aligned)) > 0.0;
+    let invert_right = !left_of_right && right.len() > 1;
     (invert_left, invert_right)
 }
 

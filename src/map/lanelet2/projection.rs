@@ -56,7 +56,7 @@ pub fn utm_zone(lat: f64, lon: f64) -> u32 {
     if (56.0..64.0).contains(&lat) && (3.0..12.0).contains(&lon) {
         zone = 32;
     }
-    if (72.0..84.0).contains(&lat) && lon >= 0.0 && lon < 42.0 {
+    if (72.0..84.0).contains(&lat) && (0.0..42.0).contains(&lon) {
         zone = if lon < 9.0 {
             31
         } else if lon < 21.0 {
@@ -114,10 +114,11 @@ impl UtmProjector {
     /// The projector about `origin`: UTM in the origin's zone and hemisphere. An origin that is
     /// not finite or outside UTM's latitudes (80° S to 84° N) is an error.
     pub fn new(origin: GeoOrigin) -> Result<Self> {
-        if !(origin.lat.is_finite() && origin.lon.is_finite())
-            || !(-80.0..=84.0).contains(&origin.lat)
-            || !(-180.0..=360.0).contains(&origin.lon)
-        {
+        let usable = origin.lat.is_finite()
+            && origin.lon.is_finite()
+            && (-80.0..=84.0).contains(&origin.lat)
+            && (-180.0..=360.0).contains(&origin.lon);
+        if !usable {
             return Err(Error::Invalid(format!(
                 "origin ({}, {}) is outside UTM's latitudes (-80..=84) or not a longitude",
                 origin.lat, origin.lon
