@@ -9,8 +9,9 @@
 //! - `lanelet2/read_mapping_example`, `lanelet2/read_and_index_mapping_example`: reading and
 //!   converting Lanelet2's example map (`tests/data/lanelet2/mapping_example.osm`), then
 //!   building the scene builder's map index on it.
-//! - `lanelet2/read_and_index_city`: the same on the map `JAM_LANELET2_CITY` names (e.g. the
-//!   example tiled 10 × 10 by `benches/tile_lanelet2.py`); skipped when unset.
+//! - `lanelet2/read_city`, `lanelet2/read_and_index_city`: the same on the map
+//!   `JAM_LANELET2_CITY` names (e.g. the example tiled 10 × 10 by `benches/tile_lanelet2.py`);
+//!   skipped when unset, and the index when the map is over the scene builder's limits.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use jam::scene::{PairMode, SceneBuilder};
@@ -93,9 +94,19 @@ fn lanelet2(c: &mut Criterion) {
     });
     if let Some(city) = std::env::var_os("JAM_LANELET2_CITY").map(PathBuf::from) {
         group.sample_size(10);
-        group.bench_function("read_and_index_city", |b| {
-            b.iter(|| read_and_index(black_box(&city)))
+        group.bench_function("read_city", |b| {
+            b.iter(|| Lanelet2Map::read(black_box(&city), origin))
         });
+        // The scene builder's map index has the WOMD scenario limits (MAX_MAP_FEATURES,
+        // MAX_MAP_POINTS): a map over them is refused, and then not timed.
+        match read_and_index(&city) {
+            Ok(()) => {
+                group.bench_function("read_and_index_city", |b| {
+                    b.iter(|| read_and_index(black_box(&city)))
+                });
+            }
+            Err(e) => eprintln!("SKIPPED lanelet2/read_and_index_city: {e}"),
+        }
     }
     group.finish();
 }

@@ -142,46 +142,68 @@ pub(crate) fn resample(line: &[P3], spacing: f64) -> Vec<P3> {
     at_fractions(line, segments + 1)
 }
 
-/// The nearest point of `line` (≥ 2 points) to `p` (2-d distance; z interpolated).
-fn nearest_on(line: &[P3], p: P3) -> P3 {
-    let mut best = (f64::INFINITY, line[0]);
+/// The squared 2-d distance from `p` to the polyline `line` (≥ 1 point).
+fn distance2_to(line: &[P3], p: P3) -> f64 {
+    let mut best = f64::INFINITY;
     for w in line.windows(2) {
         let (a, b) = (w[0], w[1]);
         let ab = sub2(b, a);
-        let len2 = ab[0] * ab[0] + ab[1] * ab[1];
         let ap = sub2(p, a);
+        let len2 = ab[0] * ab[0] + ab[1] * ab[1];
         let t = if len2 > 0.0 {
             ((ap[0] * ab[0] + ap[1] * ab[1]) / len2).clamp(0.0, 1.0)
         } else {
             0.0
         };
-        let q = lerp(a, b, t);
-        let d = dist2(q, p);
-        if d < best.0 {
-            best = (d, q);
-        }
+        let (dx, dy) = (ap[0] - t * ab[0], ap[1] - t * ab[1]);
+        best = best.min(dx * dx + dy * dy);
     }
-    best.1
+    best
 }
 
-/// Bisection steps that place a centre point on the bounds' midline (2^-40 of a lane's width).
-const MIDLINE_STEPS: usize = 40;
+/// Most root-finding steps for one centre point.
+const MIDLINE_STEPS: usize = 60;
 
 /// The point of the segment `p → q` (`p` on `left`, `q` on `right`) as far from `left` as from
-/// `right`: the distance difference goes from negative at `p` to positive at `q`, and
-/// bisection finds where it changes sign.
+/// `right`: the difference of the squared distances is negative at `p` and positive at `q`,
+/// and regula falsi (Illinois variant, which keeps bisection's bracket) finds where it changes
+/// sign, to a micrometre.
 fn equidistant(left: &[P3], right: &[P3], p: P3, q: P3) -> P3 {
     let f = |t: f64| {
         let c = lerp(p, q, t);
-        dist2(nearest_on(left, c), c) - dist2(nearest_on(right, c), c)
+        distance2_to(left, c) - distance2_to(right, c)
     };
+    let tolerance = 1e-6 / dist2(p, q).max(1e-6);
     let (mut lo, mut hi) = (0.0, 1.0);
+    let (mut f_lo, mut f_hi) = (f(lo), f(hi));
+    if !(f_lo < 0.0 && f_hi > 0.0) {
+        return lerp(p, q, 0.5);
+    }
+    let mut side = 0i8;
     for _ in 0..MIDLINE_STEPS {
-        let mid = 0.5 * (lo + hi);
-        if f(mid) < 0.0 {
-            lo = mid;
+        if hi - lo < tolerance {
+            break;
+        }
+        let t = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+        let t = if t > lo && t < hi { t } else { 0.5 * (lo + hi) };
+        let ft = f(t);
+        if ft.abs() < 1e-12 {
+            return lerp(p, q, t);
+        }
+        if ft < 0.0 {
+            lo = t;
+            f_lo = ft;
+            if side == -1 {
+                f_hi *= 0.5;
+            }
+            side = -1;
         } else {
-            hi = mid;
+            hi = t;
+            f_hi = ft;
+            if side == 1 {
+                f_lo *= 0.5;
+            }
+            side = 1;
         }
     }
     lerp(p, q, 0.5 * (lo + hi))
