@@ -1,7 +1,9 @@
 //! Drawing a [`RenderInput`] on any plotters back end, back to front: map, other agents,
 //! ground truth, joint modes, target agents, legend.
 
-use super::input::{AgentRole, FeatureKind, RenderAgent, RenderInput, SignalState};
+use super::input::{
+    AgentRole, FeatureKind, MapLayer, RenderAgent, RenderInput, SignalMark, SignalState,
+};
 use super::style::{self, RenderOptions};
 use crate::error::{Error, Result};
 use glam::Vec2;
@@ -26,25 +28,30 @@ const LEGEND_CLEARANCE: i32 = 12;
 /// The largest radius of a stop-sign or signal mark (px).
 const MARK_RADIUS_PX: f32 = 7.0;
 
-type Px = (i32, i32);
+pub(super) type Px = (i32, i32);
 
 /// Maps scene-frame metres to pixels: fixed scale, +y up, `centre` at the picture's centre.
-struct View {
-    centre: Vec2,
-    scale: f32,
-    size: Vec2,
+pub(super) struct View {
+    pub(super) centre: Vec2,
+    pub(super) scale: f32,
+    pub(super) size: Vec2,
 }
 
 impl View {
     fn new(input: &RenderInput, options: &RenderOptions) -> View {
+        View::centred(options.centre.unwrap_or_else(|| input.focus()), options)
+    }
+
+    /// The view of `options`' size and scale with `centre` at the picture's centre.
+    pub(super) fn centred(centre: Vec2, options: &RenderOptions) -> View {
         View {
-            centre: options.centre.unwrap_or_else(|| input.focus()),
+            centre,
             scale: options.pixels_per_metre,
             size: Vec2::new(options.width as f32, options.height as f32),
         }
     }
 
-    fn px(&self, p: Vec2) -> Px {
+    pub(super) fn px(&self, p: Vec2) -> Px {
         let d = (p - self.centre) * self.scale;
         let x = self.size.x / 2.0 + d.x;
         let y = self.size.y / 2.0 - d.y;
@@ -56,12 +63,12 @@ impl View {
         )
     }
 
-    fn pxs(&self, points: &[Vec2]) -> Vec<Px> {
+    pub(super) fn pxs(&self, points: &[Vec2]) -> Vec<Px> {
         points.iter().map(|&p| self.px(p)).collect()
     }
 
     /// Whether any part of the points' bounding box (grown by `margin` m) is in the picture.
-    fn sees(&self, points: &[Vec2], margin: f32) -> bool {
+    pub(super) fn sees(&self, points: &[Vec2], margin: f32) -> bool {
         let Some(first) = points.first() else {
             return false;
         };
@@ -74,11 +81,11 @@ impl View {
     }
 }
 
-fn render_error(e: impl std::fmt::Display) -> Error {
+pub(super) fn render_error(e: impl std::fmt::Display) -> Error {
     Error::Render(e.to_string())
 }
 
-fn stroke(colour: RGBAColor, width: u32) -> ShapeStyle {
+pub(super) fn stroke(colour: RGBAColor, width: u32) -> ShapeStyle {
     ShapeStyle {
         color: colour,
         filled: false,
@@ -86,7 +93,7 @@ fn stroke(colour: RGBAColor, width: u32) -> ShapeStyle {
     }
 }
 
-fn fill(colour: RGBAColor) -> ShapeStyle {
+pub(super) fn fill(colour: RGBAColor) -> ShapeStyle {
     ShapeStyle {
         color: colour,
         filled: true,
@@ -94,7 +101,7 @@ fn fill(colour: RGBAColor) -> ShapeStyle {
     }
 }
 
-fn opaque(c: RGBColor) -> RGBAColor {
+pub(super) fn opaque(c: RGBColor) -> RGBAColor {
     c.to_rgba()
 }
 
@@ -106,7 +113,8 @@ pub(crate) fn draw<DB: DrawingBackend>(
 ) -> Result<()> {
     let view = View::new(input, options);
     area.fill(&style::BACKGROUND).map_err(render_error)?;
-    draw_map(area, &view, input)?;
+    draw_map(area, &view, &input.map)?;
+    draw_signals(area, &view, &input.map.signals)?;
     let (targets, others): (Vec<&RenderAgent>, Vec<&RenderAgent>) = input
         .agents
         .iter()
@@ -130,12 +138,13 @@ pub(crate) fn draw<DB: DrawingBackend>(
     area.present().map_err(render_error)
 }
 
-fn draw_map<DB: DrawingBackend>(
+/// The map's features and stop signs (not its signal states: [`draw_signals`]).
+pub(super) fn draw_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     view: &View,
-    input: &RenderInput,
+    map: &MapLayer,
 ) -> Result<()> {
-    let features = &input.map.features;
+    let features = &map.features;
     let of_kind = |pick: fn(&FeatureKind) -> bool| {
         features
             .iter()
@@ -186,12 +195,22 @@ fn draw_map<DB: DrawingBackend>(
     }
     // Marks are drawn when their centre is in the picture, or near enough for their rim.
     let mark_margin = MARK_RADIUS_PX / view.scale;
-    for &p in &input.map.stop_signs {
+    for &p in &map.stop_signs {
         if view.sees(&[p], mark_margin) {
             draw_stop_sign(area, view.px(p))?;
         }
     }
-    for s in &input.map.signals {
+    Ok(())
+}
+
+/// Traffic-light states, where the picture shows them.
+pub(super) fn draw_signals<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &View,
+    signals: &[SignalMark],
+) -> Result<()> {
+    let mark_margin = MARK_RADIUS_PX / view.scale;
+    for s in signals {
         if view.sees(&[s.position], mark_margin) {
             draw_signal(area, view.px(s.position), s.state)?;
         }
@@ -240,7 +259,7 @@ fn draw_signal<DB: DrawingBackend>(
     }
 }
 
-fn draw_history<DB: DrawingBackend>(
+pub(super) fn draw_history<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     view: &View,
     agent: &RenderAgent,
@@ -267,6 +286,16 @@ fn draw_box<DB: DrawingBackend>(
     view: &View,
     agent: &RenderAgent,
 ) -> Result<()> {
+    draw_box_faded(area, view, agent, 1.0)
+}
+
+/// [`draw_box`] at opacity `alpha` (an agent drawn where it was last seen is faded).
+pub(super) fn draw_box_faded<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &View,
+    agent: &RenderAgent,
+    alpha: f64,
+) -> Result<()> {
     if !view.sees(&[agent.position], 10.0) {
         return Ok(());
     }
@@ -289,17 +318,20 @@ fn draw_box<DB: DrawingBackend>(
             at(-half_l - h, -half_w - h),
             at(half_l + h, -half_w - h),
         ];
-        area.draw(&Polygon::new(halo, fill(opaque(WHITE))))
+        area.draw(&Polygon::new(halo, fill(style::with_alpha(WHITE, alpha))))
             .map_err(render_error)?;
     }
     let colour = style::agent_colour(agent.role);
-    area.draw(&Polygon::new(corners.clone(), fill(opaque(colour))))
-        .map_err(render_error)?;
+    area.draw(&Polygon::new(
+        corners.clone(),
+        fill(style::with_alpha(colour, alpha)),
+    ))
+    .map_err(render_error)?;
     let mut outline = corners;
     outline.push(outline[0]);
     area.draw(&PathElement::new(
         outline,
-        stroke(opaque(style::shade(colour, 0.55)), 1),
+        stroke(style::with_alpha(style::shade(colour, 0.55), alpha), 1),
     ))
     .map_err(render_error)?;
     if 2.0 * half_l * view.scale >= 10.0 {
@@ -309,8 +341,11 @@ fn draw_box<DB: DrawingBackend>(
             at(back, half_w * 0.6),
             at(back, -half_w * 0.6),
         ];
-        area.draw(&Polygon::new(arrow, fill(style::with_alpha(WHITE, 0.75))))
-            .map_err(render_error)?;
+        area.draw(&Polygon::new(
+            arrow,
+            fill(style::with_alpha(WHITE, 0.75 * alpha)),
+        ))
+        .map_err(render_error)?;
     }
     Ok(())
 }
@@ -376,7 +411,10 @@ fn draw_modes<DB: DrawingBackend>(
 }
 
 /// A bar of a round length near 100 px, bottom left.
-fn draw_scale_bar<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, view: &View) -> Result<()> {
+pub(super) fn draw_scale_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &View,
+) -> Result<()> {
     let metres = [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0]
         .into_iter()
         .rev()
@@ -413,12 +451,12 @@ fn text_style() -> TextStyle<'static> {
 }
 
 /// One legend row: a swatch drawn by `swatch` in a 24 × LINE cell, then the label.
-struct Row {
-    label: String,
-    swatch: Swatch,
+pub(super) struct Row {
+    pub(super) label: String,
+    pub(super) swatch: Swatch,
 }
 
-enum Swatch {
+pub(super) enum Swatch {
     None,
     Box(RGBColor),
     Dashed(RGBColor),
@@ -509,15 +547,30 @@ fn draw_legend<DB: DrawingBackend>(
             swatch: Swatch::Mode(rank, style::mode_opacity(mode.probability, p_max)),
         });
     }
+    let targets: Vec<Px> = input
+        .agents
+        .iter()
+        .filter(|a| a.role != AgentRole::Other)
+        .map(|a| view.px(a.position))
+        .collect();
+    draw_legend_rows(area, view, &rows, &targets)
+}
+
+/// A legend of `rows` in a corner clear of the pixels `keep_clear` (see [`legend_origin`]).
+pub(super) fn draw_legend_rows<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    view: &View,
+    rows: &[Row],
+    keep_clear: &[Px],
+) -> Result<()> {
     if rows.is_empty() {
         return Ok(());
     }
-
     let text = text_style().pos(Pos::new(HPos::Left, VPos::Center));
     let swatch_w = 28;
     let pad = 8;
     let mut text_w = 0;
-    for row in &rows {
+    for row in rows {
         let (w, _) = area
             .estimate_text_size(&row.label, &text)
             .map_err(render_error)?;
@@ -525,14 +578,8 @@ fn draw_legend<DB: DrawingBackend>(
     }
     let width = pad + swatch_w + 6 + text_w + pad;
     let height = pad + LINE * rows.len() as i32 + pad;
-    let targets: Vec<Px> = input
-        .agents
-        .iter()
-        .filter(|a| a.role != AgentRole::Other)
-        .map(|a| view.px(a.position))
-        .collect();
     let picture = (view.size.x as i32, view.size.y as i32);
-    let (x0, y0) = legend_origin((width, height), picture, &targets);
+    let (x0, y0) = legend_origin((width, height), picture, keep_clear);
     area.draw(&Rectangle::new(
         [(x0, y0), (x0 + width, y0 + height)],
         fill(style::with_alpha(WHITE, 0.88)),

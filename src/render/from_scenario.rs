@@ -89,17 +89,17 @@ impl RenderInput {
 }
 
 /// The scene frame of one scenario step: global points and headings → scene frame.
-struct Frame {
+pub(super) struct Frame {
     pose: Pose,
     current: usize,
 }
 
 impl Frame {
-    fn new(pose: Pose, current: usize) -> Frame {
+    pub(super) fn new(pose: Pose, current: usize) -> Frame {
         Frame { pose, current }
     }
 
-    fn point(&self, x: f64, y: f64) -> Vec2 {
+    pub(super) fn point(&self, x: f64, y: f64) -> Vec2 {
         let (x, y) = self.pose.to_scene(x, y);
         Vec2::new(x as f32, y as f32)
     }
@@ -108,7 +108,7 @@ impl Frame {
         points.iter().map(|p| self.point(p.x, p.y)).collect()
     }
 
-    fn heading(&self, global: f32) -> f32 {
+    pub(super) fn heading(&self, global: f32) -> f32 {
         (f64::from(global) - self.pose.heading) as f32
     }
 
@@ -133,7 +133,7 @@ impl Frame {
     }
 
     /// The valid future positions (the [`FUTURE`] steps after the current one).
-    fn future(&self, track: &Track) -> Vec<Vec2> {
+    pub(super) fn future(&self, track: &Track) -> Vec<Vec2> {
         let start = (self.current + 1).min(track.states.len());
         let end = (start + FUTURE).min(track.states.len());
         self.path(&track.states[start..end])
@@ -181,7 +181,7 @@ fn agents_from_scenario(
 
 /// The map features with a point near the pair, the stop signs and the current step's
 /// signal states near it.
-fn map_from_scenario(
+pub(super) fn map_from_scenario(
     scenario: &ScenarioInput,
     frame: &Frame,
     near: &impl Fn(Vec2) -> bool,

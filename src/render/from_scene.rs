@@ -110,7 +110,7 @@ fn ground_truth_from_scene(scene: &Scene) -> [Vec<Vec2>; 2] {
     })
 }
 
-fn map_from_scene(scene: &Scene) -> MapLayer {
+pub(super) fn map_from_scene(scene: &Scene) -> MapLayer {
     let mut map = MapLayer::default();
     for lane in scene.map_lanes().chunks_exact(LANE_POINTS * LANE_DIM) {
         add_lane(&mut map, lane);

@@ -28,6 +28,7 @@ mod font;
 mod from_scenario;
 mod from_scene;
 mod input;
+pub mod motion;
 mod style;
 
 pub use from_scenario::MAP_RADIUS;

@@ -1,4 +1,5 @@
-//! `jam render`: pictures of scenes and their predictions, one per agent pair.
+//! `jam render`: pictures of scenes and their predictions, one per agent pair: stills (PNG,
+//! SVG) or animations over the pair's time (GIF, interactive HTML).
 //!
 //! Every input is drawn on its own: a scenario, pair or file that fails is reported on stderr
 //! with its reason, the others are still drawn, and the command fails at the end.
@@ -7,12 +8,14 @@ use crate::predict::DEFAULT_WEIGHTS;
 use candle_core::Device;
 use clap::ValueEnum;
 use jam::pipeline::scenario_pairs;
+use jam::render::motion::{self, AnimationOptions, Timeline};
 use jam::render::{self, RenderInput, RenderOptions};
 use jam::scene::{PairMode, ScenarioInput};
 use jam::{Error, Predictor, Result, Scene};
 use std::path::{Path, PathBuf};
 
-/// Draw scenes (map, agents, joint modes) as PNG and/or SVG pictures.
+/// Draw scenes (map, agents, joint modes) as PNG and/or SVG pictures, or animate them (GIF,
+/// self-contained interactive HTML).
 #[derive(clap::Args, Debug)]
 #[command(group = clap::ArgGroup::new("input").required(true).multiple(true))]
 pub struct Args {
@@ -40,9 +43,17 @@ pub struct Args {
     /// Folder for the pictures (created if missing); each is named after its pair or scene.
     #[arg(long)]
     out: PathBuf,
-    /// Picture format.
+    /// Picture format: stills (png, svg, both) or animations over the pair's time at 10 Hz
+    /// (gif; html: a self-contained interactive viewer).
     #[arg(long, value_enum, default_value_t = Format::Png)]
     format: Format,
+    /// Animations: frames per second (10 plays 10 Hz frames in real time).
+    #[arg(long, default_value_t = 10.0)]
+    fps: f32,
+    /// Animations: the mode ranks shown (0 = most probable), e.g. `--modes 0,1,2`; default all.
+    /// In HTML, the modes toggled on at first.
+    #[arg(long, value_delimiter = ',', num_args = 1..)]
+    modes: Option<Vec<usize>>,
     /// Picture width (px).
     #[arg(long, default_value_t = 800)]
     width: u32,
@@ -66,6 +77,10 @@ enum Format {
     Svg,
     /// Both.
     Both,
+    /// An animated GIF.
+    Gif,
+    /// A self-contained interactive HTML viewer.
+    Html,
 }
 
 impl Format {
@@ -74,7 +89,13 @@ impl Format {
             Format::Png => &["png"],
             Format::Svg => &["svg"],
             Format::Both => &["png", "svg"],
+            Format::Gif => &["gif"],
+            Format::Html => &["html"],
         }
+    }
+
+    fn is_animation(self) -> bool {
+        matches!(self, Format::Gif | Format::Html)
     }
 }
 
@@ -82,7 +103,7 @@ impl Format {
 /// the output folder and format, and the tally of pictures and failures.
 struct Painter {
     predictor: Option<Predictor>,
-    options: RenderOptions,
+    options: AnimationOptions,
     out: PathBuf,
     format: Format,
     drawn: usize,
@@ -102,7 +123,22 @@ impl Painter {
     fn write(&mut self, picture: &RenderInput, stem: &str) -> Result<()> {
         for extension in self.format.extensions() {
             let file = self.out.join(format!("{}.{extension}", safe_stem(stem)));
-            render::save(picture, &self.options, &file)?;
+            render::save(picture, &self.options.picture, &file)?;
+            println!("{}", file.display());
+        }
+        self.drawn += 1;
+        Ok(())
+    }
+
+    /// Writes the animation of `timeline` as `<stem>.gif` or `<stem>.html`, printing the path.
+    fn write_animation(&mut self, timeline: &Timeline, stem: &str) -> Result<()> {
+        let bytes = match self.format {
+            Format::Gif => motion::render_gif(timeline, &self.options)?,
+            _ => motion::render_html(timeline, &self.options)?.into_bytes(),
+        };
+        for extension in self.format.extensions() {
+            let file = self.out.join(format!("{}.{extension}", safe_stem(stem)));
+            std::fs::write(&file, &bytes).map_err(|e| Error::io(&file, e))?;
             println!("{}", file.display());
         }
         self.drawn += 1;
@@ -146,6 +182,10 @@ impl Painter {
         for pair in pairs {
             let result = pair.scene.and_then(|scene| {
                 let prediction = self.predict(&scene)?;
+                if self.format.is_animation() {
+                    let timeline = Timeline::from_scenario(scenario, &scene, prediction.as_ref())?;
+                    return self.write_animation(&timeline, &pair.name);
+                }
                 let picture = RenderInput::from_scenario(scenario, &scene, prediction.as_ref())?;
                 self.write(&picture, &pair.name)
             });
@@ -159,8 +199,13 @@ impl Painter {
     fn scene_file(&mut self, path: &Path, source: Source) {
         let result = source.read(path).and_then(|scene| {
             let prediction = self.predict(&scene)?;
+            let stem = picture_stem(&scene, path);
+            if self.format.is_animation() {
+                let timeline = Timeline::from_scene(&scene, prediction.as_ref());
+                return self.write_animation(&timeline, &stem);
+            }
             let picture = RenderInput::from_scene(&scene, prediction.as_ref());
-            self.write(&picture, &picture_stem(&scene, path))
+            self.write(&picture, &stem)
         });
         if let Err(e) = result {
             self.fail(Some(&path.display().to_string()), &e);
@@ -175,12 +220,16 @@ pub fn run(args: Args) -> Result<()> {
     } else {
         Some(Predictor::load(&args.weights, &Device::Cpu)?)
     };
-    let options = RenderOptions {
-        width: args.width,
-        height: args.height,
-        pixels_per_metre: args.pixels_per_metre,
-        legend: !args.no_legend,
-        ..RenderOptions::default()
+    let options = AnimationOptions {
+        picture: RenderOptions {
+            width: args.width,
+            height: args.height,
+            pixels_per_metre: args.pixels_per_metre,
+            legend: !args.no_legend,
+            ..RenderOptions::default()
+        },
+        fps: args.fps,
+        modes: args.modes.clone(),
     };
     std::fs::create_dir_all(&args.out).map_err(|e| Error::io(&args.out, e))?;
     let mut painter = Painter {
