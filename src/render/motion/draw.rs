@@ -13,8 +13,9 @@ use plotters::coord::Shift;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 
-/// Fallback predictions (constant velocity): dashed, in this grey.
-pub const FALLBACK: RGBColor = RGBColor(105, 105, 105);
+/// Fallback predictions (constant velocity): dashed, in this slate grey (off the pure greys of
+/// text and map, so that it is told apart in a GIF's palette too).
+pub const FALLBACK: RGBColor = RGBColor(95, 95, 122);
 /// Frames of trail behind an agent that is not a target (1 s).
 const TRAIL_OTHER: usize = 10;
 /// Frames of trail behind a target agent (at most).

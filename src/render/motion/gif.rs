@@ -10,11 +10,14 @@ use super::{AnimationOptions, Timeline, draw};
 use crate::error::{Error, Result};
 use crate::render::{font, style};
 use plotters::prelude::{BitMapBackend, IntoDrawingArea, RGBColor};
+use rayon::prelude::*;
 use std::borrow::Cow;
 use std::sync::OnceLock;
 
 /// The palette index that marks a pixel unchanged from the previous frame.
 const TRANSPARENT: u8 = 255;
+/// Frames drawn and compressed in parallel at a time.
+const BATCH: usize = 16;
 /// Opacities at which each style colour's blend over the white background is in the palette.
 const BLENDS: [f32; 5] = [0.2, 0.35, 0.5, 0.65, 0.8];
 
@@ -38,32 +41,60 @@ pub fn render_gif(timeline: &Timeline, options: &AnimationOptions) -> Result<Vec
     }
 
     let palette = Palette::get();
-    let mut lut = Lut::new(palette);
     let gif_error = |e: gif::EncodingError| Error::Render(format!("GIF encoding: {e}"));
+    let (wu, hu) = (w as usize, h as usize);
     let mut bytes = Vec::new();
     {
         let mut encoder = gif::Encoder::new(&mut bytes, gw, gh, &palette.rgb).map_err(gif_error)?;
         encoder
             .set_repeat(gif::Repeat::Infinite)
             .map_err(gif_error)?;
-        let mut rgb = base.clone();
+        // Frames are drawn, mapped and compressed in parallel, a batch at a time (bounded
+        // memory), and written in order.
         let mut previous: Option<Vec<u8>> = None;
-        for f in 0..timeline.frames.len() {
-            rgb.copy_from_slice(&base);
-            {
-                let area = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
-                draw::draw_frame(&area, &view, timeline, f, options)?;
-                area.present().map_err(crate::render::draw::render_error)?;
+        let n = timeline.frames.len();
+        for start in (0..n).step_by(BATCH) {
+            let batch: Vec<usize> = (start..(start + BATCH).min(n)).collect();
+            let indexed = batch
+                .par_iter()
+                .map_init(
+                    || Lut::new(palette),
+                    |lut, &f| -> Result<Vec<u8>> {
+                        let mut rgb = base.clone();
+                        {
+                            let area =
+                                BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+                            draw::draw_frame(&area, &view, timeline, f, options)?;
+                            area.present().map_err(crate::render::draw::render_error)?;
+                        }
+                        Ok(lut.map(&rgb))
+                    },
+                )
+                .collect::<Result<Vec<Vec<u8>>>>()?;
+            let delay = options.delay_centiseconds();
+            let encoded: Vec<gif::Frame<'static>> = (0..indexed.len())
+                .into_par_iter()
+                .map(|i| {
+                    let prev = match i {
+                        0 => previous.as_deref(),
+                        i => Some(&indexed[i - 1][..]),
+                    };
+                    let mut frame = match prev {
+                        None => gif::Frame::from_indexed_pixels(gw, gh, indexed[i].clone(), None),
+                        Some(prev) => delta_frame(prev, &indexed[i], wu, hu),
+                    };
+                    frame.delay = delay;
+                    frame.dispose = gif::DisposalMethod::Keep;
+                    frame.make_lzw_pre_encoded();
+                    frame
+                })
+                .collect();
+            for frame in &encoded {
+                encoder
+                    .write_lzw_pre_encoded_frame(frame)
+                    .map_err(gif_error)?;
             }
-            let indices: Vec<u8> = rgb.chunks_exact(3).map(|p| lut.index(p)).collect();
-            let mut frame = match &previous {
-                None => gif::Frame::from_indexed_pixels(gw, gh, indices.clone(), None),
-                Some(prev) => delta_frame(prev, &indices, w as usize, h as usize),
-            };
-            frame.delay = options.delay_centiseconds();
-            frame.dispose = gif::DisposalMethod::Keep;
-            encoder.write_frame(&frame).map_err(gif_error)?;
-            previous = Some(indices);
+            previous = indexed.into_iter().last();
         }
     }
     Ok(bytes)
@@ -132,11 +163,27 @@ fn delta_frame(prev: &[u8], next: &[u8], w: usize, h: usize) -> gif::Frame<'stat
 
 /// The fixed palette: the style's colours exactly, their blends over white, a grey ramp; at
 /// most 255 entries (index 255 is the transparent one), no two in one [`Lut`] cell.
+///
+/// The signal colours of the animation — the modes' colours, the two target agents' and the
+/// fallback's — are *reserved*: only a pixel in their own cell maps to them, never another
+/// colour that happens to be nearest, so that they appear exactly where they are drawn.
 pub(crate) struct Palette {
     /// `[r, g, b]` per entry, 256 entries (the unused ones black).
     pub(crate) rgb: Vec<u8>,
     /// The number of entries in use.
     pub(crate) len: usize,
+    /// Per entry: whether it is reserved.
+    reserved: Vec<bool>,
+}
+
+/// The reserved colours (see [`Palette`]).
+fn reserved() -> Vec<RGBColor> {
+    let mut colours = vec![style::AGENT_0, style::AGENT_1, draw::FALLBACK];
+    for rank in 0..style::MODE_PALETTE.len() {
+        colours.push(style::mode_colour(rank, 0));
+        colours.push(style::mode_colour(rank, 1));
+    }
+    colours
 }
 
 /// The colours every frame is drawn with.
@@ -215,23 +262,31 @@ impl Palette {
             add([v, v, v], &mut entries);
         }
         let len = entries.len();
+        let reserved_colours: Vec<[u8; 3]> = reserved().iter().map(|c| [c.0, c.1, c.2]).collect();
+        let reserved = entries
+            .iter()
+            .map(|e| reserved_colours.contains(e))
+            .collect();
         let mut rgb: Vec<u8> = entries.into_iter().flatten().collect();
         rgb.resize(256 * 3, 0);
-        Palette { rgb, len }
+        Palette { rgb, len, reserved }
     }
 
     fn entry(&self, i: usize) -> [u8; 3] {
         [self.rgb[3 * i], self.rgb[3 * i + 1], self.rgb[3 * i + 2]]
     }
 
-    /// The index of the entry nearest `c` (squared RGB distance).
+    /// The index of the unreserved entry nearest `c` (squared RGB distance).
     fn nearest(&self, c: [u8; 3]) -> u8 {
         let d = |e: [u8; 3]| {
             (0..3)
                 .map(|k| (i32::from(e[k]) - i32::from(c[k])).pow(2))
                 .sum::<i32>()
         };
-        (0..self.len).min_by_key(|&i| d(self.entry(i))).unwrap_or(0) as u8
+        (0..self.len)
+            .filter(|&i| !self.reserved[i])
+            .min_by_key(|&i| d(self.entry(i)))
+            .unwrap_or(0) as u8
     }
 }
 
@@ -239,23 +294,38 @@ impl Palette {
 /// holding a palette entry maps to it, so every palette colour maps to itself exactly.
 struct Lut {
     palette: &'static Palette,
-    cells: Vec<u8>,
-    known: Vec<bool>,
+    /// Per cell: the palette index, or [`UNKNOWN`].
+    cells: Vec<u16>,
 }
+
+/// A [`Lut`] cell not met yet.
+const UNKNOWN: u16 = u16::MAX;
 
 impl Lut {
     fn new(palette: &'static Palette) -> Lut {
         let mut lut = Lut {
             palette,
-            cells: vec![0; 1 << 18],
-            known: vec![false; 1 << 18],
+            cells: vec![UNKNOWN; 1 << 18],
         };
         for i in 0..palette.len {
             let cell = Lut::cell(&palette.entry(i));
-            lut.cells[cell] = i as u8;
-            lut.known[cell] = true;
+            lut.cells[cell] = i as u16;
         }
         lut
+    }
+
+    /// The palette indices of an RGB buffer.
+    fn map(&mut self, rgb: &[u8]) -> Vec<u8> {
+        let white = self.index(&[255, 255, 255]);
+        rgb.chunks_exact(3)
+            .map(|p| {
+                if p == [255, 255, 255] {
+                    white
+                } else {
+                    self.index(p)
+                }
+            })
+            .collect()
     }
 
     fn cell(c: &[u8]) -> usize {
@@ -264,11 +334,10 @@ impl Lut {
 
     fn index(&mut self, c: &[u8]) -> u8 {
         let cell = Lut::cell(c);
-        if !self.known[cell] {
-            self.cells[cell] = self.palette.nearest([c[0], c[1], c[2]]);
-            self.known[cell] = true;
+        if self.cells[cell] == UNKNOWN {
+            self.cells[cell] = u16::from(self.palette.nearest([c[0], c[1], c[2]]));
         }
-        self.cells[cell]
+        self.cells[cell] as u8
     }
 }
 
@@ -293,6 +362,26 @@ mod tests {
         for c in [style::AGENT_0, style::AGENT_1, style::BACKGROUND] {
             let i = lut.index(&[c.0, c.1, c.2]);
             assert_eq!(palette.entry(usize::from(i)), [c.0, c.1, c.2]);
+        }
+    }
+
+    #[test]
+    fn only_their_own_colours_map_to_the_reserved_entries() {
+        let palette = Palette::get();
+        let mut lut = Lut::new(palette);
+        let reserved: Vec<usize> = (0..palette.len).filter(|&i| palette.reserved[i]).collect();
+        assert_eq!(reserved.len(), 3 + 2 * style::MODE_PALETTE.len());
+        // Every colour in steps of 5 per channel: a reserved entry only from its own cell.
+        for r in (0..=255u8).step_by(5) {
+            for g in (0..=255u8).step_by(5) {
+                for b in (0..=255u8).step_by(5) {
+                    let c = [r, g, b];
+                    let i = usize::from(lut.index(&c));
+                    if palette.reserved[i] {
+                        assert_eq!(Lut::cell(&c), Lut::cell(&palette.entry(i)), "{c:?}");
+                    }
+                }
+            }
         }
     }
 

@@ -40,6 +40,7 @@ mod html;
 mod replay;
 mod scenario;
 
+pub use draw::FALLBACK;
 pub use gif::render_gif;
 pub use html::render_html;
 pub use replay::{ReplayBuilder, ReplayMode, ReplayPrediction};
