@@ -198,3 +198,12 @@ pub const SUBMISSION_MEMBER_BYTES: u64 = (1 << 31) - 1;
 
 /// Most members `jam submit --check` reads from one archive.
 pub const SUBMISSION_MEMBERS: u64 = 10_000;
+
+// ---- Animations (`jam::render::motion`).
+
+/// Most frames of an animation's timeline (about 17 minutes at 10 Hz).
+pub const MAX_ANIMATION_FRAMES: u64 = 10_000;
+
+/// Largest frame of an animation (px, width × height; 4096 × 4096): a GIF holds a few frames'
+/// buffers of this size at once while it is drawn.
+pub const MAX_ANIMATION_PIXELS: u64 = 1 << 24;

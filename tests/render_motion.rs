@@ -389,6 +389,9 @@ fn bad_replays_and_options_are_errors() {
         assert!(motion::render_gif(&synthetic, &o).is_err(), "{o:?}");
         assert!(motion::render_html(&synthetic, &o).is_err(), "{o:?}");
     }
+    // 5000 × 5000 px is a valid still but over the animation limit.
+    let e = motion::render_gif(&synthetic, &options(5000, 5000, None, true)).unwrap_err();
+    assert!(e.to_string().contains("MAX_ANIMATION_PIXELS"), "{e}");
     // A timeline whose parts do not refer to each other consistently.
     let mut broken = timeline.clone();
     broken.frames[0].predictions.push(motion::ShownPrediction {

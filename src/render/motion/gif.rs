@@ -16,7 +16,8 @@ use std::sync::OnceLock;
 
 /// The palette index that marks a pixel unchanged from the previous frame.
 const TRANSPARENT: u8 = 255;
-/// Frames drawn and compressed in parallel at a time.
+/// Frames drawn and compressed in parallel at a time (fewer for frames over 4 Mpx, so that a
+/// batch's buffers stay under about 64 MB).
 const BATCH: usize = 16;
 /// Opacities at which each style colour's blend over the white background is in the palette.
 const BLENDS: [f32; 5] = [0.2, 0.35, 0.5, 0.65, 0.8];
@@ -53,8 +54,9 @@ pub fn render_gif(timeline: &Timeline, options: &AnimationOptions) -> Result<Vec
         // memory), and written in order.
         let mut previous: Option<Vec<u8>> = None;
         let n = timeline.frames.len();
-        for start in (0..n).step_by(BATCH) {
-            let batch: Vec<usize> = (start..(start + BATCH).min(n)).collect();
+        let batch_len = (BATCH * (1 << 22) / (wu * hu).max(1)).clamp(1, BATCH);
+        for start in (0..n).step_by(batch_len) {
+            let batch: Vec<usize> = (start..(start + batch_len).min(n)).collect();
             let indexed = batch
                 .par_iter()
                 .map_init(

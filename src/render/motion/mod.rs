@@ -170,8 +170,16 @@ impl Default for AnimationOptions {
     }
 }
 
-/// The most frames an animation may have (about 17 minutes at 10 Hz).
-pub const MAX_FRAMES: usize = 10_000;
+/// [`crate::limits::MAX_ANIMATION_FRAMES`] exceeded by `value` frames of `input`.
+pub(crate) fn too_many_frames(input: &str, value: usize) -> Error {
+    Error::Limit {
+        name: "MAX_ANIMATION_FRAMES",
+        what: "the number of frames".into(),
+        input: input.into(),
+        value: value as u64,
+        limit: crate::limits::MAX_ANIMATION_FRAMES,
+    }
+}
 
 impl AnimationOptions {
     /// The GIF frame delay (cs).
@@ -186,6 +194,19 @@ impl AnimationOptions {
 
     fn check(&self) -> Result<()> {
         super::check(&self.picture)?;
+        let pixels = u64::from(self.picture.width) * u64::from(self.picture.height);
+        if pixels > crate::limits::MAX_ANIMATION_PIXELS {
+            return Err(Error::Limit {
+                name: "MAX_ANIMATION_PIXELS",
+                what: "the frame's area (px)".into(),
+                input: format!(
+                    "an animation of {} × {} px",
+                    self.picture.width, self.picture.height
+                ),
+                value: pixels,
+                limit: crate::limits::MAX_ANIMATION_PIXELS,
+            });
+        }
         if !(self.fps.is_finite() && (0.02..=50.0).contains(&self.fps)) {
             return Err(Error::Invalid(format!(
                 "frame rate {} fps: must be between 0.02 and 50",
@@ -204,10 +225,8 @@ impl Timeline {
         if n == 0 {
             return Err(Error::Invalid("the timeline has no frames".into()));
         }
-        if n > MAX_FRAMES {
-            return Err(Error::Invalid(format!(
-                "the timeline has {n} frames, more than {MAX_FRAMES}"
-            )));
+        if n as u64 > crate::limits::MAX_ANIMATION_FRAMES {
+            return Err(too_many_frames("the timeline", n));
         }
         if !self.focus.is_finite() {
             return Err(Error::Invalid(format!(

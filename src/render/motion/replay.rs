@@ -133,11 +133,8 @@ impl ReplayBuilder {
     /// prediction must name two objects of the frame, with finite points.
     pub fn push(&mut self, frame: &Frame, predictions: Vec<ReplayPrediction>) -> Result<()> {
         let at = self.frames.len();
-        if self.frames.len() >= super::MAX_FRAMES {
-            return Err(Error::Invalid(format!(
-                "a replay holds at most {} frames",
-                super::MAX_FRAMES
-            )));
+        if at as u64 >= crate::limits::MAX_ANIMATION_FRAMES {
+            return Err(super::too_many_frames("the replay", at + 1));
         }
         if !frame.time.is_finite() {
             return Err(Error::Invalid(format!(

@@ -41,12 +41,11 @@ impl Timeline {
             .max()
             .unwrap_or(0)
             .max(current + 1);
-        if steps > super::MAX_FRAMES {
-            return Err(Error::Invalid(format!(
-                "scenario {} has {steps} steps, more than {}",
-                scenario.scenario_id,
-                super::MAX_FRAMES
-            )));
+        if steps as u64 > crate::limits::MAX_ANIMATION_FRAMES {
+            return Err(super::too_many_frames(
+                &format!("scenario {}", scenario.scenario_id),
+                steps,
+            ));
         }
         let frame = Frame::new(pose, current);
         let focus = still.focus();
