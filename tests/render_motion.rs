@@ -486,6 +486,20 @@ fn render_cli_writes_gif_and_html() {
             );
         }
     }
+    // The library's `save` picks the format by extension.
+    let (_, _, timeline) = synthetic();
+    let o = options(120, 90, None, true);
+    motion::save(&timeline, &o, dir.join("a.gif")).unwrap();
+    assert_eq!(
+        decode(&std::fs::read(dir.join("a.gif")).unwrap())
+            .frames
+            .len(),
+        91
+    );
+    motion::save(&timeline, &o, dir.join("a.HTML")).unwrap();
+    let html = std::fs::read_to_string(dir.join("a.HTML")).unwrap();
+    assert_eq!(inline_data(&html)["width"], 120);
+    assert!(motion::save(&timeline, &o, dir.join("a.png")).is_err());
     let _ = std::fs::remove_dir_all(&dir);
 }
 
@@ -773,12 +787,8 @@ fn close(a: Rgb, b: Rgb, tolerance: i32) -> bool {
 
 #[test]
 #[cfg_attr(
-    not(jam_fixtures),
-    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
-)]
-#[cfg_attr(
-    not(jam_tool_chromium),
-    ignore = "needs Chromium on PATH (`apt-get install chromium`)"
+    not(all(jam_fixtures, jam_tool_chromium)),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES) and Chromium on PATH"
 )]
 fn html_screenshots_at_two_fragments_show_motion_and_toggled_modes() {
     let (scenario, scene, modes, timeline) = womd();

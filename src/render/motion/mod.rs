@@ -29,8 +29,8 @@
 //! let modes = predictor.predict(&scene)?;
 //! let timeline = Timeline::from_scene(&scene, Some(&modes));
 //! let options = AnimationOptions::default();
-//! std::fs::write("scene.gif", motion::render_gif(&timeline, &options)?).ok();
-//! std::fs::write("scene.html", motion::render_html(&timeline, &options)?).ok();
+//! let gif: Vec<u8> = motion::render_gif(&timeline, &options)?;
+//! motion::save(&timeline, &options, "scene.html")?; // or .gif
 //! # Ok::<(), jam::Error>(())
 //! ```
 
@@ -49,6 +49,28 @@ use super::input::{AgentKind, AgentRole, MapLayer, RenderMode, SignalMark};
 use super::style::RenderOptions;
 use crate::error::{Error, Result};
 use glam::Vec2;
+use std::path::Path;
+
+/// Writes the animation of `timeline` to `path`, as a GIF or the HTML viewer by its extension
+/// (`.gif`, `.html` or `.htm`).
+pub fn save(timeline: &Timeline, options: &AnimationOptions, path: impl AsRef<Path>) -> Result<()> {
+    let path = path.as_ref();
+    let extension = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let bytes = match extension.as_deref() {
+        Some("gif") => render_gif(timeline, options)?,
+        Some("html" | "htm") => render_html(timeline, options)?.into_bytes(),
+        _ => {
+            return Err(Error::Invalid(format!(
+                "{}: animation files must end in .gif or .html",
+                path.display()
+            )));
+        }
+    };
+    std::fs::write(path, bytes).map_err(|e| Error::io(path, e))
+}
 
 /// The time between two steps of a WOMD scenario or of the network's output (s).
 pub const STEP_SECONDS: f64 = 0.1;
