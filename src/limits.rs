@@ -264,3 +264,12 @@ pub const INTERACTION_MAX_ROWS: u64 = 1 << 24;
 /// Most lane centre-line points the Lanelet2 conversion generates, over all lanes: 2^26
 /// (about 1.6 GB of points; Lanelet2's example map needs about 10^5 at 0.5 m).
 pub const LANELET2_MAX_LANE_POINTS: u64 = 1 << 26;
+
+// ---- Animations (`jam::render::motion`).
+
+/// Most frames of an animation's timeline (about 17 minutes at 10 Hz).
+pub const MAX_ANIMATION_FRAMES: u64 = 10_000;
+
+/// Largest frame of an animation (px, width × height; 4096 × 4096): a GIF holds a few frames'
+/// buffers of this size at once while it is drawn.
+pub const MAX_ANIMATION_PIXELS: u64 = 1 << 24;
