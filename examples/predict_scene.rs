@@ -57,9 +57,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     for (rank, mode) in modes.modes.iter().enumerate() {
         for (a, agent) in mode.agents.iter().enumerate() {
-            let at = |s: f32| {
-                let p = agent.scene[jam::modes::step_at_seconds(s)];
-                format!("({:7.2}, {:7.2})", p.x, p.y)
+            let at = |s: f32| match agent.at_seconds(s) {
+                Some(p) => format!("({:7.2}, {:7.2})", p.x, p.y),
+                None => format!("{:^18}", "-"),
             };
             let head = if a == 0 {
                 format!("{:>4} {:>6.3}", rank + 1, mode.probability)

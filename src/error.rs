@@ -80,6 +80,9 @@ pub enum Error {
     /// A JSON error.
     #[error(transparent)]
     Json(#[from] serde_json::Error),
+    /// A broken invariant inside `jam`: a bug, never the input's fault (please report it).
+    #[error("internal error: {0}")]
+    Internal(String),
 }
 
 impl From<candle_core::Error> for Error {

@@ -196,8 +196,13 @@ pub struct EvalCounts {
     pub scenarios: u64,
     /// Pairs predicted and scored (the metrics' "scenarios").
     pub pairs_scored: u64,
-    /// Entries in the skipped list.
+    /// Entries in the skipped list that were not scored (every stage but
+    /// [`SkipStage::Warning`]).
     pub skipped: u64,
+    /// Entries in the skipped list that are warnings ([`SkipStage::Warning`]): a documented rule
+    /// left part of a scenario out, and the scenario was still scored.
+    #[serde(default)]
+    pub warnings: u64,
     /// Skipped entries that are broken input ([`SkipStage::is_input_error`]).
     pub input_errors: u64,
 }
@@ -209,6 +214,7 @@ impl EvalCounts {
         self.scenarios += other.scenarios;
         self.pairs_scored += other.pairs_scored;
         self.skipped += other.skipped;
+        self.warnings += other.warnings;
         self.input_errors += other.input_errors;
     }
 }
@@ -558,7 +564,12 @@ fn evaluate_record(
         skipped: &skipped,
     });
     shard.counts.pairs_scored += scored as u64;
-    shard.counts.skipped += skipped.len() as u64;
+    let warnings = skipped
+        .iter()
+        .filter(|s| s.stage == SkipStage::Warning)
+        .count() as u64;
+    shard.counts.warnings += warnings;
+    shard.counts.skipped += skipped.len() as u64 - warnings;
     shard.counts.input_errors += skipped.iter().filter(|s| s.stage.is_input_error()).count() as u64;
     shard.skipped.extend(
         skipped
@@ -807,6 +818,7 @@ mod tests {
                 scenarios: 9,
                 pairs_scored: 8,
                 skipped: 3,
+                warnings: 0,
                 input_errors: 2,
             }
         );
@@ -894,5 +906,25 @@ mod tests {
             Some("synthetic6_1_0_interest")
         );
         assert!(summary.skipped[0].error.contains("no network today"));
+    }
+
+    /// A warning (a non-finite track state treated as invalid) is listed with the skipped
+    /// items but counted apart: the scenario was scored.
+    #[test]
+    fn warnings_are_counted_apart_from_skipped_items() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut warned = scenario(0);
+        warned.tracks[2].states[5].center_x = f64::NAN;
+        let path = dir.path().join("warned.tfrecord");
+        std::fs::write(&path, encode_record(&warned.encode_to_vec())).unwrap();
+        let summary =
+            evaluate_files(&[path], &EvalOptions::default(), &fake_predict, &|_| {}).unwrap();
+        assert_eq!(summary.counts.pairs_scored, 1);
+        assert_eq!(summary.counts.skipped, 0);
+        assert_eq!(summary.counts.warnings, 1);
+        let [item] = &summary.skipped[..] else {
+            panic!("{:?}", summary.skipped)
+        };
+        assert_eq!(item.stage, SkipStage::Warning);
     }
 }

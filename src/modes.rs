@@ -5,11 +5,11 @@
 //! frame the scene pose ([`crate::scene::Pose`]) is given in (for WOMD: the scenario's
 //! world frame); global outputs exist only when the scene has a pose.
 
-use crate::scene::{FUTURE, HISTORY, Pose, STATE_DIM, Scene};
+use crate::scene::{HISTORY, Pose, STATE_DIM, Scene};
 use serde::{Deserialize, Serialize};
 
-/// Time between two predicted steps (s).
-pub const STEP_SECONDS: f32 = 0.1;
+/// Time between two predicted steps (s): [`crate::scene::STEP_SECONDS`] in `f32`.
+pub const STEP_SECONDS: f32 = crate::scene::STEP_SECONDS as f32;
 
 /// One predicted state.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -36,7 +36,8 @@ pub struct AgentTrajectory {
     /// Track id of the agent, when the scene knows it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub track_id: Option<i64>,
-    /// The future steps (t = 11..=90 at 10 Hz) in the scene frame.
+    /// The future steps in the scene frame, [`crate::JamConfig::future_len`] of them (the
+    /// paper's 80: t = 11..=90 at 10 Hz).
     pub scene: Vec<TrajectoryPoint>,
     /// The same steps in the global frame (headings rotated by the pose), when the pose is known.
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -232,9 +233,23 @@ impl JointModes {
     }
 }
 
-/// Index of the future step `seconds` after the current step (3 s → 29).
+/// Index of the future step `seconds` after the current step (3 s → 29; anything up to the
+/// first step → 0). Whether the model predicts that far is the model's
+/// [`crate::JamConfig::future_len`]; [`AgentTrajectory::at_seconds`] checks it.
 pub fn step_at_seconds(seconds: f32) -> usize {
-    (((seconds / STEP_SECONDS).round() as usize).clamp(1, FUTURE)) - 1
+    let step = (seconds / STEP_SECONDS).round();
+    if step.is_nan() || step < 1.0 {
+        return 0;
+    }
+    (step as usize).saturating_sub(1)
+}
+
+impl AgentTrajectory {
+    /// The scene-frame point `seconds` after the current step ([`step_at_seconds`]), or `None`
+    /// past the model's last predicted step.
+    pub fn at_seconds(&self, seconds: f32) -> Option<&TrajectoryPoint> {
+        self.scene.get(step_at_seconds(seconds))
+    }
 }
 
 #[cfg(test)]
@@ -255,6 +270,34 @@ mod tests {
         assert!((p[1].std_x - 5.0f32.exp()).abs() < 1e-3);
         assert!((p[2].heading - std::f32::consts::FRAC_PI_2).abs() < 1e-6);
         assert!((p[2].speed - 10.0).abs() < 1e-5);
+    }
+
+    /// By hand: 0.1 s per step, step 0 is 0.1 s after the current step; no cap at 80 steps,
+    /// a trajectory answers only for the steps it has.
+    #[test]
+    fn steps_follow_the_trajectory_length() {
+        assert_eq!(step_at_seconds(3.0), 29);
+        assert_eq!(step_at_seconds(8.0), 79);
+        assert_eq!(step_at_seconds(9.0), 89);
+        assert_eq!(step_at_seconds(0.0), 0);
+        assert_eq!(step_at_seconds(-1.0), 0);
+        assert_eq!(step_at_seconds(f32::NAN), 0);
+        let point = |x| TrajectoryPoint {
+            x,
+            y: 0.0,
+            std_x: 1.0,
+            std_y: 1.0,
+            heading: 0.0,
+            speed: 0.0,
+        };
+        let short = AgentTrajectory {
+            track_id: None,
+            scene: (0..60).map(|i| point(i as f32)).collect(),
+            global: None,
+        };
+        assert_eq!(short.at_seconds(6.0).map(|p| p.x), Some(59.0));
+        assert!(short.at_seconds(6.1).is_none());
+        assert!(short.at_seconds(8.0).is_none());
     }
 
     #[test]

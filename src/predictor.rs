@@ -13,10 +13,11 @@ pub struct PredictorOptions {
     /// The candle device the network runs on (default: the CPU).
     pub device: Device,
     /// The dtype the network computes in (default f32, which reproduces the reference; f64
-    /// is slower and closer to exact; f16/bf16 are for accelerators).
+    /// is slower and closer to exact; f16/bf16 halve the weights' memory. The Gaussian heads
+    /// always compute in f64, see [`crate::model::decoder::GmmPredictor`]).
     pub dtype: DType,
     /// [`Kernels::Auto`] (default): the fast CPU kernels where they apply;
-    /// [`Kernels::CandleOnly`]: plain candle ops everywhere, the path a GPU takes.
+    /// [`Kernels::CandleOnly`]: plain candle ops everywhere (device-neutral).
     pub kernels: Kernels,
 }
 
@@ -50,7 +51,7 @@ impl Predictor {
     }
 
     /// [`Predictor::from_safetensors`], computing in `dtype`: f32 reproduces the reference,
-    /// f64 is slower and closer to exact, f16/bf16 are for accelerators.
+    /// f64 is slower and closer to exact, f16/bf16 halve the weights' memory.
     pub fn from_safetensors_in(
         path: impl AsRef<Path>,
         device: &Device,

@@ -579,7 +579,7 @@ typedef struct JamPose {
 /**
  * A batch of model inputs as the reference model reads them: float32, row-major, in each
  * row's scene frame (agent 0 at the origin facing +x at the current step), as
- * `jam::Scene` documents them (columns in the crate's `DESIGN.md`).
+ * `jam::Scene` documents them (the lane columns in the `jam::scene` module docs).
  */
 typedef struct JamTensorInputs {
   /**

@@ -24,7 +24,7 @@ pub struct JamTrackPair {
 
 /// A batch of model inputs as the reference model reads them: float32, row-major, in each
 /// row's scene frame (agent 0 at the origin facing +x at the current step), as
-/// `jam::Scene` documents them (columns in the crate's `DESIGN.md`).
+/// `jam::Scene` documents them (the lane columns in the `jam::scene` module docs).
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct JamTensorInputs {
@@ -131,6 +131,7 @@ pub unsafe extern "C" fn jam_predict(
     boundary(|| {
         // SAFETY: the caller's contract for `predictor` and `scenario`.
         let predictor = unsafe { arg(predictor, "predictor") }?;
+        // SAFETY: the caller's contract for `scenario`.
         let scenario = unsafe { arg(scenario, "scenario") }?;
         let out = Out::new(out, "out")?;
         let mut results = predict_pairs(predictor, scenario, &[JamTrackPair { agent0, agent1 }])?;
@@ -166,7 +167,9 @@ pub unsafe extern "C" fn jam_predict_batch(
     boundary(|| {
         // SAFETY: the caller's contract for `predictor`, `scenario` and `pairs`.
         let predictor = unsafe { arg(predictor, "predictor") }?;
+        // SAFETY: the caller's contract for `scenario`.
         let scenario = unsafe { arg(scenario, "scenario") }?;
+        // SAFETY: the caller's contract for `pairs`.
         let pairs = unsafe { slice(pairs, pairs_len, "pairs") }?;
         let out = OutArray::new(out, pairs_len, "out")?;
         let results = predict_pairs(predictor, scenario, pairs)?;
@@ -263,6 +266,7 @@ pub unsafe extern "C" fn jam_predict_tensors(
     boundary(|| {
         // SAFETY: the caller's contract for `predictor` and `inputs`.
         let predictor = unsafe { arg(predictor, "predictor") }?;
+        // SAFETY: the caller's contract for `inputs`.
         let inputs = unsafe { arg(inputs, "inputs") }?;
         let out = OutArray::new(out, inputs.batch, "out")?;
         let scenes = tensor_scenes(inputs)?;
@@ -292,6 +296,7 @@ pub unsafe extern "C" fn jam_predict_scene_file(
     boundary(|| {
         // SAFETY: the caller's contract for `predictor` and `path`.
         let predictor = unsafe { arg(predictor, "predictor") }?;
+        // SAFETY: the caller's contract for `path`.
         let path = unsafe { self::path(path, "path") }?;
         let out = Out::new(out, "out")?;
         let scene = match path.extension().and_then(|e| e.to_str()) {

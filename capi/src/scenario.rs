@@ -5,8 +5,8 @@ use crate::ffi::{Out, arg, arg_mut, free_handle, into_handle, slice, string};
 use crate::status::{Failure, JamStatus, Result, boundary};
 use jam_core::scene::HISTORY;
 use jam_core::scene::input::{
-    Boundary, Crosswalk, Lane, LaneNeighbor, MapPoint, RoadEdge, RoadLine, ScenarioInput, StopSign,
-    Track, TrackState, TrafficSignal,
+    Boundary, Crosswalk, Lane, LaneNeighbor, MPH_PER_MPS, MapPoint, RoadEdge, RoadLine,
+    ScenarioInput, StopSign, Track, TrackState, TrafficSignal,
 };
 use std::collections::HashMap;
 use std::ffi::c_char;
@@ -78,9 +78,6 @@ pub const JAM_SIGNAL_GO: i32 = 6;
 pub const JAM_SIGNAL_FLASHING_STOP: i32 = 7;
 /// Traffic-signal state: flashing caution.
 pub const JAM_SIGNAL_FLASHING_CAUTION: i32 = 8;
-
-/// The speed-limit conversion the reference preprocessing uses (mph per m/s).
-const MPH_PER_MPS: f64 = 2.237;
 
 /// A scenario under construction (opaque): the tracks, map and traffic signals of one moment,
 /// in one global metric frame. Adding needs exclusive access (`JamScenario *`, one thread at a
@@ -495,10 +492,13 @@ pub unsafe extern "C" fn jam_scenario_add_lane(
         let l = unsafe { arg(lane, "lane") }?;
         let id = l.id;
         let what = format!("lane {id}");
-        // SAFETY (all six arrays): the caller's contract for the arrays of `lane`.
+        // SAFETY: the caller's contract for `l.polyline` (and below, for each array of `lane`).
         let polyline = unsafe { slice(l.polyline, l.polyline_len, "lane.polyline") }?;
+        // SAFETY: the caller's contract for `l.entry_lanes`.
         let entry = unsafe { slice(l.entry_lanes, l.entry_lanes_len, "lane.entry_lanes") }?;
+        // SAFETY: the caller's contract for `l.exit_lanes`.
         let exit = unsafe { slice(l.exit_lanes, l.exit_lanes_len, "lane.exit_lanes") }?;
+        // SAFETY: the caller's contract for `l.left_boundaries`.
         let left_b = unsafe {
             slice(
                 l.left_boundaries,
@@ -506,6 +506,7 @@ pub unsafe extern "C" fn jam_scenario_add_lane(
                 "lane.left_boundaries",
             )
         }?;
+        // SAFETY: the caller's contract for `l.right_boundaries`.
         let right_b = unsafe {
             slice(
                 l.right_boundaries,
@@ -513,6 +514,7 @@ pub unsafe extern "C" fn jam_scenario_add_lane(
                 "lane.right_boundaries",
             )
         }?;
+        // SAFETY: the caller's contract for `l.left_neighbors`.
         let left_n = unsafe {
             slice(
                 l.left_neighbors,
@@ -520,6 +522,7 @@ pub unsafe extern "C" fn jam_scenario_add_lane(
                 "lane.left_neighbors",
             )
         }?;
+        // SAFETY: the caller's contract for `l.right_neighbors`.
         let right_n = unsafe {
             slice(
                 l.right_neighbors,

@@ -89,7 +89,7 @@ impl Failure {
                 JamStatus::JAM_ERROR_WEIGHTS
             }
             E::NonFiniteOutput(_) | E::Candle(_) => JamStatus::JAM_ERROR_INFERENCE,
-            E::Render(_) => JamStatus::JAM_ERROR_INTERNAL,
+            E::Render(_) | E::Internal(_) => JamStatus::JAM_ERROR_INTERNAL,
         };
         Self::new(status, e.to_string())
     }

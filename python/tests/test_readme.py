@@ -16,8 +16,9 @@ def test_the_readme_has_its_three_examples():
 @pytest.mark.parametrize("index", range(len(BLOCKS)), ids=["predict", "pairs", "metrics"][: len(BLOCKS)])
 def test_readme_example_runs(index, monkeypatch, capsys):
     code = BLOCKS[index]
-    for rel in re.findall(r'"\.\./shared/([^"]+)"', code):
-        fixture(rel)
+    # The examples' `womd/...` placeholders are the fixtures of the same name.
+    for rel in set(re.findall(r'"(womd/[^"]+)"', code)):
+        code = code.replace(f'"{rel}"', repr(str(fixture(rel))))
     monkeypatch.chdir(REPO)
     exec(compile(code, f"python/README.md example {index + 1}", "exec"), {})
     printed = capsys.readouterr().out

@@ -254,11 +254,20 @@ impl EvalStats {
             .iter()
             .filter(|s| s.item.stage.is_input_error())
             .count() as u64;
-        if c.skipped != self.skipped.len() as u64 || c.input_errors != input_errors {
+        let warnings = self
+            .skipped
+            .iter()
+            .filter(|s| s.item.stage == super::SkipStage::Warning)
+            .count() as u64;
+        if c.skipped + warnings != self.skipped.len() as u64
+            || c.warnings != warnings
+            || c.input_errors != input_errors
+        {
             return bad(format!(
-                "the counts ({} skipped, {} input errors) do not match the {} skipped items \
-                 listed ({input_errors} input errors)",
+                "the counts ({} skipped, {} warnings, {} input errors) do not match the {} \
+                 items listed ({warnings} warnings, {input_errors} input errors)",
                 c.skipped,
+                c.warnings,
                 c.input_errors,
                 self.skipped.len()
             ));

@@ -25,7 +25,7 @@
 //!
 //! # Readings of Waymo's code
 //!
-//! Where the server's code and its summaries (or the brief) differ, we follow the C++:
+//! Where the server's code and its summaries differ, we follow the C++:
 //!
 //! - **mAP trajectory count.** A scenario adds a ground-truth trajectory to its mAP bucket
 //!   only if at least one mode was measurable at the step (`measurement_taken`), not for

@@ -16,12 +16,35 @@ use super::{Kernels, Stage};
 use crate::error::Result;
 use candle_core::{D, DType, IndexOp, Tensor};
 
-/// Future time indices of the keypoints (the reference's 30, 50 and last).
-pub const KEYPOINT_STEPS: [usize; 3] = [30, 50, 79];
+/// The fixed future time indices of the first two keypoints (the reference's `30:31` and
+/// `50:51`); the third is the last step, `future_len - 1` ([`keypoint_steps`]).
+pub const FIXED_KEYPOINT_STEPS: [usize; 2] = [30, 50];
+
+/// The shortest future a JAM model can have: the reference indexes step 50 for a keypoint.
+pub const MIN_FUTURE_LEN: usize = FIXED_KEYPOINT_STEPS[1] + 1;
+
+/// Future time indices of the keypoints for `future_len` steps: 30, 50 and the last, as the
+/// reference's `find_keypoint` takes them (`[30, 50, -1]`); `future_len` is at least
+/// [`MIN_FUTURE_LEN`] ([`super::JamConfig::infer`] refuses shorter models).
+pub fn keypoint_steps(future_len: usize) -> [usize; 3] {
+    [
+        FIXED_KEYPOINT_STEPS[0],
+        FIXED_KEYPOINT_STEPS[1],
+        future_len.saturating_sub(1),
+    ]
+}
+
 /// Time step of the predictions (s).
-const DT: f64 = 0.1;
+const DT: f64 = crate::scene::STEP_SECONDS;
 
 /// `GMMPredictor`: the Gaussian head (→ T × 4) and the mode score head.
+///
+/// The Gaussian head computes in f64 whatever the compute dtype, then rounds to it. The
+/// reference computes it in float32, but the proposals' headings downstream are the angles of
+/// step-to-step differences of these means (`gmm_state_process`), which amplify the last bits
+/// of the head's float32 sums: with the head in f32 the headings differ from the reference's
+/// by up to 5.6e-3 rad on the golden batch, over the golden tests' 5e-3; in f64 (then rounded)
+/// they stay within it. The head is one 512 × 4T GEMM per mode, a small part of the forward pass.
 pub struct GmmPredictor {
     gaussian: Mlp,
     modal_score: Mlp,
@@ -98,7 +121,7 @@ fn decode_per_agent(
         out.push(Tensor::cat(&column, 0)?);
     }
     out.try_into()
-        .map_err(|_| crate::Error::Config("per-sequence parts".into()))
+        .map_err(|_| crate::Error::Internal("per-sequence parts".into()))
 }
 
 /// Token `i` of target agent `i`'s encoding, for every `i`: `[B, N, S, 256]` → `[B, N, 256]`.
@@ -215,14 +238,20 @@ pub fn gmm_state_process(gmm: &Tensor, current: &Tensor, kernels: Kernels) -> Re
     Ok(Tensor::cat(&[gmm.clone(), theta, v, size], D::Minus1)?)
 }
 
-/// `Decoder.find_keypoint`: (x, y, vx, vy) of every proposal at [`KEYPOINT_STEPS`].
-/// `[B, N, M, T, 10]` → `[B, N, M, 3, 4]`.
+/// `Decoder.find_keypoint`: (x, y, vx, vy) of every proposal at [`keypoint_steps`]`(T)`.
+/// `[B, N, M, T, 10]` → `[B, N, M, 3, 4]`; an error when `T` is under [`MIN_FUTURE_LEN`].
 pub fn find_keypoints(traj: &Tensor) -> Result<Tensor> {
+    let t = traj.dim(3)?;
+    if t < MIN_FUTURE_LEN {
+        return Err(crate::Error::Invalid(format!(
+            "find_keypoints: {t} future steps, the keypoints need at least {MIN_FUTURE_LEN}"
+        )));
+    }
     let states = Tensor::cat(
         &[traj.narrow(D::Minus1, 0, 2)?, traj.narrow(D::Minus1, 5, 2)?],
         D::Minus1,
     )?;
-    let steps = KEYPOINT_STEPS
+    let steps = keypoint_steps(t)
         .iter()
         .map(|&s| states.narrow(3, s, 1))
         .collect::<candle_core::Result<Vec<_>>>()?;
@@ -625,6 +654,29 @@ mod tests {
         };
         let slow = future_frame_generic(&traj, &current)?;
         assert_eq!(bits(&fast), bits(&slow), "future_frame");
+        Ok(())
+    }
+
+    /// The reference's `find_keypoint` takes `[..., 30:31]`, `[..., 50:51]` and `[..., -1:]`:
+    /// worked out by hand on a trajectory whose every channel holds its time index.
+    #[test]
+    fn keypoints_are_steps_30_50_and_the_last() -> Result<()> {
+        for t in [51usize, 60, 80, 91] {
+            let steps: Vec<f32> = (0..t)
+                .flat_map(|s| std::iter::repeat_n(s as f32, 10))
+                .collect();
+            let traj = Tensor::from_vec(steps, (1, 1, 1, t, 10), &candle_core::Device::Cpu)?;
+            let keypoints = find_keypoints(&traj)?.flatten_all()?.to_vec1::<f32>()?;
+            let want: Vec<f32> = [30, 50, t - 1]
+                .iter()
+                .flat_map(|&s| [s as f32; 4])
+                .collect();
+            assert_eq!(keypoints, want, "T = {t}");
+            assert_eq!(keypoint_steps(t), [30, 50, t - 1]);
+        }
+        let short = Tensor::zeros((1, 1, 1, 50, 10), DType::F32, &candle_core::Device::Cpu)?;
+        let e = find_keypoints(&short).unwrap_err().to_string();
+        assert!(e.contains("at least 51"), "{e}");
         Ok(())
     }
 }

@@ -156,7 +156,7 @@ impl LaneEncoder {
                 Some(acc) => (acc + e)?,
             });
         }
-        let lane_attr = lane_attr.ok_or_else(|| crate::Error::Config("no lane tables".into()))?;
+        let lane_attr = lane_attr.ok_or_else(|| crate::Error::Internal("no lane tables".into()))?;
         let embedding = Tensor::cat(
             &[self_line, left_line, right_line, speed_limit, lane_attr],
             D::Minus1,
@@ -474,7 +474,9 @@ impl Encoder {
         let traced = |get: fn(&MapTokens) -> Option<&Tensor>, dims: &[usize]| {
             let parts = maps
                 .iter()
-                .map(|m| get(m).ok_or_else(|| crate::Error::Config("map features not kept".into())))
+                .map(|m| {
+                    get(m).ok_or_else(|| crate::Error::Internal("map features not kept".into()))
+                })
                 .collect::<Result<Vec<_>>>()?;
             stack(parts, dims)
         };

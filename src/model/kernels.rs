@@ -1,6 +1,19 @@
-//! CPU fast paths: a Linear layer as one GEMM with the bias and the activation fused, instead
-//! of a matmul followed by two more passes over the output. `None` means "not applicable
-//! here" (another device or dtype), and the caller takes candle's general path.
+//! The network's CPU fast paths, f32 and f64 on CPU tensors, and what they share:
+//!
+//! - **scheduling**: [`serial`], [`per_sequence`] (one task per (row, target agent) sequence
+//!   on the rayon pool) and [`threads`];
+//! - **bridging** between candle tensors and the CPU slices the kernels read (`with_slice`,
+//!   `with_rows`) and the padding filter [`valid_tokens`];
+//! - **the GEMM wrapper** behind every dense layer (`dense_vec`: bias fill, GEMM, activation);
+//! - **the fused ops**: [`linear`] (GEMM + bias + activation), [`layer_norm`] (with the
+//!   residual), [`mlp_max`] (an MLP and a max over time in one pass), [`segment_max`],
+//!   [`max_over`], [`lstm_layer`], [`attention`], and the decoder's frame and state kernels
+//!   ([`future_frame`], [`scene_frame`], [`proposal_states`]).
+//!
+//! Each op returns `None` where it does not apply (another device or dtype) and the caller
+//! takes candle's general path; [`Kernels::CandleOnly`] takes that path everywhere. Each fast
+//! path is the same arithmetic as its candle ops, checked bit for bit or to the last bits by
+//! this module's and the layers' tests.
 
 use super::fastmath::vectorized;
 use super::layers::Activation;
@@ -12,11 +25,12 @@ use rayon::prelude::*;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Kernels {
     /// The fast CPU kernels of this module wherever they apply (CPU tensors of matching dtype),
-    /// plain candle ops everywhere else: on CUDA or Metal this is the candle-only path.
+    /// plain candle ops everywhere else.
     #[default]
     Auto,
-    /// Plain candle ops everywhere: the device-neutral path that every non-CPU device takes.
-    /// Slower on the CPU; it exists so that path can be checked against the reference here.
+    /// Plain candle ops everywhere: the device-neutral path that a tensor on another device
+    /// would take. Slower on the CPU; it exists so that path can be checked against the
+    /// reference on the CPU (the crate enables no GPU backend of candle).
     CandleOnly,
 }
 

@@ -4,7 +4,7 @@
 
 use super::kernels::Kernels;
 use super::weights::Weights;
-use crate::error::Result;
+use crate::error::{Error, Result};
 use candle_core::{D, IndexOp, Tensor};
 
 /// Model width of every attention block.
@@ -363,19 +363,37 @@ pub fn key_padding_bias(mask: &Tensor) -> Result<Tensor> {
 /// `nn.MultiheadAttention(256, 8, batch_first=True)` with a packed `in_proj`.
 #[derive(Clone)]
 pub struct MultiheadAttention {
-    q: Linear,
-    k: Linear,
-    v: Linear,
-    qkv: Linear,
+    projections: Projections,
     out_proj: Linear,
     kernels: Kernels,
 }
 
+/// The input projections one use of the attention needs, and only those: self-attention
+/// projects its input once through the packed `[768, 256]` matrix (which shares the loaded
+/// weight's storage); cross-attention projects the query and the keys/values apart, each
+/// through its own `[256, 256]` part (a copy each).
+#[derive(Clone)]
+enum Projections {
+    Packed(Linear),
+    Separate { q: Linear, k: Linear, v: Linear },
+}
+
 impl MultiheadAttention {
-    /// Loads `in_proj_weight` `[768, 256]`, `in_proj_bias` `[768]` and `out_proj`.
+    /// Loads `in_proj_weight` `[768, 256]`, `in_proj_bias` `[768]` and `out_proj` for
+    /// [`MultiheadAttention::self_attention`].
     pub fn new(w: &Weights) -> Result<Self> {
-        let in_w = w.get("in_proj_weight", &[3 * D_MODEL, D_MODEL])?;
-        let in_b = w.get("in_proj_bias", &[3 * D_MODEL])?;
+        let (in_w, in_b) = Self::in_proj(w)?;
+        Ok(MultiheadAttention {
+            projections: Projections::Packed(Linear::from_parts(&in_w, &in_b, w.kernels())?),
+            out_proj: Linear::new(&w.pp("out_proj"), D_MODEL, D_MODEL)?,
+            kernels: w.kernels(),
+        })
+    }
+
+    /// Loads the same weights as [`MultiheadAttention::new`] for
+    /// [`MultiheadAttention::cross_attention`].
+    pub fn new_cross(w: &Weights) -> Result<Self> {
+        let (in_w, in_b) = Self::in_proj(w)?;
         let part = |i: usize| -> Result<Linear> {
             Linear::from_parts(
                 &in_w.narrow(0, i * D_MODEL, D_MODEL)?,
@@ -384,13 +402,21 @@ impl MultiheadAttention {
             )
         };
         Ok(MultiheadAttention {
-            q: part(0)?,
-            k: part(1)?,
-            v: part(2)?,
-            qkv: Linear::from_parts(&in_w, &in_b, w.kernels())?,
+            projections: Projections::Separate {
+                q: part(0)?,
+                k: part(1)?,
+                v: part(2)?,
+            },
             out_proj: Linear::new(&w.pp("out_proj"), D_MODEL, D_MODEL)?,
             kernels: w.kernels(),
         })
+    }
+
+    fn in_proj(w: &Weights) -> Result<(Tensor, Tensor)> {
+        Ok((
+            w.get("in_proj_weight", &[3 * D_MODEL, D_MODEL])?,
+            w.get("in_proj_bias", &[3 * D_MODEL])?,
+        ))
     }
 
     fn heads(x: &Tensor) -> Result<Tensor> {
@@ -427,7 +453,12 @@ impl MultiheadAttention {
 
     /// Self-attention of `x` `[B, L, 256]`; `bias` from [`key_padding_bias`].
     pub fn self_attention(&self, x: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
-        let qkv = self.qkv.forward(x)?;
+        let Projections::Packed(qkv) = &self.projections else {
+            return Err(Error::Internal(
+                "self-attention on an attention loaded for cross-attention".into(),
+            ));
+        };
+        let qkv = qkv.forward(x)?;
         let q = qkv.narrow(D::Minus1, 0, D_MODEL)?;
         let k = qkv.narrow(D::Minus1, D_MODEL, D_MODEL)?;
         let v = qkv.narrow(D::Minus1, 2 * D_MODEL, D_MODEL)?;
@@ -441,9 +472,14 @@ impl MultiheadAttention {
         kv: &Tensor,
         bias: Option<&Tensor>,
     ) -> Result<Tensor> {
-        let q = self.q.forward(query)?;
-        let k = self.k.forward(kv)?;
-        let v = self.v.forward(kv)?;
+        let Projections::Separate { q, k, v } = &self.projections else {
+            return Err(Error::Internal(
+                "cross-attention on an attention loaded for self-attention".into(),
+            ));
+        };
+        let q = q.forward(query)?;
+        let k = k.forward(kv)?;
+        let v = v.forward(kv)?;
         self.attend(&q, &k, &v, bias)
     }
 }
@@ -504,7 +540,7 @@ impl CrossTransformer {
     /// Loads `cross_attention`, `norm_1`, `norm_2`, `ffn.0`, `ffn.3`.
     pub fn new(w: &Weights) -> Result<Self> {
         Ok(CrossTransformer {
-            cross_attention: MultiheadAttention::new(&w.pp("cross_attention"))?,
+            cross_attention: MultiheadAttention::new_cross(&w.pp("cross_attention"))?,
             norm_1: LayerNorm::new(&w.pp("norm_1"))?,
             norm_2: LayerNorm::new(&w.pp("norm_2"))?,
             ffn: ffn(w, "ffn.0", "ffn.3")?,

@@ -22,7 +22,6 @@ use crate::scene::{
 use candle_core::{DType, Device, Tensor};
 use decoder::{Decoder, DecoderOutput};
 use encoder::{Encoder, EncoderOutput};
-use layers::D_MODEL;
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 use weights::Weights;
@@ -117,10 +116,12 @@ impl JamConfig {
             )));
         }
         let future_len = out_marginal / 4;
-        if future_len <= *decoder::KEYPOINT_STEPS.iter().max().unwrap_or(&0) {
+        if future_len < decoder::MIN_FUTURE_LEN {
             return Err(Error::Config(format!(
-                "future length {future_len} is too short for the keypoints at {:?}",
-                decoder::KEYPOINT_STEPS
+                "future length {future_len} (GMM head width {out_marginal} / 4): the reference \
+                 takes keypoints at future steps {:?} and the last, so it needs at least {} steps",
+                decoder::FIXED_KEYPOINT_STEPS,
+                decoder::MIN_FUTURE_LEN
             )));
         }
         if marginal_modes == 0 || joint_modes == 0 {
@@ -368,7 +369,6 @@ impl Jam {
         let c = &self.config;
         let b = scenes.len();
         let chunk = |v: &[f32], i: usize| v[i * v.len() / b..(i + 1) * v.len() / b].to_vec();
-        let _ = D_MODEL;
         Ok((0..b)
             .map(|i| RawOutputs {
                 marginal_interactions: chunk(&mi, i),
@@ -380,5 +380,102 @@ impl Jam {
                 future_len: c.future_len,
             })
             .collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The GMM heads' last layers (`[T·4, 512]` and `[T·4]`, marginal and joint).
+    const HEADS: [&str; 4] = [
+        "decoder.pre_initial_stage.predictor.gaussian.3.weight",
+        "decoder.pre_initial_stage.predictor.gaussian.3.bias",
+        "decoder.initial_stage.decoder.gaussian.3.weight",
+        "decoder.initial_stage.decoder.gaussian.3.bias",
+    ];
+
+    /// The shipped weights with both GMM heads cut or zero-padded to `future_len` steps: the
+    /// weights of a model the reference builds with that `future_len`.
+    fn weights_with_future(future_len: usize) -> Weights {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("weights/jam_paper_f16.safetensors");
+        let shipped = Weights::from_safetensors(&path, DType::F32, &Device::Cpu).unwrap();
+        let tensors = shipped.tensors().iter().map(|(name, t)| {
+            let t = if HEADS.contains(&name.as_str()) {
+                let rows = t.dim(0).unwrap();
+                let want = future_len * 4;
+                if want <= rows {
+                    t.narrow(0, 0, want).unwrap()
+                } else {
+                    let mut pad = t.dims().to_vec();
+                    pad[0] = want - rows;
+                    let zeros = Tensor::zeros(pad, t.dtype(), t.device()).unwrap();
+                    Tensor::cat(&[t, &zeros], 0).unwrap()
+                }
+            } else {
+                t.clone()
+            };
+            (name.clone(), t)
+        });
+        Weights::from_tensors(tensors, DType::F32, &Device::Cpu).unwrap()
+    }
+
+    /// The reference indexes future step 50 for a keypoint, so it runs any `future_len` from
+    /// 51 on and fails below; `infer` takes the same models and names why it refuses.
+    #[test]
+    fn infer_accepts_the_future_lengths_the_reference_runs() {
+        for t in [51, 60, 80, 91] {
+            let config = JamConfig::infer(&weights_with_future(t)).unwrap();
+            assert_eq!(config.future_len, t);
+        }
+        for t in [50, 30] {
+            let e = JamConfig::infer(&weights_with_future(t)).unwrap_err();
+            let text = e.to_string();
+            assert!(matches!(e, Error::Config(_)), "{text}");
+            assert!(text.contains(&format!("future length {t}")), "{text}");
+            assert!(text.contains("at least 51"), "{text}");
+        }
+    }
+
+    /// A 60-step model predicts 60 steps per mode and agent (the modes read the length from
+    /// the model), and a submission, which needs 8 s, is refused with the reason.
+    #[test]
+    fn a_shorter_model_predicts_its_own_step_count() {
+        let jam = Jam::new(weights_with_future(60)).unwrap();
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/intersection.json");
+        let mut scene = Scene::from_json(&path).unwrap();
+        let raw = jam
+            .forward_scenes(std::slice::from_ref(&scene), &Device::Cpu)
+            .unwrap();
+        let raw = raw.into_iter().next().unwrap();
+        assert_eq!(raw.future_len, 60);
+        assert_eq!(raw.joint_interactions.len(), 2 * 6 * 60 * 4);
+        scene.meta.scenario_id = Some("short".into());
+        scene.meta.track_ids = Some([1, 2]);
+        scene.meta.pose.get_or_insert(crate::scene::Pose {
+            x: 0.0,
+            y: 0.0,
+            heading: 0.0,
+        });
+        let modes = crate::modes::JointModes::from_raw(&scene, raw);
+        for mode in &modes.modes {
+            for agent in &mode.agents {
+                assert_eq!(agent.scene.len(), 60);
+                assert!(agent.at_seconds(6.0).is_some() && agent.at_seconds(8.0).is_none());
+            }
+        }
+        assert!(
+            modes
+                .marginals
+                .iter()
+                .all(|m| m.iter().all(|p| p.trajectory.len() == 60))
+        );
+        let e = crate::submit::scenario_entry(&modes)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("predicts 60 future steps") && e.contains("needs 80"),
+            "{e}"
+        );
     }
 }

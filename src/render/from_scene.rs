@@ -1,7 +1,7 @@
 //! [`RenderInput::from_scene`]: a picture of a [`Scene`] from its own arrays.
 //!
 //! The map is what the model sees: the lanes and crosswalks gathered for the two target agents.
-//! Lane columns (see `DESIGN.md`): 0-1 centre, 3-4 left boundary, 6-7 right boundary, 11/12
+//! Lane columns (see [`crate::scene`]): 0-1 centre, 3-4 left boundary, 6-7 right boundary, 11/12
 //! boundary types (1..=8 road-line types, 9 and above road edges: the reference preprocessing
 //! writes a road edge as its WOMD type + 8), 13 traffic-light state, 14 "near the signal's stop
 //! point", 16 "lane controlled by a stop sign". A point whose x is exactly 0 is padding.

@@ -94,6 +94,8 @@ pub fn neighbor_type(object_type: i32) -> f32 {
 /// current step, every step whose x is exactly 0 takes the next step's velocity and heading and
 /// the position one velocity step (0.1 s) before it. The current step must have x ≠ 0.
 pub fn impute(rows: &mut [f32]) {
+    // 0.1 in f32, as the reference's float32 arrays compute it.
+    const STEP: f32 = crate::scene::STEP_SECONDS as f32;
     let n = rows.len() / STATE_DIM;
     for t in (0..n.saturating_sub(1)).rev() {
         if rows[t * STATE_DIM] != 0.0 {
@@ -103,8 +105,8 @@ pub fn impute(rows: &mut [f32]) {
         let row = &mut rows[t * STATE_DIM..t * STATE_DIM + 5];
         row[3] = next[3];
         row[4] = next[4];
-        row[0] = next[0] - row[3] * 0.1;
-        row[1] = next[1] - row[4] * 0.1;
+        row[0] = next[0] - row[3] * STEP;
+        row[1] = next[1] - row[4] * STEP;
         row[2] = next[2];
     }
 }

@@ -20,7 +20,7 @@
 //! other agents, each target agent's lanes and crosswalks (searched around that agent), the
 //! futures; then everything is normalized into agent 0's frame at the current step, with the
 //! reference's imputation of invalid history steps and its zero-value masks
-//! (`../shared/womd/README.md` describes each rule). The per-scenario [`MapIndex`] is built once
+//! (the doc of each step names its rule). The per-scenario [`MapIndex`] is built once
 //! in [`SceneBuilder::new`] and shared by all pairs.
 //!
 //! # Where we differ from the reference

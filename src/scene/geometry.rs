@@ -1,5 +1,5 @@
 //! Small geometry helpers of the scene builder, each reproducing the float arithmetic of the
-//! numpy / shapely call it replaces (see `../shared/womd/README.md`).
+//! numpy / shapely call it replaces.
 
 use std::f64::consts::PI;
 

@@ -42,6 +42,9 @@
 
 use serde::{Deserialize, Serialize};
 
+/// The reference preprocessing's speed-limit conversion: 2.237 mph per m/s.
+pub const MPH_PER_MPS: f64 = 2.237;
+
 /// One scenario: agents, map, signals, and which agents to predict.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct ScenarioInput {
@@ -183,7 +186,8 @@ pub struct Lane {
     /// Lane type, see [`lane_type`] (0..=3).
     pub lane_type: i32,
     /// Speed limit in **miles per hour**, as WOMD stores it; the builder writes
-    /// `speed_limit_mph / 2.237` (m/s) into the lane arrays. Multiply m/s by 2.237 to fill it.
+    /// `speed_limit_mph / MPH_PER_MPS` (m/s) into the lane arrays. Multiply m/s by
+    /// [`MPH_PER_MPS`] to fill it.
     pub speed_limit_mph: f64,
     /// Whether the lane is interpolated (e.g. a virtual lane through an intersection).
     pub interpolating: bool,

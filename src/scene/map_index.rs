@@ -7,18 +7,16 @@
 //! 17-column attribute row; a lane sequence is then a copy of precomputed rows.
 
 use super::geometry::{polyline_headings, resample_index};
-use super::input::{Lane, LaneNeighbor, MapPoint, ScenarioInput, all_finite};
+use super::input::{Lane, LaneNeighbor, MPH_PER_MPS, MapPoint, ScenarioInput, all_finite};
 use super::nearest::NearestIndex;
 use crate::error::Result;
 use crate::limits::{MAX_BOUNDARY_MATCH_WORK, MAX_CROSSWALK_RING_POINTS, check};
 use std::collections::{HashMap, HashSet};
 
-/// Attribute columns of a lane point (see `../shared/womd/README.md`, "map_lanes").
+/// Attribute columns of a lane point (the `map_lanes` columns of [`crate::scene`]).
 pub const LANE_COLUMNS: usize = 17;
 /// Points per crosswalk in the reference arrays.
 pub const CROSSWALK_RING_POINTS: usize = 100;
-/// The reference's conversion from mph to m/s.
-const MPH_PER_MPS: f64 = 2.237;
 /// Distance (m) from a signal's stop point under which a lane point is flagged (column 14).
 const STOP_POINT_RADIUS: f64 = 3.0;
 

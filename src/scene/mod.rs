@@ -1,14 +1,29 @@
 //! The model's input: one agent pair's ego-centric tensors, validated on construction.
 //!
-//! A [`Scene`] holds the four arrays the reference model reads (see `DESIGN.md`), all in the
+//! A [`Scene`] holds the four arrays the reference model reads, all in the
 //! frame of target agent 0 at the current step (t = 10): agent 0 at the origin facing +x.
 //!
 //! | array | shape | content |
 //! |---|---|---|
 //! | `ego_state` | `[11, 9]` | target agent 0: x, y, heading, vx, vy, length, width, height, type |
 //! | `neighbors_state` | `[33, 11, 9]` | row 0 target agent 1, rows 1..32 the nearest other agents |
-//! | `map_lanes` | `[2, 6, 100, 17]` | per target agent, 6 lanes × 100 points (columns in `DESIGN.md`) |
+//! | `map_lanes` | `[2, 6, 100, 17]` | per target agent, 6 lanes × 100 points (columns below) |
 //! | `map_crosswalks` | `[2, 4, 50, 3]` | per target agent, 4 crosswalks × 50 points: x, y, heading |
+//!
+//! The 17 columns of a lane point:
+//!
+//! | column | content |
+//! |---|---|
+//! | 0–2 | centre line x, y, heading |
+//! | 3–5 | the nearest point of the left boundary: x, y, heading (0 where there is none) |
+//! | 6–8 | the same for the right boundary |
+//! | 9 | speed limit (m/s) |
+//! | 10 | lane type (`0..4`) |
+//! | 11, 12 | left and right boundary type (`0..11`: 1–8 road-line types, 9 and 10 road edges) |
+//! | 13 | traffic-light state at the current step (`0..9`) |
+//! | 14 | 1 within 3 m of that signal's stop point (`0..2`) |
+//! | 15 | 1 on an interpolated lane (`0..2`) |
+//! | 16 | 1 on a lane a stop sign controls (written by the preprocessing, not read by the model) |
 //!
 //! Agent types: 0 padding, 1 vehicle, 2 pedestrian, 3 cyclist. An agent whose last-step row
 //! sums to 0 is padding; a map point whose x is exactly 0 is padding.
@@ -28,8 +43,8 @@ mod validate;
 
 pub use builder::{NpzArray, NpzData, PairArrays, SceneBuilder};
 pub use input::ScenarioInput;
-pub use map::HdMap;
 pub use json::SceneJson;
+pub use map::HdMap;
 pub use pairs::{AgentPair, PairMode, select_pairs};
 
 use crate::error::{Error, Result};
@@ -59,6 +74,9 @@ pub const CROSSWALK_POINTS: usize = 50;
 pub const CROSSWALK_DIM: usize = 3;
 /// Future steps of the ground truth (10 Hz, 8 s).
 pub const FUTURE: usize = 80;
+/// Time between two steps (s): WOMD's 10 Hz, for the history, the ground truth and the
+/// predictions alike.
+pub const STEP_SECONDS: f64 = 0.1;
 /// Features per ground-truth row: x, y, heading, vx, vy.
 pub const GT_DIM: usize = 5;
 

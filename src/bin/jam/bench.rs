@@ -1,5 +1,5 @@
 //! `jam bench`: forward-pass latency on one input, per stage, with the peak RSS — the jam side
-//! of the side-by-side harness (`../shared/bench/interleave.py` reads `median_ms` from the
+//! of a side-by-side harness (which reads `median_ms` from the
 //! `--json` line).
 
 use crate::predict::DEFAULT_WEIGHTS;
@@ -36,7 +36,7 @@ pub struct Args {
     /// Timed forward passes (after 3 warm-up ones).
     #[arg(long, default_value_t = 20, value_parser = clap::value_parser!(u32).range(1..=100_000))]
     pub iters: u32,
-    /// Plain candle ops everywhere (the path GPUs take) instead of the fast CPU kernels.
+    /// Plain candle ops everywhere (device-neutral) instead of the fast CPU kernels.
     #[arg(long)]
     pub candle_only: bool,
     /// Print the result as one JSON line (last line of the output).

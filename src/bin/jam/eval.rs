@@ -56,6 +56,7 @@ struct Progress {
     records: u64,
     pairs: u64,
     skipped: u64,
+    warnings: u64,
 }
 
 /// A progress spinner on stderr when it is a terminal, else a hidden one.
@@ -98,8 +99,8 @@ pub fn run(args: Args) -> Result<()> {
     let progress = Mutex::new(Progress::default());
     let show = |p: &Progress| {
         bar.set_message(format!(
-            "reading file {}/{files}; {} scenarios done, {} pairs scored, {} skipped",
-            p.file, p.records, p.pairs, p.skipped
+            "reading file {}/{files}; {} scenarios done, {} pairs scored, {} skipped, {} warnings",
+            p.file, p.records, p.pairs, p.skipped, p.warnings
         ));
     };
     let on_event = |event: EvalEvent<'_>| {
@@ -111,7 +112,12 @@ pub fn run(args: Args) -> Result<()> {
             } => {
                 p.records += 1;
                 p.pairs += scored as u64;
-                p.skipped += skipped.len() as u64;
+                let warnings = skipped
+                    .iter()
+                    .filter(|s| s.stage == SkipStage::Warning)
+                    .count() as u64;
+                p.warnings += warnings;
+                p.skipped += skipped.len() as u64 - warnings;
                 bar.suspend(|| {
                     for s in skipped {
                         match s.stage {
@@ -151,8 +157,8 @@ pub fn print_summary(summary: &EvalSummary, json: bool, require_scored: bool) ->
     }
     if !json {
         println!(
-            "{} files, {} records, {} scenarios: {} pairs scored, {} skipped",
-            c.files, c.records, c.scenarios, c.pairs_scored, c.skipped
+            "{} files, {} records, {} scenarios: {} pairs scored, {} skipped, {} warnings",
+            c.files, c.records, c.scenarios, c.pairs_scored, c.skipped, c.warnings
         );
     }
     if c.pairs_scored == 0 && require_scored {
