@@ -22,6 +22,7 @@ pub mod model;
 pub mod modes;
 pub mod pipeline;
 pub mod predictor;
+#[cfg(feature = "render")]
 pub mod render;
 pub mod scene;
 pub mod session;

@@ -7,6 +7,7 @@ mod export;
 mod metrics;
 mod predict;
 mod preprocess;
+#[cfg(feature = "render")]
 mod render;
 mod submit;
 
@@ -38,6 +39,7 @@ enum Command {
     /// Predict the joint modes of scenario pairs or reference .npz pair files.
     Predict(predict::Args),
     /// Draw scenario pairs or scenes and their joint modes as PNG/SVG pictures.
+    #[cfg(feature = "render")]
     Render(render::Args),
     /// Build the reference preprocessing's per-pair `.npz` files from a WOMD scenario TFRecord.
     Preprocess(preprocess::Args),
@@ -56,6 +58,7 @@ fn main() -> ExitCode {
         Command::Metrics(args) => metrics::run(args),
         Command::Predict(args) => predict::run(args),
         Command::Preprocess(args) => preprocess::run(args),
+        #[cfg(feature = "render")]
         Command::Render(args) => render::run(args),
         Command::Submit(args) => submit::run(args),
     };
