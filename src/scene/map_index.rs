@@ -8,8 +8,8 @@
 
 use super::geometry::{polyline_headings, resample_index};
 use super::input::{
-    Crosswalk, Lane, LaneNeighbor, MapPoint, RoadEdge, RoadLine, ScenarioInput, StopSign,
-    TrafficSignal, all_finite,
+    Crosswalk, Lane, LaneNeighbor, MPH_PER_MPS, MapPoint, RoadEdge, RoadLine, ScenarioInput,
+    StopSign, TrafficSignal, all_finite,
 };
 use super::map::HdMap;
 use super::nearest::NearestIndex;
@@ -18,12 +18,10 @@ use crate::error::Result;
 use crate::limits::{MAX_BOUNDARY_MATCH_WORK, MAX_CROSSWALK_RING_POINTS, check};
 use std::collections::{HashMap, HashSet};
 
-/// Attribute columns of a lane point (see `../shared/womd/README.md`, "map_lanes").
+/// Attribute columns of a lane point (the `map_lanes` columns of [`crate::scene`]).
 pub const LANE_COLUMNS: usize = 17;
 /// Points per crosswalk in the reference arrays.
 pub const CROSSWALK_RING_POINTS: usize = 100;
-/// The reference's conversion from mph to m/s.
-const MPH_PER_MPS: f64 = 2.237;
 /// Distance (m) from a signal's stop point under which a lane point is flagged (column 14).
 const STOP_POINT_RADIUS: f64 = 3.0;
 
