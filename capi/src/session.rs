@@ -357,10 +357,11 @@ pub unsafe extern "C" fn jam_session_new(
     out: *mut *mut JamSession,
 ) -> JamStatus {
     boundary(|| {
-        // SAFETY (three blocks): the caller's contract for `predictor`, `map_source` and
-        // `options`.
+        // SAFETY: the caller's contract for `predictor` (see the function's docs).
         let predictor = unsafe { arg(predictor, "predictor") }?;
+        // SAFETY: the caller's contract for `map_source` (see the function's docs).
         let scenario = unsafe { arg(map_source, "map_source") }?;
+        // SAFETY: the caller's contract for `options` (see the function's docs).
         let options = unsafe { opt_arg(options, "options") }?;
         let out = Out::new(out, "out")?;
         let map = HdMap::from_scenario(&scenario.input);
@@ -391,9 +392,11 @@ pub unsafe extern "C" fn jam_session_new_from_map_file(
     out: *mut *mut JamSession,
 ) -> JamStatus {
     boundary(|| {
-        // SAFETY (three blocks): the caller's contract for `predictor`, `path` and `options`.
+        // SAFETY: the caller's contract for `predictor` (see the function's docs).
         let predictor = unsafe { arg(predictor, "predictor") }?;
+        // SAFETY: the caller's contract for `path` (see the function's docs).
         let path = unsafe { self::path(path, "path") }?;
+        // SAFETY: the caller's contract for `options` (see the function's docs).
         let options = unsafe { opt_arg(options, "options") }?;
         let out = Out::new(out, "out")?;
         let map = HdMap::read(&path).map_err(Failure::predict)?;
@@ -424,6 +427,7 @@ fn with_session(
     boundary(|| {
         // SAFETY: every caller passes on its own caller's contract: `session` is NULL or a
         // live session that no other thread uses during the call.
+        // SAFETY: the caller's contract for `session` (see the function's docs).
         let session = unsafe { arg_mut(session, "session") }?;
         body(&mut session.inner)
     })
@@ -457,8 +461,9 @@ pub unsafe extern "C" fn jam_session_observe(
     out: *mut JamObserveReport,
 ) -> JamStatus {
     with_session(session, |s| {
-        // SAFETY (two blocks): the caller's contract for `objects` and `signals`.
+        // SAFETY: the caller's contract for `objects` (see the function's docs).
         let objects = unsafe { slice(objects, objects_len, "objects") }?;
+        // SAFETY: the caller's contract for `signals` (see the function's docs).
         let signals = unsafe { slice(signals, signals_len, "signals") }?;
         let out = if out.is_null() {
             None
