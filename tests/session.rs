@@ -893,3 +893,43 @@ fn a_map_larger_than_a_crop_continues_the_lanes_a_crop_cuts_off() {
         bits(&on_crop.map_lanes()[..17])
     );
 }
+
+#[test]
+fn jam_replay_on_a_lanelet2_map_with_interaction_tracks() {
+    // The INTERACTION test files: car 1 over frames 1-100, car 2 over frames 31-100 (10 Hz), so
+    // both have 11 observed steps from car 2's 11th frame on: 60 frames with the pair.
+    let dir = tempfile::tempdir().unwrap();
+    let data = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/lanelet2");
+    let out = dir.path().join("replay.jsonl");
+    let html = dir.path().join("replay.html");
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_jam"))
+        .arg("replay")
+        .arg("--lanelet2")
+        .arg(format!("{data}/interaction_test_map.osm"))
+        .args(["--origin", "0,0", "--tracks"])
+        .arg(format!("{data}/interaction_test_vehicle_tracks_000.csv"))
+        .arg("--out")
+        .arg(&out)
+        .arg("--html")
+        .arg(&html)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let lines: Vec<serde_json::Value> = std::fs::read_to_string(&out)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    let with_pairs: Vec<&serde_json::Value> = lines
+        .iter()
+        .filter(|l| !l["pairs"].as_array().unwrap().is_empty())
+        .collect();
+    assert_eq!(with_pairs.len(), 60);
+    for l in &with_pairs {
+        let pair = &l["pairs"][0];
+        assert_eq!(pair["track_ids"], serde_json::json!([1, 2]));
+        assert_eq!(pair["fallback"], serde_json::Value::Null);
+        assert_eq!(pair["modes"].as_array().unwrap().len(), 6);
+    }
+    assert!(std::fs::metadata(&html).unwrap().len() > 1000);
+}

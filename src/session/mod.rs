@@ -299,6 +299,13 @@ impl Session {
         self.pair_cost.map(Duration::from_secs_f64)
     }
 
+    /// How many of the last 11 steps track `id` was observed at (`None`: not held).
+    pub fn observed_steps(&self, id: i64) -> Option<usize> {
+        let current = self.current?;
+        let &i = self.by_id.get(&id)?;
+        Some(self.agents[i].observed_steps(current))
+    }
+
     /// Whether the session holds track `id` (observed within the last 11 steps).
     pub fn holds(&self, id: i64) -> bool {
         self.by_id.contains_key(&id)

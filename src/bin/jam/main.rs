@@ -10,6 +10,7 @@ mod predict;
 mod preprocess;
 #[cfg(feature = "render")]
 mod render;
+#[cfg(feature = "render")]
 mod replay;
 mod submit;
 
@@ -47,8 +48,10 @@ enum Command {
     Render(render::Args),
     /// Build the reference preprocessing's per-pair `.npz` files from a WOMD scenario TFRecord.
     Preprocess(preprocess::Args),
-    /// Feed WOMD scenarios through a `Session` frame by frame, as a stack would, predicting at
-    /// every step from the 11th on; print the latency per frame.
+    /// Feed WOMD scenarios (or a Lanelet2 map with INTERACTION tracks) through a `Session`
+    /// frame by frame, as a stack would, predicting at every step from the 11th on; print the
+    /// latency per frame.
+    #[cfg(feature = "render")]
     Replay(replay::Args),
     /// Write a Waymo interaction-challenge submission (a tar.gz of MotionChallengeSubmission
     /// protos) for WOMD scenario files, or check one (--check).
@@ -68,6 +71,7 @@ fn main() -> ExitCode {
         Command::Preprocess(args) => preprocess::run(args),
         #[cfg(feature = "render")]
         Command::Render(args) => render::run(args),
+        #[cfg(feature = "render")]
         Command::Replay(args) => replay::run(args),
         Command::Submit(args) => submit::run(args),
     };

@@ -1,11 +1,16 @@
-//! `jam replay`: WOMD scenarios fed through a `Session` one frame at a time, as a stack would,
-//! predicting at every step from the 11th on.
+//! `jam replay`: recorded scenarios fed through a `Session` one frame at a time, as a stack
+//! would, predicting at every step from the 11th on: WOMD scenarios, or a Lanelet2 map with
+//! INTERACTION track files.
 
+use jam::render::motion::{self, AnimationOptions, ReplayBuilder, ReplayPrediction};
 use jam::scene::{HdMap, PairMode, ScenarioInput, SceneBuilder};
-use jam::session::{AroundPolicy, FrameRecord, Session, SessionOptions, scenario_frames};
+use jam::session::{
+    AroundPolicy, Frame, FramePrediction, FrameRecord, PairOutcome, Session, SessionOptions,
+    scenario_frames,
+};
 use jam::{Error, Predictor, Result};
-use std::io::{IsTerminal, Write};
-use std::path::PathBuf;
+use std::io::Write;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -13,19 +18,29 @@ use std::time::{Duration, Instant};
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// WOMD Scenario TFRecord files.
-    #[arg(required = true)]
+    #[arg(required_unless_present = "lanelet2", conflicts_with = "lanelet2")]
     pub scenarios: Vec<PathBuf>,
+    /// A Lanelet2 map (OSM XML) to replay the --tracks on, instead of WOMD scenarios.
+    #[arg(long, requires = "tracks")]
+    pub lanelet2: Option<PathBuf>,
+    /// With --lanelet2: the map's origin LAT,LON for nodes without local_x/local_y.
+    #[arg(long, requires = "lanelet2", value_parser = crate::map::parse_origin)]
+    pub origin: Option<jam::map::lanelet2::GeoOrigin>,
+    /// With --lanelet2: INTERACTION track files (vehicle and/or pedestrian format).
+    #[arg(long, num_args = 1.., requires = "lanelet2")]
+    pub tracks: Vec<PathBuf>,
     /// Weights (safetensors or reference .pth); default: the shipped test weights.
     #[arg(long, default_value = super::predict::DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
     /// Predict the scenario's test-style pair (as `jam predict --test-mode`) instead of its
     /// training-style pairs.
-    #[arg(long, conflicts_with = "around")]
+    #[arg(long, conflicts_with_all = ["around", "lanelet2"])]
     pub test_mode: bool,
     /// Predict the ego (--ego) with its K most relevant agents, picked by the session.
     #[arg(long, value_name = "K")]
     pub around: Option<usize>,
-    /// The ego's track id for --around; default: the scenario's first track to predict.
+    /// The ego's track id for --around; default: the scenario's first track to predict (with
+    /// --lanelet2: the first track of the first frame).
     #[arg(long, requires = "around")]
     pub ego: Option<i64>,
     /// Time budget per frame (ms) for the predictions; pairs that would not fit fall back.
@@ -37,6 +52,14 @@ pub struct Args {
     /// Write one JSON line per predicted frame here; default: none (the summary only).
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Draw the replay — each frame's predictions as seen from that frame, fallbacks dashed
+    /// grey — as the self-contained HTML viewer (one file per scenario: `<stem>_<scenario>` when
+    /// there are several).
+    #[arg(long)]
+    pub html: Option<PathBuf>,
+    /// The same as an animated GIF.
+    #[arg(long)]
+    pub gif: Option<PathBuf>,
     /// Stop after this step of each scenario (default: its last).
     #[arg(long, value_name = "STEP")]
     pub last_step: Option<usize>,
@@ -46,12 +69,37 @@ pub struct Args {
     pub tile_map: usize,
 }
 
-/// Per-frame latencies (ms) of one run.
+/// Which pairs each frame predicts.
+enum PairRule {
+    /// The same pairs (track ids) every frame; a pair whose agent is gone is left out.
+    Fixed(Vec<(i64, i64)>),
+    /// The ego and its K most relevant agents, chosen by the session.
+    Around { ego: Option<i64>, k: usize },
+    /// Every agent observed at all 11 steps with its nearest such agent (as `jam predict
+    /// --lanelet2`).
+    FullHistory,
+}
+
+/// One recorded scenario to replay.
+struct Source {
+    id: String,
+    map: HdMap,
+    frames: Vec<Frame>,
+    rule: PairRule,
+}
+
+/// Per-frame latencies (ms) and counts of one run.
 #[derive(Default)]
-struct Latencies {
+struct Tally {
     total: Vec<f64>,
     host: Vec<f64>,
     network: Vec<f64>,
+    index: Vec<f64>,
+    frames: u64,
+    predicted: u64,
+    fallbacks: u64,
+    left_out: u64,
+    errors: u64,
 }
 
 fn percentile(v: &[f64], p: f64) -> f64 {
@@ -73,16 +121,260 @@ fn summary(name: &str, v: &[f64]) -> String {
     )
 }
 
-/// The pairs (track ids) to predict at every frame, unless the session picks them.
-fn fixed_pairs(input: &ScenarioInput, mode: PairMode) -> Result<Vec<(i64, i64)>> {
+/// The pairs (track ids) of a WOMD scenario in `mode`, in `jam predict`'s order (by the
+/// reference's file name).
+fn scenario_pairs(input: &ScenarioInput, mode: PairMode) -> Result<Vec<(i64, i64)>> {
     let builder = SceneBuilder::new(input)?;
     let mut pairs = builder.pairs(mode)?;
-    // `jam predict`'s order: by the reference's file name.
     pairs.sort_by_key(|p| p.file_stem(&input.scenario_id));
     Ok(pairs
         .into_iter()
         .map(|p| (input.tracks[p.agents[0]].id, input.tracks[p.agents[1]].id))
         .collect())
+}
+
+/// The pairs of [`PairRule::FullHistory`] now: agents observed at all 11 steps, in the
+/// session's order, each with its nearest such agent, a pair taken the other way round not
+/// repeated.
+fn full_history_pairs(session: &Session) -> Vec<(i64, i64)> {
+    let full: Vec<(i64, f64, f64)> = session
+        .agents()
+        .into_iter()
+        .filter(|(id, _, s)| s.valid && session.observed_steps(*id) == Some(11))
+        .map(|(id, _, s)| (id, s.x, s.y))
+        .collect();
+    let mut pairs: Vec<(i64, i64)> = Vec::new();
+    for &(a, ax, ay) in &full {
+        let nearest = full.iter().filter(|b| b.0 != a).min_by(|b, c| {
+            (b.1 - ax)
+                .hypot(b.2 - ay)
+                .total_cmp(&(c.1 - ax).hypot(c.2 - ay))
+        });
+        if let Some(&(b, _, _)) = nearest
+            && !pairs.contains(&(b, a))
+        {
+            pairs.push((a, b));
+        }
+    }
+    pairs
+}
+
+/// The sources of the run: every scenario of the WOMD files, or the Lanelet2 map with its
+/// tracks.
+fn sources(args: &Args) -> Result<Vec<Result<Source>>> {
+    let around = args.around.map(|k| PairRule::Around { ego: args.ego, k });
+    if let Some(path) = &args.lanelet2 {
+        let l2 = crate::map::load(path, args.origin)?;
+        let frames = jam::map::interaction::read_tracks(&args.tracks)?;
+        let id = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "map".into());
+        return Ok(vec![Ok(Source {
+            id,
+            map: l2.map,
+            frames,
+            rule: around.unwrap_or(PairRule::FullHistory),
+        })]);
+    }
+    let mode = if args.test_mode {
+        PairMode::Test
+    } else {
+        PairMode::Training
+    };
+    let mut out = Vec::new();
+    for path in &args.scenarios {
+        for scenario in jam::womd::read_scenarios(path)? {
+            out.push(scenario.and_then(|input| {
+                for w in input.warnings() {
+                    eprintln!("warning: {w}");
+                }
+                let rule = match args.around {
+                    Some(k) => PairRule::Around {
+                        ego: args.ego.or_else(|| {
+                            let first = input.tracks_to_predict.first()?;
+                            input.tracks.get(*first).map(|t| t.id)
+                        }),
+                        k,
+                    },
+                    None => PairRule::Fixed(scenario_pairs(&input, mode)?),
+                };
+                Ok(Source {
+                    id: input.scenario_id.clone(),
+                    map: HdMap::from_scenario(&input),
+                    frames: scenario_frames(&input),
+                    rule,
+                })
+            }));
+        }
+    }
+    Ok(out)
+}
+
+/// `path`, or `<stem>_<id>.<ext>` beside it when the run has several scenarios.
+fn output_path(path: &Path, id: &str, several: bool) -> PathBuf {
+    if !several {
+        return path.to_path_buf();
+    }
+    let stem = path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("replay");
+    let ext = path.extension().and_then(|s| s.to_str()).unwrap_or("");
+    path.with_file_name(format!("{stem}_{id}.{ext}"))
+}
+
+/// The picture of one frame's predictions.
+fn shown(prediction: &FramePrediction) -> Result<Vec<ReplayPrediction>> {
+    prediction
+        .pairs
+        .iter()
+        .map(|p| match &p.outcome {
+            PairOutcome::Predicted(modes) => ReplayPrediction::network(p.track_ids, modes),
+            PairOutcome::Fallback { reason, agents } => {
+                let xy = |a: usize| {
+                    agents[a]
+                        .iter()
+                        .map(|q| [f64::from(q.x), f64::from(q.y)])
+                        .collect()
+                };
+                Ok(ReplayPrediction::fallback(
+                    p.track_ids,
+                    [xy(0), xy(1)],
+                    reason.to_string(),
+                ))
+            }
+        })
+        .collect()
+}
+
+/// Replays one source, writing its lines to `out` and its pictures.
+fn replay(
+    args: &Args,
+    predictor: &Arc<Predictor>,
+    source: Source,
+    several: bool,
+    out: &mut Option<std::io::BufWriter<std::fs::File>>,
+    tally: &mut Tally,
+    bar: &indicatif::ProgressBar,
+) -> Result<()> {
+    let Source {
+        id,
+        map,
+        frames,
+        rule,
+    } = source;
+    let map = if args.tile_map > 1 {
+        map.tiled(args.tile_map)
+    } else {
+        map
+    };
+    let options = SessionOptions {
+        name: id.clone(),
+        deadline: args
+            .deadline_ms
+            .map(|ms| Duration::from_secs_f64(ms.max(0.0) / 1e3)),
+        max_batch: args.max_batch,
+        ..SessionOptions::default()
+    };
+    let t = Instant::now();
+    let index = Session::index_map(&map, &id)?;
+    tally.index.push(t.elapsed().as_secs_f64() * 1e3);
+    let mut session = Session::with_index(predictor.clone(), Arc::new(index), options)?;
+    if args.deadline_ms.is_some() {
+        session.warm_up()?;
+    }
+    let drawing = args.html.is_some() || args.gif.is_some();
+    let mut pictures = drawing.then(|| ReplayBuilder::new(map.clone(), Some(id.clone())));
+    let ego = match &rule {
+        PairRule::Around { ego, .. } => {
+            ego.or_else(|| frames.first()?.objects.first().map(|o| o.id))
+        }
+        _ => None,
+    };
+    let last = args.last_step.unwrap_or(usize::MAX);
+    for (step, frame) in frames.iter().enumerate().take_while(|(s, _)| *s <= last) {
+        bar.set_message(format!("{id}, frame {step}"));
+        let t = Instant::now();
+        session.observe(frame)?;
+        let observe_ms = t.elapsed().as_secs_f64() * 1e3;
+        if step < 10 {
+            if let Some(p) = pictures.as_mut() {
+                p.push(frame, Vec::new())?;
+            }
+            continue;
+        }
+        let prediction = match &rule {
+            PairRule::Fixed(pairs) => {
+                // A pair whose agent left the scene (dropped after 1 s unobserved) is left out.
+                let held: Vec<(i64, i64)> = pairs
+                    .iter()
+                    .copied()
+                    .filter(|&(a, b)| session.holds(a) && session.holds(b))
+                    .collect();
+                tally.left_out += (pairs.len() - held.len()) as u64;
+                session.predict(&held)
+            }
+            PairRule::Around { k, .. } => match ego {
+                Some(ego) => session.predict_around(
+                    ego,
+                    &AroundPolicy {
+                        k: *k,
+                        ..AroundPolicy::default()
+                    },
+                ),
+                None => Err(Error::Invalid(format!(
+                    "{id}: no ego for --around (give --ego)"
+                ))),
+            },
+            PairRule::FullHistory => {
+                let pairs = full_history_pairs(&session);
+                session.predict(&pairs)
+            }
+        };
+        let prediction = match prediction {
+            Ok(p) => p,
+            Err(e) => {
+                eprintln!("error: {id}, frame {step}: {e}");
+                tally.errors += 1;
+                if let Some(p) = pictures.as_mut() {
+                    p.push(frame, Vec::new())?;
+                }
+                continue;
+            }
+        };
+        if let Some(p) = pictures.as_mut() {
+            p.push(frame, shown(&prediction)?)?;
+        }
+        let record = FrameRecord::new(&id, &prediction, observe_ms);
+        tally.total.push(record.latency_ms.total);
+        tally
+            .host
+            .push(record.latency_ms.observe + record.latency_ms.scenes);
+        tally.network.push(record.latency_ms.network);
+        for p in &record.pairs {
+            if p.fallback.is_some() {
+                tally.fallbacks += 1;
+            } else {
+                tally.predicted += 1;
+            }
+        }
+        if let (Some(w), Some(path)) = (out.as_mut(), &args.out) {
+            let line = serde_json::to_string(&record)?;
+            writeln!(w, "{line}").map_err(|e| Error::io(path, e))?;
+        }
+        tally.frames += 1;
+    }
+    if let Some(p) = pictures {
+        let timeline = p.finish()?;
+        let options = AnimationOptions::default();
+        for path in [&args.html, &args.gif].into_iter().flatten() {
+            let file = output_path(path, &id, several);
+            motion::save(&timeline, &options, &file)?;
+            eprintln!("replay of {id}: {}", file.display());
+        }
+    }
+    Ok(())
 }
 
 /// Runs `jam replay`.
@@ -97,165 +389,45 @@ pub fn run(args: Args) -> Result<()> {
         )),
         None => None,
     };
-    let mut lat = Latencies::default();
-    let mut index_times = Vec::new();
-    let (mut frames_written, mut fallbacks, mut predicted, mut failed) = (0u64, 0u64, 0u64, 0u64);
-    let mut left_out = 0u64;
+    let sources = sources(&args)?;
+    let several = sources.len() > 1;
+    let mut tally = Tally::default();
     let bar = super::eval::spinner();
-    for path in &args.scenarios {
-        for scenario in jam::womd::read_scenarios(path)? {
-            let input = match scenario {
-                Ok(s) => s,
-                Err(e) => {
-                    eprintln!("error: {}: {e}", path.display());
-                    failed += 1;
-                    continue;
-                }
-            };
-            for w in input.warnings() {
-                eprintln!("warning: {w}");
-            }
-            let id = input.scenario_id.clone();
-            let pairs = if args.around.is_some() {
-                None
-            } else {
-                let mode = if args.test_mode {
-                    PairMode::Test
-                } else {
-                    PairMode::Training
-                };
-                match fixed_pairs(&input, mode) {
-                    Ok(p) => Some(p),
-                    Err(e) => {
-                        eprintln!("error: scenario {id}: {e}");
-                        failed += 1;
-                        continue;
-                    }
-                }
-            };
-            let ego = args.ego.or_else(|| {
-                input
-                    .tracks_to_predict
-                    .first()
-                    .and_then(|&i| input.tracks.get(i))
-                    .map(|t| t.id)
-            });
-            let map = HdMap::from_scenario(&input);
-            let map = if args.tile_map > 1 {
-                map.tiled(args.tile_map)
-            } else {
-                map
-            };
-            let options = SessionOptions {
-                name: id.clone(),
-                deadline: args
-                    .deadline_ms
-                    .map(|ms| Duration::from_secs_f64(ms.max(0.0) / 1e3)),
-                max_batch: args.max_batch,
-                ..SessionOptions::default()
-            };
-            let t = Instant::now();
-            let index = Session::index_map(&map, &id)?;
-            index_times.push(t.elapsed().as_secs_f64() * 1e3);
-            let mut session = Session::with_index(predictor.clone(), Arc::new(index), options)?;
-            if args.deadline_ms.is_some() {
-                session.warm_up()?;
-            }
-            let frames = scenario_frames(&input);
-            let last = args.last_step.unwrap_or(usize::MAX);
-            for (step, frame) in frames.iter().enumerate().take_while(|(s, _)| *s <= last) {
-                bar.set_message(format!("scenario {id}, step {step}"));
-                let t = Instant::now();
-                session.observe(frame)?;
-                let observe_ms = t.elapsed().as_secs_f64() * 1e3;
-                if step < 10 {
-                    continue;
-                }
-                let prediction = match (&pairs, args.around, ego) {
-                    (Some(p), _, _) => {
-                        // A pair whose agent left the scene (dropped after 1 s unobserved)
-                        // is left out of the frame.
-                        let held: Vec<(i64, i64)> = p
-                            .iter()
-                            .copied()
-                            .filter(|&(a, b)| session.holds(a) && session.holds(b))
-                            .collect();
-                        left_out += (p.len() - held.len()) as u64;
-                        session.predict(&held)
-                    }
-                    (None, Some(k), Some(ego)) => {
-                        let policy = AroundPolicy {
-                            k,
-                            ..AroundPolicy::default()
-                        };
-                        session.predict_around(ego, &policy)
-                    }
-                    _ => Err(Error::Invalid(format!(
-                        "scenario {id}: no ego for --around (give --ego)"
-                    ))),
-                };
-                let prediction = match prediction {
-                    Ok(p) => p,
-                    Err(e) => {
-                        eprintln!("error: scenario {id}, step {step}: {e}");
-                        failed += 1;
-                        continue;
-                    }
-                };
-                let record = FrameRecord::new(&id, &prediction, observe_ms);
-                lat.total.push(record.latency_ms.total);
-                lat.host
-                    .push(record.latency_ms.observe + record.latency_ms.scenes);
-                lat.network.push(record.latency_ms.network);
-                for p in &record.pairs {
-                    if p.fallback.is_some() {
-                        fallbacks += 1;
-                    } else {
-                        predicted += 1;
-                    }
-                }
-                if let Some(out) = out.as_mut() {
-                    let line = serde_json::to_string(&record)?;
-                    let target = args.out.as_deref().unwrap_or(std::path::Path::new("-"));
-                    writeln!(out, "{line}").map_err(|e| Error::io(target, e))?;
-                }
-                frames_written += 1;
+    for source in sources {
+        match source {
+            Ok(source) => replay(
+                &args, &predictor, source, several, &mut out, &mut tally, &bar,
+            )?,
+            Err(e) => {
+                eprintln!("error: {e}");
+                tally.errors += 1;
             }
         }
     }
     bar.finish_and_clear();
-    if let (Some(out), Some(path)) = (out.as_mut(), &args.out) {
-        out.flush().map_err(|e| Error::io(path, e))?;
-        eprintln!("{frames_written} frames: {}", path.display());
+    if let (Some(w), Some(path)) = (out.as_mut(), &args.out) {
+        w.flush().map_err(|e| Error::io(path, e))?;
+        eprintln!("{} frames: {}", tally.frames, path.display());
     }
     let tiles = if args.tile_map > 1 {
         format!(" ({} tiles)", args.tile_map)
     } else {
         String::new()
     };
-    let mut report = std::io::stderr();
-    let lines = [
-        format!(
-            "{frames_written} frames, {predicted} pairs predicted, {fallbacks} fallbacks, \
-             {left_out} left out (an agent gone for over 1 s){}",
-            if failed > 0 {
-                format!(", {failed} errors")
-            } else {
-                String::new()
-            }
-        ),
-        summary(&format!("map index{tiles}"), &index_times),
-        summary("frame (observe + predict)", &lat.total),
-        summary("  observe + scenes", &lat.host),
-        summary("  network", &lat.network),
-    ];
-    for line in lines {
-        let _ = writeln!(report, "{line}");
-    }
-    if std::io::stderr().is_terminal() {
-        let _ = report.flush();
-    }
-    if frames_written == 0 {
+    let errors = if tally.errors > 0 {
+        format!(", {} errors", tally.errors)
+    } else {
+        String::new()
+    };
+    eprintln!(
+        "{} frames, {} pairs predicted, {} fallbacks, {} left out (an agent gone for over 1 s){errors}",
+        tally.frames, tally.predicted, tally.fallbacks, tally.left_out
+    );
+    eprintln!("{}", summary(&format!("map index{tiles}"), &tally.index));
+    eprintln!("{}", summary("frame (observe + predict)", &tally.total));
+    eprintln!("{}", summary("  observe + scenes", &tally.host));
+    eprintln!("{}", summary("  network", &tally.network));
+    if tally.frames == 0 {
         return Err(Error::Invalid("no frame was predicted".into()));
     }
     Ok(())
