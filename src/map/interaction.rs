@@ -329,14 +329,22 @@ pub fn scenario_at(map: &HdMap, frames: &[Frame], at: f64, id: &str) -> Result<S
 }
 
 /// The pairs `jam predict --lanelet2` predicts in a scenario from [`scenario_at`]: every
-/// track with all 11 history steps valid, in track order, as agent 0 with its nearest other
+/// track whose 11 steps up to the current one are valid, in track order, as agent 0 with its nearest other
 /// such track (at the current step) as agent 1; a pair already taken the other way round is
 /// not repeated.
 pub fn full_history_pairs(scenario: &ScenarioInput) -> Vec<[usize; 2]> {
+    let current = scenario.current_time_index;
     let full: Vec<usize> = (0..scenario.tracks.len())
-        .filter(|&i| scenario.tracks[i].states.iter().all(|s| s.valid))
+        .filter(|&i| {
+            let states = &scenario.tracks[i].states;
+            states.len() > current
+                && current + 1 >= HISTORY
+                && states[current + 1 - HISTORY..=current]
+                    .iter()
+                    .all(|s| s.valid)
+        })
         .collect();
-    let now = |i: usize| scenario.tracks[i].states[HISTORY - 1];
+    let now = |i: usize| scenario.tracks[i].states[current];
     let mut pairs: Vec<[usize; 2]> = Vec::new();
     for &a in &full {
         let nearest = full.iter().copied().filter(|&b| b != a).min_by(|&b, &c| {
@@ -424,5 +432,9 @@ mod tests {
         assert_eq!(s.tracks[2].states.iter().filter(|st| st.valid).count(), 1);
         assert_eq!(s.tracks_to_predict, vec![0, 1, 2]);
         assert_eq!(full_history_pairs(&s), vec![[0, 1]]);
+        // Tracks shorter than the current step are not paired (and do not panic).
+        let mut short = s.clone();
+        short.tracks[1].states.truncate(5);
+        assert!(full_history_pairs(&short).is_empty());
     }
 }
