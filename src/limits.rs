@@ -238,3 +238,9 @@ pub const INTERACTION_MAX_ROWS: u64 = 1 << 24;
 /// Most lane centre-line points the Lanelet2 conversion generates, over all lanes: 2^26
 /// (about 1.6 GB of points; Lanelet2's example map needs about 10^5 at 0.5 m).
 pub const LANELET2_MAX_LANE_POINTS: u64 = 1 << 26;
+
+/// Geometric work budget of one Lanelet2 conversion (point-to-segment evaluations of the centre
+/// lines' midline search and segment pairs of the stop-line crossings): 2^32, some tens of
+/// seconds. Lanelet2's example map needs a few million, the example tiled 100 times a few
+/// hundred million. Past it the conversion still finishes (simpler centre lines, a warning).
+pub const LANELET2_MAX_GEOMETRY_WORK: u64 = 1 << 32;

@@ -7,7 +7,10 @@ use super::projection::{GeoOrigin, UtmProjector};
 use super::tags::{self, LaneletKind, WayKind};
 use super::{ControlledLane, Lanelet2Map, TrafficLight};
 use crate::error::{Error, Result};
-use crate::limits::{LANELET2_MAX_LANE_POINTS, MAX_LANE_LINKS, MAX_POLYLINE_POINTS, check};
+use crate::limits::{
+    LANELET2_MAX_GEOMETRY_WORK, LANELET2_MAX_LANE_POINTS, MAX_LANE_LINKS, MAX_POLYLINE_POINTS,
+    check,
+};
 use crate::scene::HdMap;
 use crate::scene::input::{
     Boundary, Crosswalk, Lane, LaneNeighbor, MapPoint, RoadEdge, RoadLine, StopSign,
@@ -161,6 +164,7 @@ pub(crate) fn convert(
         points_made: 0,
     };
     c.build_polylines()?;
+    let mut budget = geometry::Budget::new(LANELET2_MAX_GEOMETRY_WORK);
     let mut map = HdMap::default();
 
     // ---- Line strings: road lines, road edges, stop lines, zebra markings.
@@ -308,7 +312,7 @@ pub(crate) fn convert(
             });
         let center = match explicit {
             Some(p) => geometry::resample(p, LANE_SPACING),
-            None => geometry::centerline(&left_pts, &right_pts, LANE_SPACING),
+            None => geometry::centerline(&left_pts, &right_pts, LANE_SPACING, &mut budget),
         };
         let ends = |way: i64, inv: bool| {
             let nodes = &data.ways[&way].nodes;
@@ -558,8 +562,8 @@ pub(crate) fn convert(
             reg_lanes.entry(r).or_default().push(l.id);
         }
     }
-    let stop_on = |lane: &LaneRec, line: &[P3]| -> P3 {
-        match geometry::first_crossing(&lane.center, line) {
+    let stop_on = |lane: &LaneRec, line: &[P3], budget: &mut geometry::Budget| -> P3 {
+        match geometry::first_crossing(&lane.center, line, budget) {
             Some((_, p)) => p,
             None => {
                 let mid = line[line.len() / 2];
@@ -608,7 +612,7 @@ pub(crate) fn convert(
                     .filter_map(|id| lane_index.get(id).map(|&i| &lanes[i]))
                     .filter_map(|lane| {
                         let p = if stop_line.len() >= 2 {
-                            stop_on(lane, &stop_line)
+                            stop_on(lane, &stop_line, &mut budget)
                         } else {
                             *lane.center.last()?
                         };
@@ -656,7 +660,7 @@ pub(crate) fn convert(
             let overlaps = lb[0] <= b[2] && b[0] <= lb[2] && lb[1] <= b[3] && b[1] <= lb[3];
             if overlaps
                 && !controlled.contains(&l.id)
-                && geometry::first_crossing(&l.center, line).is_some()
+                && geometry::first_crossing(&l.center, line, &mut budget).is_some()
             {
                 controlled.push(l.id);
             }
@@ -680,6 +684,13 @@ pub(crate) fn convert(
         });
     }
     map.lanes = built;
+    if budget.exhausted {
+        c.warnings.push(format!(
+            "the geometry work went over LANELET2_MAX_GEOMETRY_WORK ({LANELET2_MAX_GEOMETRY_WORK}); \
+             later centre lines are equal-fraction midpoints and later stop-line crossings were \
+             not searched"
+        ));
+    }
     Ok(Lanelet2Map {
         map,
         traffic_lights,

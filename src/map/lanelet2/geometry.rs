@@ -4,6 +4,38 @@
 /// A point (m).
 pub(crate) type P3 = [f64; 3];
 
+/// A budget of geometric work (point-to-segment evaluations) shared by a whole conversion, so
+/// that a hostile file cannot make it run for hours; see
+/// [`crate::limits::LANELET2_MAX_GEOMETRY_WORK`].
+pub(crate) struct Budget {
+    left: u64,
+    /// Whether some work was refused (the caller then warns).
+    pub exhausted: bool,
+}
+
+impl Budget {
+    pub(crate) fn new(limit: u64) -> Self {
+        Budget {
+            left: limit,
+            exhausted: false,
+        }
+    }
+
+    /// Takes `n` units; false (and nothing taken) when fewer are left.
+    pub(crate) fn take(&mut self, n: usize) -> bool {
+        match self.left.checked_sub(n as u64) {
+            Some(rest) => {
+                self.left = rest;
+                true
+            }
+            None => {
+                self.exhausted = true;
+                false
+            }
+        }
+    }
+}
+
 fn sub2(a: P3, b: P3) -> [f64; 2] {
     [a[0] - b[0], a[1] - b[1]]
 }
@@ -168,16 +200,24 @@ const MIDLINE_STEPS: usize = 60;
 /// `right`: the difference of the squared distances is negative at `p` and positive at `q`,
 /// and regula falsi (Illinois variant, which keeps bisection's bracket) finds where it changes
 /// sign, to a micrometre.
-fn equidistant(left: &[P3], right: &[P3], p: P3, q: P3) -> P3 {
-    let f = |t: f64| {
+fn equidistant(left: &[P3], right: &[P3], p: P3, q: P3, budget: &mut Budget) -> P3 {
+    let cost = left.len() + right.len();
+    let mut f = |t: f64| {
+        if !budget.take(cost) {
+            return None;
+        }
         let c = lerp(p, q, t);
-        distance2_to(left, c) - distance2_to(right, c)
+        Some(distance2_to(left, c) - distance2_to(right, c))
     };
     let tolerance = 1e-6 / dist2(p, q).max(1e-6);
     let (mut lo, mut hi) = (0.0, 1.0);
-    let (mut f_lo, mut f_hi) = (f(lo), f(hi));
+    // Out of budget: the rung's middle (the equal-fraction midpoint).
+    let fallback = lerp(p, q, 0.5);
+    let (Some(mut f_lo), Some(mut f_hi)) = (f(lo), f(hi)) else {
+        return fallback;
+    };
     if !(f_lo < 0.0 && f_hi > 0.0) {
-        return lerp(p, q, 0.5);
+        return fallback;
     }
     let mut side = 0i8;
     for _ in 0..MIDLINE_STEPS {
@@ -186,7 +226,9 @@ fn equidistant(left: &[P3], right: &[P3], p: P3, q: P3) -> P3 {
         }
         let t = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
         let t = if t > lo && t < hi { t } else { 0.5 * (lo + hi) };
-        let ft = f(t);
+        let Some(ft) = f(t) else {
+            return lerp(p, q, 0.5 * (lo + hi));
+        };
         if ft.abs() < 1e-12 {
             return lerp(p, q, t);
         }
@@ -214,7 +256,7 @@ fn equidistant(left: &[P3], right: &[P3], p: P3, q: P3) -> P3 {
 /// line does). In between, the bounds are paired at equal fractions of their lengths, and on
 /// each such rung the centre point is the one as far from the left bound as from the right
 /// (the midline); the line through them is resampled.
-pub(crate) fn centerline(left: &[P3], right: &[P3], spacing: f64) -> Vec<P3> {
+pub(crate) fn centerline(left: &[P3], right: &[P3], spacing: f64, budget: &mut Budget) -> Vec<P3> {
     if left.is_empty() || right.is_empty() {
         return Vec::new();
     }
@@ -236,7 +278,7 @@ pub(crate) fn centerline(left: &[P3], right: &[P3], spacing: f64) -> Vec<P3> {
             if k == 0 || k == last {
                 lerp(a[k], b[k], 0.5)
             } else {
-                equidistant(&l, &r, a[k], b[k])
+                equidistant(&l, &r, a[k], b[k], budget)
             }
         })
         .collect();
@@ -244,8 +286,15 @@ pub(crate) fn centerline(left: &[P3], right: &[P3], spacing: f64) -> Vec<P3> {
 }
 
 /// The first crossing of `line` with `other` (2-d): the index of `line`'s segment and the
-/// point, or none.
-pub(crate) fn first_crossing(line: &[P3], other: &[P3]) -> Option<(usize, P3)> {
+/// point, or none (also when the budget cannot pay for the search).
+pub(crate) fn first_crossing(
+    line: &[P3],
+    other: &[P3],
+    budget: &mut Budget,
+) -> Option<(usize, P3)> {
+    if !budget.take(line.len().saturating_mul(other.len())) {
+        return None;
+    }
     for i in 0..line.len().saturating_sub(1) {
         let (a, b) = (line[i], line[i + 1]);
         for j in 0..other.len().saturating_sub(1) {
@@ -314,7 +363,7 @@ mod tests {
     fn centerline_is_midway_and_half_a_metre_apart() {
         let left = [[0.0, 4.0, 0.0], [10.0, 4.0, 0.0]];
         let right = [[0.0, 0.0, 0.0], [3.0, 0.0, 0.0], [10.0, 0.0, 0.0]];
-        let c = centerline(&left, &right, 0.5);
+        let c = centerline(&left, &right, 0.5, &mut Budget::new(u64::MAX));
         assert_eq!(c.len(), 21);
         for (i, p) in c.iter().enumerate() {
             assert!(
@@ -325,13 +374,41 @@ mod tests {
     }
 
     #[test]
+    fn without_budget_the_centre_line_is_the_equal_fraction_midpoints() {
+        // Left bound straight at y = 4; right bound bent down to y = -2 at x = 2 and back: the
+        // midline at x = 2 is y = 1, the equal-fraction midpoint (x = 2.24…) is elsewhere.
+        let left = [[0.0, 4.0, 0.0], [10.0, 4.0, 0.0]];
+        let right = [
+            [0.0, 0.0, 0.0],
+            [2.0, -2.0, 0.0],
+            [4.0, 0.0, 0.0],
+            [10.0, 0.0, 0.0],
+        ];
+        let mut budget = Budget::new(0);
+        let poor = centerline(&left, &right, 0.5, &mut budget);
+        assert!(budget.exhausted);
+        let rich = centerline(&left, &right, 0.5, &mut Budget::new(u64::MAX));
+        assert_ne!(poor, rich);
+        let off = |c: &[P3]| {
+            c.iter()
+                .map(|&p| {
+                    (signed_distance(&left, p).abs() - signed_distance(&right, p).abs()).abs()
+                })
+                .fold(0.0, f64::max)
+        };
+        assert!(off(&rich) < off(&poor));
+    }
+
+    #[test]
     fn crossing_and_resampling() {
         let lane = [[0.0, 0.0, 0.0], [10.0, 0.0, 0.0]];
         let stop = [[4.0, -2.0, 0.0], [4.0, 2.0, 0.0]];
-        let (i, p) = first_crossing(&lane, &stop).unwrap();
+        let b = &mut Budget::new(u64::MAX);
+        let (i, p) = first_crossing(&lane, &stop, b).unwrap();
         assert_eq!(i, 0);
         assert!((p[0] - 4.0).abs() < 1e-12 && p[1].abs() < 1e-12);
-        assert!(first_crossing(&lane, &[[20.0, -1.0, 0.0], [20.0, 1.0, 0.0]]).is_none());
+        assert!(first_crossing(&lane, &[[20.0, -1.0, 0.0], [20.0, 1.0, 0.0]], b).is_none());
+        assert!(first_crossing(&lane, &stop, &mut Budget::new(3)).is_none());
         assert_eq!(resample(&lane, 3.0).len(), 5);
     }
 }
