@@ -80,10 +80,10 @@ fn lanelet2(c: &mut Criterion) {
     });
     let example =
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/lanelet2/mapping_example.osm");
+    // Indexed as a session indexes its HD map (the HD-map limits, not a WOMD scenario's).
     let read_and_index = |path: &PathBuf| {
         let map = Lanelet2Map::read(path, origin)?;
-        let scenario = map.map.into_scenario("bench");
-        SceneBuilder::new(&scenario).map(|_| ())
+        jam::session::Session::index_map(&map.map, "bench").map(|_| ())
     };
     let mut group = c.benchmark_group("lanelet2");
     group.bench_function("read_mapping_example", |b| {
@@ -97,8 +97,6 @@ fn lanelet2(c: &mut Criterion) {
         group.bench_function("read_city", |b| {
             b.iter(|| Lanelet2Map::read(black_box(&city), origin))
         });
-        // The scene builder's map index has the WOMD scenario limits (MAX_MAP_FEATURES,
-        // MAX_MAP_POINTS): a map over them is refused, and then not timed.
         match read_and_index(&city) {
             Ok(()) => {
                 group.bench_function("read_and_index_city", |b| {
