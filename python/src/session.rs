@@ -9,8 +9,8 @@ use crate::womd::PyScenario;
 use jam::scene::HdMap;
 use jam::scene::input::{MapPoint, TrafficSignal};
 use jam::session::{
-    AroundPolicy, FallbackReason, Frame, FramePrediction, Object, PairOutcome, PairResult,
-    Session, SessionOptions,
+    AroundPolicy, FallbackReason, Frame, FramePrediction, Object, PairOutcome, PairResult, Session,
+    SessionOptions,
 };
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -115,15 +115,15 @@ fn check_keys(d: &Bound<'_, PyDict>, allowed: &[&str], what: &dyn Fn() -> String
     Ok(())
 }
 
-fn dict_items<'py>(
-    items: &Bound<'py, PyAny>,
-    what: &str,
-) -> PyResult<Vec<Bound<'py, PyDict>>> {
+fn dict_items<'py>(items: &Bound<'py, PyAny>, what: &str) -> PyResult<Vec<Bound<'py, PyDict>>> {
     let py = items.py();
     let iter = items.try_iter().map_err(|_| {
         invalid(
             py,
-            format!("{what}: expected a list of dicts, not {}", type_label(items)),
+            format!(
+                "{what}: expected a list of dicts, not {}",
+                type_label(items)
+            ),
         )
     })?;
     iter.enumerate()
@@ -417,9 +417,7 @@ impl PySession {
         signals: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let frame = read_frame(time, objects, signals)?;
-        let report = py
-            .detach(|| lock(&self.inner).observe(&frame))
-            .py(py)?;
+        let report = py.detach(|| lock(&self.inner).observe(&frame)).py(py)?;
         let d = PyDict::new(py);
         d.set_item("step", report.step)?;
         d.set_item("missed_steps", report.missed_steps)?;
@@ -431,7 +429,11 @@ impl PySession {
     /// Predicts `pairs` (a list of (track id, track id), priority order) from the latest
     /// frame, releasing the GIL. Returns `{time, step, timing, pairs}`; see the stubs for a
     /// pair's keys.
-    fn predict<'py>(&self, py: Python<'py>, pairs: Vec<(i64, i64)>) -> PyResult<Bound<'py, PyDict>> {
+    fn predict<'py>(
+        &self,
+        py: Python<'py>,
+        pairs: Vec<(i64, i64)>,
+    ) -> PyResult<Bound<'py, PyDict>> {
         let out = py.detach(|| lock(&self.inner).predict(&pairs)).py(py)?;
         prediction_dict(py, out)
     }
@@ -508,11 +510,16 @@ impl PySession {
 
     fn __repr__(&self) -> String {
         let s = lock(&self.inner);
+        let now = s
+            .now()
+            .map_or_else(|| "None".to_string(), |(t, k)| format!("{t} s (step {k})"));
+        let deadline = s.options().deadline.map_or_else(
+            || "None".to_string(),
+            |d| format!("{} ms", d.as_secs_f64() * 1000.0),
+        );
         format!(
-            "jam.Session({} agents, now {:?}, deadline {:?})",
-            s.agents().len(),
-            s.now(),
-            s.options().deadline
+            "jam.Session({} agents, now {now}, deadline {deadline})",
+            s.agents().len()
         )
     }
 }

@@ -4,6 +4,7 @@ same pairs, bit for bit; the GIL is released while predicting; bad frames raise
 jam.InvalidInputError and change nothing; deadlines and fallbacks."""
 
 import math
+import sys
 import threading
 
 import numpy as np
@@ -70,6 +71,7 @@ def test_replay_equals_the_batch_path_bit_for_bit(womd, predictor):
         session = jam.Session(predictor, source)
         replay(session, frames)
         assert session.now == (1.0, 10)
+        assert "now 1 s (step 10), deadline None" in repr(session)
         out = session.predict(ids)
         assert out["step"] == 10 and math.isclose(out["time"], 1.0)
         assert [p["track_ids"] for p in out["pairs"]] == ids
@@ -110,7 +112,9 @@ def test_predict_around_is_predict_of_its_pairs(womd, predictor):
 
 def test_the_gil_is_released_while_predicting(womd, predictor):
     """While predict runs, another Python thread keeps counting. Were the GIL held for the
-    whole call, the counter could not move between the moments just before and just after it."""
+    whole call, the counter could move only in the switch intervals just before and after it
+    (0.1 ms here: a few thousand counts; with the GIL released it counts for the whole call,
+    hundreds of milliseconds: hundreds of thousands)."""
     path, _, frames, pairs = womd
     session = jam.Session(predictor, path)
     replay(session, frames)
@@ -122,6 +126,8 @@ def test_the_gil_is_released_while_predicting(womd, predictor):
         while not stop.is_set():
             count[0] += 1
 
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1e-4)
     thread = threading.Thread(target=counter)
     thread.start()
     try:
@@ -133,7 +139,8 @@ def test_the_gil_is_released_while_predicting(womd, predictor):
     finally:
         stop.set()
         thread.join()
-    assert during > 1000, f"the counter advanced {during} times during predict"
+        sys.setswitchinterval(interval)
+    assert during > 50_000, f"the counter advanced {during} times during predict"
 
 
 def test_bad_frames_raise_and_change_nothing(womd, predictor):
