@@ -742,3 +742,81 @@ fn a_session_map_is_checked_against_the_hd_map_limits() {
         .to_string();
     assert!(e.contains("MAX_POLYLINE_POINTS"), "{e}");
 }
+
+#[test]
+fn a_bad_around_policy_is_an_error_not_a_panic() {
+    let input = synthetic();
+    let session = session_at_step(&input, 10, SessionOptions::default());
+    let d = AroundPolicy::default();
+    for policy in [
+        AroundPolicy {
+            horizon: f64::NAN,
+            ..d
+        },
+        AroundPolicy { horizon: -1.0, ..d },
+        AroundPolicy {
+            horizon: f64::INFINITY,
+            ..d
+        },
+        AroundPolicy {
+            max_distance: f64::NAN,
+            ..d
+        },
+        AroundPolicy {
+            max_distance: -1.0,
+            ..d
+        },
+    ] {
+        let e = session.pairs_around(1000, &policy).unwrap_err().to_string();
+        assert!(e.contains("around policy"), "{policy:?}: {e}");
+    }
+    // No distance limit is a valid policy: every observed agent is a candidate.
+    let all = AroundPolicy {
+        k: 1000,
+        max_distance: f64::INFINITY,
+        ..d
+    };
+    let observed = input.tracks[1..]
+        .iter()
+        .filter(|t| t.states[10].valid)
+        .count();
+    assert_eq!(session.pairs_around(1000, &all).unwrap().len(), observed);
+}
+
+#[test]
+fn hd_map_files_are_read_by_extension() {
+    let input = synthetic();
+    let map = HdMap::from_scenario(&input);
+    let dir = tempfile::tempdir().unwrap();
+    // ScenarioInput JSON (tracks and all; only the map is read) and HdMap JSON.
+    let scenario_json = dir.path().join("scenario.json");
+    std::fs::write(&scenario_json, serde_json::to_string(&input).unwrap()).unwrap();
+    assert_eq!(HdMap::read(&scenario_json).unwrap(), map);
+    let map_json = dir.path().join("map.json");
+    std::fs::write(&map_json, serde_json::to_string(&map).unwrap()).unwrap();
+    assert_eq!(HdMap::read(&map_json).unwrap(), map);
+    let e = HdMap::read(dir.path().join("map.osm"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("a map file is"), "{e}");
+    let e = HdMap::read(dir.path().join("missing.json")).unwrap_err();
+    assert!(matches!(e, jam::Error::Io { .. }), "{e}");
+    let broken = dir.path().join("broken.json");
+    std::fs::write(&broken, "{\"lanes\": [").unwrap();
+    assert!(HdMap::read(&broken).is_err());
+}
+
+#[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
+fn a_womd_tfrecord_map_is_its_first_scenarios() {
+    let path = common::fixture("womd/womd_scenario_input.tfrecord").unwrap();
+    let first = jam::womd::read_scenarios(&path)
+        .unwrap()
+        .next()
+        .unwrap()
+        .unwrap();
+    assert_eq!(HdMap::read(&path).unwrap(), HdMap::from_scenario(&first));
+}
