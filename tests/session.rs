@@ -256,7 +256,7 @@ fn synthetic() -> ScenarioInput {
             object_type::PEDESTRIAN,
             object_type::CYCLIST,
         ][i % 4];
-        let speed = [9.0, 7.5, 1.4, 4.0][i % 4] as f64;
+        let speed: f64 = [9.0, 7.5, 1.4, 4.0][i % 4];
         let s0 = -70.0 + 11.0 * (i / 4) as f64 + 0.37 * i as f64;
         let states = (0..91)
             .map(|t| {
@@ -273,7 +273,7 @@ fn synthetic() -> ScenarioInput {
                     width: 2.0,
                     height: 1.6,
                     // A few gaps, and two agents that appear late or leave early.
-                    valid: !(i % 5 == 1 && t % 4 == 2) && !(i == 7 && t < 6) && !(i == 11 && t > 8),
+                    valid: (i % 5 != 1 || t % 4 != 2) && (i != 7 || t >= 6) && (i != 11 || t <= 8),
                 }
             })
             .map(|s| if s.valid { s } else { TrackState::default() })
@@ -730,12 +730,14 @@ fn womd_replay_equals_the_batch_path_bit_for_bit() {
 
 #[test]
 fn a_session_map_is_checked_against_the_hd_map_limits() {
-    let mut map = HdMap::default();
-    map.lanes = vec![Lane {
-        id: 1,
-        polyline: vec![MapPoint::default(); 100_001],
-        ..Lane::default()
-    }];
+    let map = HdMap {
+        lanes: vec![Lane {
+            id: 1,
+            polyline: vec![MapPoint::default(); 100_001],
+            ..Lane::default()
+        }],
+        ..HdMap::default()
+    };
     let e = Session::new(predictor(), &map, SessionOptions::default())
         .err()
         .unwrap()
