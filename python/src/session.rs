@@ -510,11 +510,16 @@ impl PySession {
 
     fn __repr__(&self) -> String {
         let s = lock(&self.inner);
+        let now = s
+            .now()
+            .map_or_else(|| "None".to_string(), |(t, k)| format!("{t} s (step {k})"));
+        let deadline = s.options().deadline.map_or_else(
+            || "None".to_string(),
+            |d| format!("{} ms", d.as_secs_f64() * 1000.0),
+        );
         format!(
-            "jam.Session({} agents, now {:?}, deadline {:?})",
-            s.agents().len(),
-            s.now(),
-            s.options().deadline
+            "jam.Session({} agents, now {now}, deadline {deadline})",
+            s.agents().len()
         )
     }
 }
