@@ -3,9 +3,10 @@
 //!
 //! - `session/index_map/tiles_1`, `tiles_100`: checking and indexing the scenario's map, and
 //!   the same map tiled 100 times (offset copies, renumbered ids) — the city-sized map.
-//! - `session/frame_host/tiles_1`, `tiles_100`: one frame's `observe` (the scenario's step-10
-//!   objects, time advancing 0.1 s) plus building the scenes of its 8 training pairs: the
-//!   per-frame work besides the network, on the small and on the city-sized map.
+//! - `session/frame_host_pairs_8/tiles_1`, `tiles_100`: one frame's `observe` (the scenario's
+//!   step-10 objects, time advancing 0.1 s) plus building the scenes of its 8 training pairs:
+//!   the per-frame work besides the network, on the small and on the city-sized map;
+//!   `frame_host_pair_1/…` the same for one pair.
 //! - `session/scenes_k8/shared`, `unshared`: the scenes of the ego (the first track to
 //!   predict) with its 8 most relevant agents, with the ego's lanes and crosswalks searched
 //!   once for all 8 pairs (what `predict` does), and searched for every pair.
@@ -87,14 +88,16 @@ fn bench(c: &mut Criterion) {
         });
     }
     for (name, m) in [("tiles_1", &map), ("tiles_100", &city)] {
-        let mut session = session_at_10(&predictor, m, &frames);
-        group.bench_function(format!("frame_host/{name}"), |b| {
-            b.iter(|| {
-                let f = next_frame(&session, &frames[10]);
-                session.observe(&f).unwrap();
-                black_box(session.scenes(&pairs).unwrap())
-            })
-        });
+        for (what, pairs) in [("pairs_8", &pairs[..]), ("pair_1", &pairs[..1])] {
+            let mut session = session_at_10(&predictor, m, &frames);
+            group.bench_function(format!("frame_host_{what}/{name}"), |b| {
+                b.iter(|| {
+                    let f = next_frame(&session, &frames[10]);
+                    session.observe(&f).unwrap();
+                    black_box(session.scenes(pairs).unwrap())
+                })
+            });
+        }
     }
     let session = session_at_10(&predictor, &map, &frames);
     let around = session
