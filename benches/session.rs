@@ -79,6 +79,13 @@ fn bench(c: &mut Criterion) {
         .map(|p| (input.tracks[p.agents[0]].id, input.tracks[p.agents[1]].id))
         .collect();
     let ego = input.tracks[input.tracks_to_predict[0]].id;
+    eprintln!(
+        "scenario {}: {} agents observed at step 10, {} lanes; city map {} lanes",
+        input.scenario_id,
+        frames[10].objects.len(),
+        map.lanes.len(),
+        city.lanes.len()
+    );
 
     let mut group = c.benchmark_group("session");
     group.sample_size(10).warm_up_time(Duration::from_secs(1));
