@@ -300,18 +300,7 @@ pub fn scenario_at(map: &HdMap, frames: &[Frame], at: f64, id: &str) -> Result<S
                 });
                 tracks.len() - 1
             });
-            tracks[i].states[k] = TrackState {
-                x: o.x,
-                y: o.y,
-                z: o.z,
-                heading: o.heading,
-                vx: o.vx,
-                vy: o.vy,
-                length: o.length,
-                width: o.width,
-                height: o.height,
-                valid: true,
-            };
+            tracks[i].states[k] = o.state();
         }
     }
     let tracks_to_predict = (0..tracks.len())

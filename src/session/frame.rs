@@ -1,6 +1,6 @@
 //! What a tracker hands over every cycle: a [`Frame`] of [`Object`]s and signal states.
 
-use crate::scene::input::TrafficSignal;
+use crate::scene::input::{TrackState, TrafficSignal};
 use serde::{Deserialize, Serialize};
 
 /// One tracked object as the tracker sees it now, in the map's frame.
@@ -32,6 +32,41 @@ pub struct Object {
     pub width: f32,
     /// Box height (m).
     pub height: f32,
+}
+
+impl Object {
+    /// The observation as an (observed) track state.
+    pub fn state(&self) -> TrackState {
+        TrackState {
+            x: self.x,
+            y: self.y,
+            z: self.z,
+            heading: self.heading,
+            vx: self.vx,
+            vy: self.vy,
+            length: self.length,
+            width: self.width,
+            height: self.height,
+            valid: true,
+        }
+    }
+
+    /// Track `id` of `object_type` in state `s` (its validity aside).
+    pub fn from_state(id: i64, object_type: i32, s: &TrackState) -> Object {
+        Object {
+            id,
+            object_type,
+            x: s.x,
+            y: s.y,
+            z: s.z,
+            heading: s.heading,
+            vx: s.vx,
+            vy: s.vy,
+            length: s.length,
+            width: s.width,
+            height: s.height,
+        }
+    }
 }
 
 /// Everything observed at one instant.

@@ -38,7 +38,7 @@ impl AgentHistory {
     pub fn observe(&mut self, object: &Object, step: i64) {
         self.object_type = object.object_type;
         self.last_step = step;
-        self.slots[slot(step)] = (step, state_of(object));
+        self.slots[slot(step)] = (step, object.state());
     }
 
     /// The state at `step`: the observation, or all zero and invalid (WOMD's convention).
@@ -64,21 +64,6 @@ impl AgentHistory {
 
 fn slot(step: i64) -> usize {
     step.rem_euclid(HISTORY as i64) as usize
-}
-
-fn state_of(o: &Object) -> TrackState {
-    TrackState {
-        x: o.x,
-        y: o.y,
-        z: o.z,
-        heading: o.heading,
-        vx: o.vx,
-        vy: o.vy,
-        length: o.length,
-        width: o.width,
-        height: o.height,
-        valid: true,
-    }
 }
 
 /// The grid step of a frame at `time` on the grid starting at `origin`, or `None` when the

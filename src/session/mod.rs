@@ -736,19 +736,7 @@ pub fn scenario_frames(input: &ScenarioInput) -> Vec<Frame> {
                 .iter()
                 .filter_map(|t| {
                     let s = t.states.get(step)?;
-                    (s.valid && s.is_finite()).then_some(Object {
-                        id: t.id,
-                        object_type: t.object_type,
-                        x: s.x,
-                        y: s.y,
-                        z: s.z,
-                        heading: s.heading,
-                        vx: s.vx,
-                        vy: s.vy,
-                        length: s.length,
-                        width: s.width,
-                        height: s.height,
-                    })
+                    (s.valid && s.is_finite()).then(|| Object::from_state(t.id, t.object_type, s))
                 })
                 .collect(),
             signals: input.traffic_signals.get(step).cloned().unwrap_or_default(),
