@@ -1,11 +1,12 @@
 //! `jam._jam`, the extension module of the `jam` Python package: the crate's predictor, WOMD
-//! reader and preprocessing, metrics, and challenge submissions, for Python. The public modules (`jam`, `jam.womd`,
+//! reader and preprocessing, metrics, challenge submissions, and pictures and animations, for Python. The public modules (`jam`, `jam.womd`,
 //! `jam.metrics`) are in `python/jam/`; `python/README.md` documents them.
 
 mod arrays;
 mod errors;
 mod metrics;
 mod predictor;
+mod render;
 mod submit;
 mod womd;
 
@@ -34,5 +35,6 @@ fn _jam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(metrics::checked_config_json, m)?)?;
     m.add_function(wrap_pyfunction!(submit::submit, m)?)?;
     m.add_function(wrap_pyfunction!(submit::submit_check, m)?)?;
+    m.add_function(wrap_pyfunction!(render::render, m)?)?;
     Ok(())
 }

@@ -31,6 +31,13 @@ pub struct PyTrack {
     index: usize,
 }
 
+impl PyScenario {
+    /// The decoded scenario.
+    pub(crate) fn input(&self) -> Arc<ScenarioInput> {
+        Arc::clone(&self.input)
+    }
+}
+
 #[pymethods]
 impl PyScenario {
     #[getter]
@@ -99,6 +106,24 @@ impl PyScenario {
 
     fn __len__(&self) -> usize {
         self.input.tracks.len()
+    }
+
+    /// Jupyter's rich display: the interactive viewer of the first test-style pair (no
+    /// prediction; `jam.render(scenario, "html", predictor=...)` adds one), in an iframe.
+    fn _repr_html_(&self, py: Python<'_>) -> PyResult<String> {
+        let html = crate::render::scenario_display(py, Arc::clone(&self.input), "html")?;
+        let options = jam::render::RenderOptions::default();
+        Ok(crate::render::iframe(
+            &String::from_utf8_lossy(&html),
+            options.width,
+            options.height,
+        ))
+    }
+
+    /// Jupyter's PNG display: the still of the first test-style pair (no prediction).
+    fn _repr_png_<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyBytes>> {
+        let png = crate::render::scenario_display(py, Arc::clone(&self.input), "png")?;
+        Ok(pyo3::types::PyBytes::new(py, &png))
     }
 
     fn __repr__(&self) -> String {

@@ -8,6 +8,8 @@ Waymo's interaction-prediction metrics, in Rust, without TensorFlow.
   exactly mergeable, picklable accumulator.
 - `jam.submit` / `jam.submit_check`: the Waymo interaction-challenge submission archive of
   `jam submit`, and its check against the server's rules.
+- `jam.render`: a scenario's pair or a scene file as PNG, SVG, an animated GIF or the
+  self-contained interactive HTML viewer; `jam.womd.Scenario` displays itself in Jupyter.
 
 Errors are `jam.JamError` subclasses carrying the Rust crate's message.
 """
@@ -21,10 +23,11 @@ from jam._errors import (
     PredictionError,
     WeightsError,
 )
-from jam._jam import Predictor, __version__, submit, submit_check
+from jam._jam import Predictor, __version__, render, submit, submit_check
 
 __all__ = [
     "Predictor",
+    "render",
     "submit",
     "submit_check",
     "metrics",

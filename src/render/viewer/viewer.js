@@ -241,7 +241,11 @@
   }
   function writeHash() {
     const modes = Array.from(state.modes).sort((a, b) => a - b).join(",");
-    history.replaceState(null, "", "#t=" + state.t + "&modes=" + modes);
+    try {
+      history.replaceState(null, "", "#t=" + state.t + "&modes=" + modes);
+    } catch (e) {
+      // A sandboxed frame (a notebook's iframe) may not own its URL: the view still works.
+    }
   }
   function setTime(t) {
     state.t = Math.min(N - 1, Math.max(0, t | 0));

@@ -1,0 +1,214 @@
+//! `jam.render` and the Jupyter displays of `jam.womd.Scenario`: stills (PNG, SVG) and
+//! animations (GIF, the self-contained HTML viewer) of a scenario's pair or of a scene file.
+
+use crate::errors::{IntoPy, invalid};
+use crate::predictor::PyPredictor;
+use crate::womd::PyScenario;
+use jam::render::motion::{self, AnimationOptions, Timeline};
+use jam::render::{RenderInput, RenderOptions, render_png, render_svg};
+use jam::scene::{PairMode, ScenarioInput};
+use jam::{Error, Scene};
+use pyo3::prelude::*;
+use pyo3::types::PyBytes;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+/// The picture formats.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Format {
+    Png,
+    Svg,
+    Gif,
+    Html,
+}
+
+impl Format {
+    fn parse(format: &str) -> Option<Format> {
+        match format.to_ascii_lowercase().as_str() {
+            "png" => Some(Format::Png),
+            "svg" => Some(Format::Svg),
+            "gif" => Some(Format::Gif),
+            "html" => Some(Format::Html),
+            _ => None,
+        }
+    }
+}
+
+/// What is drawn: a scenario's pair, or a scene file (`.json`, reference `.npz`).
+enum Source {
+    Scenario {
+        input: Arc<ScenarioInput>,
+        pair: usize,
+        mode: PairMode,
+    },
+    File(PathBuf),
+}
+
+/// Draws `source` in `format`, predicted by `predictor` when given.
+fn draw(
+    source: &Source,
+    format: Format,
+    predictor: Option<&jam::Predictor>,
+    options: &AnimationOptions,
+) -> jam::Result<Vec<u8>> {
+    let predict = |scene: &Scene| predictor.map(|p| p.predict(scene)).transpose();
+    let (still, timeline) = match source {
+        Source::Scenario { input, pair, mode } => {
+            let pairs = jam::pipeline::scenario_pairs(input, *mode)?;
+            let count = pairs.len();
+            let chosen = pairs.into_iter().nth(*pair).ok_or_else(|| {
+                Error::Invalid(format!(
+                    "scenario {} has {count} pair(s) in this mode; there is no pair {pair}",
+                    input.scenario_id
+                ))
+            })?;
+            let scene = chosen.scene?;
+            let modes = predict(&scene)?;
+            match format {
+                Format::Png | Format::Svg => (
+                    Some(RenderInput::from_scenario(input, &scene, modes.as_ref())?),
+                    None,
+                ),
+                _ => (
+                    None,
+                    Some(Timeline::from_scenario(input, &scene, modes.as_ref())?),
+                ),
+            }
+        }
+        Source::File(path) => {
+            let scene = match path.extension().and_then(|e| e.to_str()) {
+                Some(e) if e.eq_ignore_ascii_case("npz") => Scene::from_npz(path)?,
+                _ => Scene::from_json(path)?,
+            };
+            let modes = predict(&scene)?;
+            match format {
+                Format::Png | Format::Svg => {
+                    (Some(RenderInput::from_scene(&scene, modes.as_ref())), None)
+                }
+                _ => (None, Some(Timeline::from_scene(&scene, modes.as_ref()))),
+            }
+        }
+    };
+    match (format, still, timeline) {
+        (Format::Png, Some(s), _) => render_png(&s, &options.picture),
+        (Format::Svg, Some(s), _) => Ok(render_svg(&s, &options.picture)?.into_bytes()),
+        (Format::Gif, _, Some(t)) => motion::render_gif(&t, options),
+        (Format::Html, _, Some(t)) => Ok(motion::render_html(&t, options)?.into_bytes()),
+        _ => Err(Error::Render("no picture was drawn".into())),
+    }
+}
+
+fn write(path: &Path, bytes: &[u8]) -> jam::Result<()> {
+    std::fs::write(path, bytes).map_err(|e| Error::io(path, e))
+}
+
+/// Draws a scenario's agent pair or a scene file, as a still (`"png"`, `"svg"`) or an
+/// animation over the pair's time at 10 Hz (`"gif"`; `"html"`: the self-contained interactive
+/// viewer, nothing fetched when viewed).
+///
+/// `source` is a `jam.womd.Scenario` (its pair number `pair` of the test-style pairs, or of
+/// the training-style ones with `test_mode=False`, drawn on the scenario's whole map) or the
+/// path of a scene `.json` or reference `.npz` (drawn on the scene's own map). With a
+/// `predictor` the pair's joint modes are drawn too. Returns the file's bytes, or writes them
+/// to `path` and returns None. `width`, `height` (px) and `pixels_per_metre` frame the
+/// picture, `legend` adds the legend and scale bar; for animations `fps` sets the speed (10 =
+/// real time) and `modes` the mode ranks shown (0 = most probable; None: all).
+#[pyfunction]
+#[pyo3(signature = (source, format = "png", path = None, *, predictor = None, pair = 0,
+    test_mode = true, width = 800, height = 800, pixels_per_metre = 5.0, fps = 10.0,
+    modes = None, legend = true))]
+#[allow(clippy::too_many_arguments)]
+pub fn render(
+    py: Python<'_>,
+    source: &Bound<'_, PyAny>,
+    format: &str,
+    path: Option<PathBuf>,
+    predictor: Option<PyRef<'_, PyPredictor>>,
+    pair: usize,
+    test_mode: bool,
+    width: u32,
+    height: u32,
+    pixels_per_metre: f32,
+    fps: f32,
+    modes: Option<Vec<usize>>,
+    legend: bool,
+) -> PyResult<Option<Py<PyBytes>>> {
+    let format = Format::parse(format).ok_or_else(|| {
+        invalid(
+            py,
+            format!("format must be \"png\", \"svg\", \"gif\" or \"html\", not {format:?}"),
+        )
+    })?;
+    let mode = if test_mode {
+        PairMode::Test
+    } else {
+        PairMode::Training
+    };
+    let source = if let Ok(scenario) = source.cast::<PyScenario>() {
+        Source::Scenario {
+            input: scenario.get().input(),
+            pair,
+            mode,
+        }
+    } else if let Ok(file) = source.extract::<PathBuf>() {
+        Source::File(file)
+    } else {
+        return Err(invalid(
+            py,
+            format!(
+                "render takes a jam.womd.Scenario or the path of a scene .json / .npz, not {}",
+                source.get_type().name()?
+            ),
+        ));
+    };
+    let options = AnimationOptions {
+        picture: RenderOptions {
+            width,
+            height,
+            pixels_per_metre,
+            legend,
+            ..RenderOptions::default()
+        },
+        fps,
+        modes,
+    };
+    let predictor = predictor.as_ref().map(|p| p.inner());
+    let bytes = py
+        .detach(|| draw(&source, format, predictor, &options))
+        .py(py)?;
+    match path {
+        Some(path) => {
+            write(&path, &bytes).py(py)?;
+            Ok(None)
+        }
+        None => Ok(Some(PyBytes::new(py, &bytes).unbind())),
+    }
+}
+
+/// The scenario's first test-style pair, without a prediction, in `format`.
+pub(crate) fn scenario_display(
+    py: Python<'_>,
+    input: Arc<ScenarioInput>,
+    format: &str,
+) -> PyResult<Vec<u8>> {
+    let format = Format::parse(format).unwrap_or(Format::Png);
+    let source = Source::Scenario {
+        input,
+        pair: 0,
+        mode: PairMode::Test,
+    };
+    let options = AnimationOptions::default();
+    py.detach(|| draw(&source, format, None, &options)).py(py)
+}
+
+/// `html` (a whole document) as an `<iframe srcdoc>`, so that a notebook runs its script in a
+/// frame of its own.
+pub(crate) fn iframe(html: &str, width: u32, height: u32) -> String {
+    let escaped = html.replace('&', "&amp;").replace('"', "&quot;");
+    format!(
+        "<iframe srcdoc=\"{escaped}\" width=\"{}\" height=\"{}\" style=\"border:0\" \
+         sandbox=\"allow-scripts\"></iframe>",
+        width + 290,
+        height + 60
+    )
+}
