@@ -9,11 +9,11 @@ from conftest import REPO, fixture
 BLOCKS = re.findall(r"```python\n(.*?)```", (REPO / "python" / "README.md").read_text(), re.S)
 
 
-def test_the_readme_has_its_three_examples():
-    assert len(BLOCKS) == 3
+def test_the_readme_has_its_four_examples():
+    assert len(BLOCKS) == 4
 
 
-@pytest.mark.parametrize("index", range(len(BLOCKS)), ids=["predict", "pairs", "metrics"][: len(BLOCKS)])
+@pytest.mark.parametrize("index", range(len(BLOCKS)), ids=["predict", "pairs", "metrics", "render"][: len(BLOCKS)])
 def test_readme_example_runs(index, monkeypatch, capsys):
     code = BLOCKS[index]
     for rel in re.findall(r'"\.\./shared/([^"]+)"', code):

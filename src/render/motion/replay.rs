@@ -1,5 +1,5 @@
 //! [`ReplayBuilder`]: a [`Timeline`] filled frame by frame with what a stack observed and
-//! predicted (a [`crate::session::Session`] replay).
+//! predicted (a session replay).
 
 use super::{
     AgentPose, PredictionSource, STEP_SECONDS, ShownPrediction, Timeline, TimelineFrame,
