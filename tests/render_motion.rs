@@ -651,6 +651,20 @@ const HARNESS_TAIL: &str = r##"<script>
   agent.dispatchEvent(new PointerEvent("pointermove", { bubbles: true, clientX: 5, clientY: 5 }));
   const tip = document.getElementById("jam-tip");
   out.tip = tip.hidden ? null : tip.textContent;
+  // Zoom in at the picture's centre (one wheel notch), pan 50 px right, reset.
+  const svg = document.getElementById("jam-svg");
+  const r = svg.getBoundingClientRect();
+  const [cx, cy] = [r.left + r.width / 2, r.top + r.height / 2];
+  const v = window.jamViewer.view;
+  svg.dispatchEvent(new WheelEvent("wheel", { deltaY: -100, clientX: cx, clientY: cy, bubbles: true, cancelable: true }));
+  out.zoomed = [v.k, v.cx, v.cy];
+  svg.dispatchEvent(new PointerEvent("pointerdown", { clientX: 100, clientY: 100, bubbles: true }));
+  svg.dispatchEvent(new PointerEvent("pointermove", { clientX: 150, clientY: 100, bubbles: true }));
+  svg.dispatchEvent(new PointerEvent("pointerup", { clientX: 150, clientY: 100, bubbles: true }));
+  out.panned = [v.k, v.cx, v.cy];
+  out.scale = document.querySelector("#jam-scale text").textContent;
+  svg.dispatchEvent(new MouseEvent("dblclick", { bubbles: true }));
+  out.reset = [v.k, v.cx, v.cy];
   location.hash = "#t=80&modes=1";
   setTimeout(() => {
     out.hashChanged = [slider.value, drawn()];
@@ -745,6 +759,25 @@ fn html_viewer_runs_in_chromium_driven_by_script() {
     // Hover names the track, its type and speed (10 m/s in its history).
     let tip = out["tip"].as_str().expect("a tooltip");
     assert!(tip.starts_with("track 101 · vehicle · 10.0 m/s"), "{tip}");
+    // Zoom keeps the point under the cursor; a drag moves the view by the drag over the scale.
+    let num = |v: &serde_json::Value| v.as_f64().unwrap();
+    let (k0, c) = (
+        f64::from(o.picture.pixels_per_metre),
+        [f64::from(centre.x), f64::from(centre.y)],
+    );
+    let zoomed: Vec<f64> = out["zoomed"].as_array().unwrap().iter().map(num).collect();
+    assert!((zoomed[0] - k0 * 1.15).abs() < 1e-9, "{zoomed:?}");
+    assert!((zoomed[1] - c[0]).abs() < 1e-6 && (zoomed[2] - c[1]).abs() < 1e-6);
+    let panned: Vec<f64> = out["panned"].as_array().unwrap().iter().map(num).collect();
+    assert!(
+        (panned[1] - (c[0] - 50.0 / zoomed[0])).abs() < 1e-6,
+        "{panned:?}"
+    );
+    assert!((panned[2] - c[1]).abs() < 1e-6);
+    // The scale bar: the largest round length up to 120 px at 5.75 px/m.
+    assert_eq!(out["scale"], "20 m");
+    let reset: Vec<f64> = out["reset"].as_array().unwrap().iter().map(num).collect();
+    assert!((reset[0] - k0).abs() < 1e-9 && (reset[1] - c[0]).abs() < 1e-6);
     // A new fragment is a new view.
     assert_eq!(out["hashChanged"], serde_json::json!(["80", [1]]));
     // Play advanced the frames (about 4 in 450 ms at 10 fps), wrapping after the last.

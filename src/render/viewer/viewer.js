@@ -287,7 +287,10 @@
     redraw();
   }, { passive: false });
   let drag = null;
-  svg.addEventListener("pointerdown", (e) => { drag = [e.clientX, e.clientY]; svg.setPointerCapture(e.pointerId); });
+  svg.addEventListener("pointerdown", (e) => {
+    drag = [e.clientX, e.clientY];
+    try { svg.setPointerCapture(e.pointerId); } catch (err) { /* not an active pointer */ }
+  });
   svg.addEventListener("pointerup", () => { drag = null; });
   svg.addEventListener("pointermove", (e) => {
     if (drag) {
