@@ -598,11 +598,14 @@ fn womd_gif_at_800_px_size_speed_and_motion() {
 // ---- Chromium ----------------------------------------------------------------------------
 
 /// Runs headless Chromium on `url` with networking off (every host resolves to nothing) and
-/// `args`; returns stdout and stderr.
+/// `args`, for at most two minutes; returns stdout and stderr.
 fn chromium(url: &str, args: &[&str]) -> (String, String) {
     let profile = tempfile::tempdir().unwrap();
-    let output = std::process::Command::new("chromium")
+    // Under coreutils' `timeout`, so that a browser that hangs fails the test instead.
+    let output = std::process::Command::new("timeout")
         .args([
+            "120",
+            "chromium",
             "--headless",
             "--no-sandbox",
             "--disable-gpu",
