@@ -112,7 +112,8 @@ pub(super) fn draw_frame<DB: DrawingBackend>(
     if options.picture.legend {
         still::draw_scale_bar(area, view)?;
         let keep_clear: Vec<Px> = targets.iter().map(|(a, _)| view.px(a.position)).collect();
-        still::draw_legend_rows(area, view, &legend(timeline, f, options), &keep_clear)?;
+        let rows = legend(timeline, view, f, options);
+        still::draw_legend_rows(area, view, &rows, &keep_clear)?;
     }
     Ok(())
 }
@@ -231,9 +232,10 @@ fn draw_prediction<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The legend of frame `f`: title, time, agent key, ground truth, fallbacks with their
-/// reasons, and the shown modes of the first network prediction with their probabilities.
-fn legend(timeline: &Timeline, f: usize, options: &AnimationOptions) -> Vec<Row> {
+/// The legend of frame `f`: title, time, agent key, ground truth, the map's marks in view,
+/// fallbacks with their reasons, and the shown modes of the first network prediction with
+/// their probabilities.
+fn legend(timeline: &Timeline, view: &View, f: usize, options: &AnimationOptions) -> Vec<Row> {
     let frame = &timeline.frames[f];
     let mut rows = Vec::new();
     if let Some(title) = &timeline.title {
@@ -285,6 +287,19 @@ fn legend(timeline: &Timeline, f: usize, options: &AnimationOptions) -> Vec<Row>
         rows.push(Row {
             label: "logged future".into(),
             swatch: Swatch::Dashed(style::GROUND_TRUTH),
+        });
+    }
+    let in_view = |p: Vec2| view.sees(&[p], 1.5);
+    if timeline.map.stop_signs.iter().any(|&p| in_view(p)) {
+        rows.push(Row {
+            label: "stop sign".into(),
+            swatch: Swatch::StopSign,
+        });
+    }
+    if frame.signals.iter().any(|s| in_view(s.position)) {
+        rows.push(Row {
+            label: "light: stop/caution/go".into(),
+            swatch: Swatch::Signals,
         });
     }
     for p in &shown {

@@ -206,6 +206,13 @@
     if (shown.some(([p]) => p.gt[0].length || p.gt[1].length)) {
       out += '<div><span class="jam-dash" style="border-color:' + S.ground_truth + '"></span>logged future</div>';
     }
+    if (data.stops.length) {
+      out += '<div><span class="jam-stop" style="background:' + S.stop_sign + '"></span>stop sign</div>';
+    }
+    if (data.signals[t].length) {
+      out += "<div>" + [0, 1, 2].map((i) => '<span class="jam-light" style="background:' + S.signals[i] + '"></span>').join("") +
+        "light: stop/caution/go</div>";
+    }
     for (const [p] of shown) {
       if (p.fallback !== null) {
         out += '<div><span class="jam-dash" style="border-color:' + S.fallback + '"></span>fallback: ' + esc(p.fallback) + "</div>";
