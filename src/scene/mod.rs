@@ -28,8 +28,8 @@ mod validate;
 
 pub use builder::{NpzArray, NpzData, PairArrays, SceneBuilder};
 pub use input::ScenarioInput;
-pub use json::SceneJson;
 pub use map::HdMap;
+pub use json::SceneJson;
 pub use pairs::{AgentPair, PairMode, select_pairs};
 
 use crate::error::{Error, Result};
