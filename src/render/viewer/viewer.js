@@ -206,6 +206,13 @@
     if (shown.some(([p]) => p.gt[0].length || p.gt[1].length)) {
       out += '<div><span class="jam-dash" style="border-color:' + S.ground_truth + '"></span>logged future</div>';
     }
+    if (data.stops.length) {
+      out += '<div><span class="jam-stop" style="background:' + S.stop_sign + '"></span>stop sign</div>';
+    }
+    if (data.signals[t].length) {
+      out += "<div>" + [0, 1, 2].map((i) => '<span class="jam-light" style="background:' + S.signals[i] + '"></span>').join("") +
+        "light: stop/caution/go</div>";
+    }
     for (const [p] of shown) {
       if (p.fallback !== null) {
         out += '<div><span class="jam-dash" style="border-color:' + S.fallback + '"></span>fallback: ' + esc(p.fallback) + "</div>";
@@ -241,7 +248,11 @@
   }
   function writeHash() {
     const modes = Array.from(state.modes).sort((a, b) => a - b).join(",");
-    history.replaceState(null, "", "#t=" + state.t + "&modes=" + modes);
+    try {
+      history.replaceState(null, "", "#t=" + state.t + "&modes=" + modes);
+    } catch (e) {
+      // A sandboxed frame (a notebook's iframe) may not own its URL: the view still works.
+    }
   }
   function setTime(t) {
     state.t = Math.min(N - 1, Math.max(0, t | 0));
@@ -283,7 +294,10 @@
     redraw();
   }, { passive: false });
   let drag = null;
-  svg.addEventListener("pointerdown", (e) => { drag = [e.clientX, e.clientY]; svg.setPointerCapture(e.pointerId); });
+  svg.addEventListener("pointerdown", (e) => {
+    drag = [e.clientX, e.clientY];
+    try { svg.setPointerCapture(e.pointerId); } catch (err) { /* not an active pointer */ }
+  });
   svg.addEventListener("pointerup", () => { drag = null; });
   svg.addEventListener("pointermove", (e) => {
     if (drag) {
