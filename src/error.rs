@@ -70,7 +70,8 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
-    /// Drawing or encoding a picture failed.
+    /// Drawing or encoding a picture failed (in memory: a bug, [`ErrorKind::Internal`]; writing
+    /// the file is [`Error::Io`]).
     #[error("rendering failed: {0}")]
     Render(String),
     /// An error from candle (without the backtrace candle attaches when `RUST_BACKTRACE`
@@ -111,7 +112,88 @@ fn without_backtrace(e: candle_core::Error) -> candle_core::Error {
 /// `Result` with [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
+/// What an [`Error`] is about, for callers that handle classes of errors rather than variants
+/// (the C status and the Python exception class are derived from it, one table each).
+///
+/// | kind | variants | C status | Python exception |
+/// |---|---|---|---|
+/// | `Input` | `Shape`, `NonFinite`, `Category`, `Invalid` | `JAM_ERROR_INVALID_INPUT` | `InvalidInputError` |
+/// | `Format` | `Format`, `Json` | `JAM_ERROR_FORMAT` | `FormatError` |
+/// | `Weights` | `MissingWeight`, `WeightShape`, `Config` | `JAM_ERROR_WEIGHTS` | `WeightsError` |
+/// | `Limit` | `Limit` | `JAM_ERROR_LIMIT` | `LimitError` |
+/// | `Io` | `Io` | `JAM_ERROR_IO` | `FileError` |
+/// | `Inference` | `NonFiniteOutput`, `Candle` | `JAM_ERROR_INFERENCE` | `PredictionError` |
+/// | `Internal` | `Internal`, `Render` | `JAM_ERROR_INTERNAL` | `InternalError` |
+#[non_exhaustive]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ErrorKind {
+    /// An input value or array is invalid (shape, non-finite number, category, semantics).
+    Input,
+    /// A file or buffer could not be parsed (weights, npz, JSON, TFRecord, a proto).
+    Format,
+    /// The weights parse but do not describe a consistent JAM model.
+    Weights,
+    /// An input claims or needs more than a documented limit ([`crate::limits`]) allows.
+    Limit,
+    /// A file could not be read or written.
+    Io,
+    /// The network failed on valid input (a non-finite output, a candle error).
+    Inference,
+    /// A bug in `jam`: a broken internal invariant.
+    Internal,
+}
+
+impl ErrorKind {
+    /// Every kind, in the order of the table above.
+    pub const ALL: [ErrorKind; 7] = [
+        ErrorKind::Input,
+        ErrorKind::Format,
+        ErrorKind::Weights,
+        ErrorKind::Limit,
+        ErrorKind::Io,
+        ErrorKind::Inference,
+        ErrorKind::Internal,
+    ];
+
+    /// A short lower-case name (`input`, `format`, ...).
+    pub fn name(self) -> &'static str {
+        match self {
+            ErrorKind::Input => "input",
+            ErrorKind::Format => "format",
+            ErrorKind::Weights => "weights",
+            ErrorKind::Limit => "limit",
+            ErrorKind::Io => "io",
+            ErrorKind::Inference => "inference",
+            ErrorKind::Internal => "internal",
+        }
+    }
+}
+
+impl std::fmt::Display for ErrorKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 impl Error {
+    /// What the error is about ([`ErrorKind`]).
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            Error::Shape { .. } | Error::NonFinite { .. } | Error::Category { .. } => {
+                ErrorKind::Input
+            }
+            Error::Invalid(_) => ErrorKind::Input,
+            Error::Limit { .. } => ErrorKind::Limit,
+            Error::MissingWeight { .. } | Error::WeightShape { .. } | Error::Config(_) => {
+                ErrorKind::Weights
+            }
+            Error::Format { .. } | Error::Json(_) => ErrorKind::Format,
+            Error::Io { .. } => ErrorKind::Io,
+            Error::NonFiniteOutput(_) | Error::Candle(_) => ErrorKind::Inference,
+            Error::Render(_) | Error::Internal(_) => ErrorKind::Internal,
+        }
+    }
+
     /// An [`Error::Format`] for `path`.
     pub fn format(path: impl Into<PathBuf>, message: impl std::fmt::Display) -> Self {
         Error::Format {

@@ -29,7 +29,7 @@ pub mod session;
 pub mod submit;
 pub mod womd;
 
-pub use error::{Error, Result};
+pub use error::{Error, ErrorKind, Result};
 pub use model::{JamConfig, Kernels};
 pub use modes::{
     AgentTrajectory, JointMode, JointModes, MarginalProposal, RawOutputs, TrajectoryPoint,

@@ -268,3 +268,38 @@ fn empty_batch_is_an_error() {
         Err(Error::Invalid(_))
     ));
 }
+
+/// The cases the C API's and the Python package's tests feed their front ends too
+/// (`tests/data/error_cases.json`): the Rust library reports each with the kind named there.
+#[test]
+fn the_shared_bad_inputs_have_their_kinds() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("tests/data/error_cases.json")).unwrap();
+    let cases: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let kind_of = |name: &str| {
+        jam::ErrorKind::ALL
+            .into_iter()
+            .find(|k| k.name() == name)
+            .unwrap_or_else(|| panic!("unknown kind {name}"))
+    };
+    let predictor =
+        Predictor::load(root.join("weights/jam_paper_f16.safetensors"), &Device::Cpu).unwrap();
+    let mut checked = 0;
+    for (group, load) in [("weights", true), ("pairs", false)] {
+        for case in cases[group].as_array().unwrap() {
+            let path = root.join(case["path"].as_str().unwrap());
+            let want = kind_of(case["kind"].as_str().unwrap());
+            let err = if load {
+                Predictor::load(&path, &Device::Cpu).err()
+            } else {
+                Scene::from_npz(&path)
+                    .and_then(|scene| predictor.predict(&scene))
+                    .err()
+            };
+            let err = err.unwrap_or_else(|| panic!("{}: no error", path.display()));
+            assert_eq!(err.kind(), want, "{}: {err}", path.display());
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, 11);
+}

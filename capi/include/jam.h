@@ -254,6 +254,12 @@
 /**
  * What a function returns: `JAM_OK` (0) on success, else the kind of failure. On failure
  * `jam_last_error()` names the problem and no out-parameter has been written.
+ *
+ * Every error of the Rust library has a kind (`jam::ErrorKind`), and the status is the
+ * kind's, whatever the function: input → `JAM_ERROR_INVALID_INPUT`, format →
+ * `JAM_ERROR_FORMAT`, weights → `JAM_ERROR_WEIGHTS`, limit → `JAM_ERROR_LIMIT`, io →
+ * `JAM_ERROR_IO`, inference → `JAM_ERROR_INFERENCE`, internal → `JAM_ERROR_INTERNAL`.
+ * `JAM_ERROR_NULL_ARGUMENT` is the C API's own.
  */
 enum JamStatus
 #if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
@@ -269,13 +275,14 @@ enum JamStatus
    */
   JAM_ERROR_NULL_ARGUMENT = 1,
   /**
-   * An argument is invalid: a non-finite number, a value outside its table, an unknown
-   * track id, a too-short history or array, an index out of range, an unreadable scene
-   * file, a misaligned pointer.
+   * An argument is invalid: a non-finite number in the model's input arrays, a value
+   * outside its table, an unknown track id, a too-short history or array, an index out of
+   * range, a misaligned pointer.
    */
   JAM_ERROR_INVALID_INPUT = 2,
   /**
-   * The weights cannot be read or do not describe a JAM model.
+   * The weights parse but do not describe a JAM model (a weight missing or of the wrong
+   * shape, an inconsistent configuration).
    */
   JAM_ERROR_WEIGHTS = 3,
   /**
@@ -288,6 +295,18 @@ enum JamStatus
    * objects passed in are unchanged and may still be used and freed.
    */
   JAM_ERROR_INTERNAL = 5,
+  /**
+   * A file or buffer could not be parsed (weights, a scene JSON, ...).
+   */
+  JAM_ERROR_FORMAT = 6,
+  /**
+   * An input claims or needs more than one of the library's documented limits allows.
+   */
+  JAM_ERROR_LIMIT = 7,
+  /**
+   * A file could not be read (the message names it and the system's reason).
+   */
+  JAM_ERROR_IO = 8,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L
@@ -815,7 +834,9 @@ const char *jam_status_name(int32_t status);
  *
  * On success `*out` receives a new predictor, owned by the caller (free it with
  * `jam_predictor_free`). Errors: `JAM_ERROR_NULL_ARGUMENT` (`path` or `out`),
- * `JAM_ERROR_WEIGHTS` (missing or unreadable file, missing or misshapen weights).
+ * `JAM_ERROR_IO` (the file cannot be read), `JAM_ERROR_FORMAT` (it is not safetensors or a
+ * checkpoint), `JAM_ERROR_LIMIT` (over the weight file size limit), `JAM_ERROR_WEIGHTS`
+ * (missing or misshapen weights).
  *
  * # Safety
  * `path` is NULL or a NUL-terminated string (bytes of a file name); `out` is NULL or points
@@ -830,7 +851,8 @@ JamStatus jam_predictor_load(const char *path, struct JamPredictor **out);
  * the call returns.
  *
  * On success `*out` receives a new predictor, owned by the caller. Errors:
- * `JAM_ERROR_NULL_ARGUMENT` (`data` with `len` > 0, or `out`), `JAM_ERROR_WEIGHTS`.
+ * `JAM_ERROR_NULL_ARGUMENT` (`data` with `len` > 0, or `out`), `JAM_ERROR_FORMAT`,
+ * `JAM_ERROR_LIMIT`, `JAM_ERROR_WEIGHTS` (as `jam_predictor_load`).
  *
  * # Safety
  * `data` is NULL or points to `len` readable bytes; `out` is NULL or points to writable
@@ -903,15 +925,15 @@ JamStatus jam_scenario_clear_dynamic(struct JamScenario *scenario);
  *
  * The model reads the 11 steps `states[current_index - 10 ..= current_index]`, so
  * `current_index` must be at least 10 (`JAM_HISTORY_STEPS - 1`): steps without an
- * observation are passed with `valid` = 0, and only the valid ones are read and must be
- * finite. States after `current_index` (a future, as WOMD carries) and before the window are
+ * observation are passed with `valid` = 0, and only the valid ones are read. A valid state
+ * with a non-finite number (also after rounding to the model's `f32`) is treated as invalid,
+ * as the library does from every front end; `jam_scenario_warnings` lists where. States after `current_index` (a future, as WOMD carries) and before the window are
  * ignored. A prediction target needs a valid current state; other tracks without one are
  * left out of the scene.
  *
  * Errors: `JAM_ERROR_NULL_ARGUMENT` (`scenario`, or `states` with `states_len` > 0);
  * `JAM_ERROR_INVALID_INPUT`: `current_index` not below `states_len`, or below 10 (a
- * too-short history); a non-finite value in a valid state of the window; `object_type`
- * outside 0..4; an id already added.
+ * too-short history); `object_type` outside 0..4; an id already added.
  *
  * # Safety
  * `scenario` is NULL or a live scenario used by no other thread during the call; `states` is
@@ -931,8 +953,9 @@ JamStatus jam_scenario_add_track(struct JamScenario *scenario,
  * crop) are treated as absent. Everything `lane` points to is copied.
  *
  * Errors: `JAM_ERROR_NULL_ARGUMENT` (`scenario`, `lane`, or one of its arrays NULL with a
- * nonzero length); `JAM_ERROR_INVALID_INPUT`: a non-finite point or speed limit, a negative
- * speed limit, `lane_type` outside 0..3, a `boundary_type` outside 0..8.
+ * nonzero length); `JAM_ERROR_INVALID_INPUT`: a negative speed limit, `lane_type` outside
+ * 0..3, a `boundary_type` outside 0..8. A lane with a non-finite point or speed limit is left
+ * out of the map (`jam_scenario_warnings` lists it), as the library does from every front end.
  *
  * # Safety
  * `scenario` is NULL or a live scenario used by no other thread during the call; `lane` is
@@ -943,7 +966,7 @@ JamStatus jam_scenario_add_lane(struct JamScenario *scenario, const struct JamLa
 /**
  * Adds a painted road line (a lane boundary) of type `line_type` (`JAM_ROAD_LINE_*`, 0..8).
  * The points are copied. Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (a
- * non-finite point, a type outside 0..8).
+ * type outside 0..8). A non-finite point leaves the feature out (see `jam_scenario_warnings`).
  *
  * # Safety
  * `scenario` is NULL or a live scenario used by no other thread during the call; `points` is
@@ -957,8 +980,8 @@ JamStatus jam_scenario_add_road_line(struct JamScenario *scenario,
 
 /**
  * Adds a road edge (a lane boundary) of type `edge_type` (`JAM_ROAD_EDGE_*`, 0..2). The
- * points are copied. Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (a
- * non-finite point, a type outside 0..2).
+ * points are copied. Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (a type
+ * outside 0..2). A non-finite point leaves the feature out (see `jam_scenario_warnings`).
  *
  * # Safety
  * As `jam_scenario_add_road_line`.
@@ -972,7 +995,8 @@ JamStatus jam_scenario_add_road_edge(struct JamScenario *scenario,
 /**
  * Adds a crosswalk polygon (vertices in order, not closed: the last connects back to the
  * first). Polygons of fewer than 3 vertices are accepted and never used. The points are
- * copied. Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (a non-finite point).
+ * copied. Errors: `JAM_ERROR_NULL_ARGUMENT`. A non-finite vertex leaves the crosswalk out
+ * (see `jam_scenario_warnings`).
  *
  * # Safety
  * `scenario` is NULL or a live scenario used by no other thread during the call; `polygon` is
@@ -985,7 +1009,8 @@ JamStatus jam_scenario_add_crosswalk(struct JamScenario *scenario,
 
 /**
  * Adds a stop sign at `position` controlling the lanes with the ids in `lanes` (copied).
- * Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (a non-finite position).
+ * Errors: `JAM_ERROR_NULL_ARGUMENT`. A non-finite position leaves the stop sign out (see
+ * `jam_scenario_warnings`).
  *
  * # Safety
  * `scenario` is NULL or a live scenario used by no other thread during the call; `lanes` is
@@ -1001,7 +1026,8 @@ JamStatus jam_scenario_add_stop_sign(struct JamScenario *scenario,
  * Adds the state, at the current step, of the traffic signal controlling lane `lane_id`
  * (`JAM_SIGNAL_*`, 0..8), with the point where its stop line crosses the lane. A later state
  * for the same lane replaces an earlier one. Errors: `JAM_ERROR_NULL_ARGUMENT`,
- * `JAM_ERROR_INVALID_INPUT` (a state outside 0..8, a non-finite stop point).
+ * `JAM_ERROR_INVALID_INPUT` (a state outside 0..8). A non-finite stop point leaves the
+ * signal out (see `jam_scenario_warnings`).
  *
  * # Safety
  * `scenario` is NULL or a live scenario used by no other thread during the call.
@@ -1012,6 +1038,32 @@ JamStatus jam_scenario_add_traffic_signal(struct JamScenario *scenario,
                                           struct JamMapPoint stop_point);
 
 /**
+ * Where the library's rules for non-finite numbers applied to the scenario so far: one line
+ * per track with a non-finite state (treated as invalid) and per map feature or signal with a
+ * non-finite number (left out), and the crosswalks left out as degenerate, the lines joined
+ * by `\n`; "" for clean input. The same rules and lines as the Rust library's
+ * `ScenarioInput::warnings`, whatever the front end.
+ *
+ * On success `*out` receives a new NUL-terminated string owned by the caller: free it with
+ * `jam_string_free`. Errors: `JAM_ERROR_NULL_ARGUMENT` (`scenario` or `out`).
+ *
+ * # Safety
+ * `scenario` is NULL or a live scenario no other thread adds to during the call; `out` is
+ * NULL or writable.
+ */
+JamStatus jam_scenario_warnings(const struct JamScenario *scenario, char **out);
+
+/**
+ * Frees a string returned by jam (`jam_scenario_warnings`) and sets `*string` to NULL. NULL,
+ * or a pointer to NULL, is a no-op.
+ *
+ * # Safety
+ * `string` is NULL or points to a pointer that is NULL or a string jam returned, not freed
+ * before.
+ */
+JamStatus jam_string_free(char **string);
+
+/**
  * Predicts the pair of tracks `agent0`, `agent1` of `scenario` (track ids): the scene
  * builder reproduces the reference preprocessing (32 nearest other agents, the lanes and
  * crosswalks around each target, normalisation into agent 0's frame), then the model runs.
@@ -1019,8 +1071,8 @@ JamStatus jam_scenario_add_traffic_signal(struct JamScenario *scenario,
  * On success `*out` receives a new result, owned by the caller (free it with
  * `jam_result_free`), in the scenario's global frame. Errors: `JAM_ERROR_NULL_ARGUMENT`;
  * `JAM_ERROR_INVALID_INPUT`: an id that is not a track of the scenario, the same track twice,
- * a target without a valid current state (or at x = 0 exactly), a lane graph the search
- * cannot finish; `JAM_ERROR_INFERENCE`.
+ * a target without a valid current state (or at x = 0 exactly); `JAM_ERROR_LIMIT`: a lane
+ * graph the search cannot finish within its budget; `JAM_ERROR_INFERENCE`.
  *
  * Thread-safe: any number of threads may call it at once with the same predictor and
  * scenario, as long as nobody adds to the scenario meanwhile.
@@ -1081,8 +1133,9 @@ JamStatus jam_predict_tensors(const struct JamPredictor *predictor,
  * file. On success `*out` receives a new result, owned by the caller; it is in the global
  * frame when the file has a pose, else in the scene frame.
  *
- * Errors: `JAM_ERROR_NULL_ARGUMENT`; `JAM_ERROR_INVALID_INPUT` (an unreadable or invalid
- * file); `JAM_ERROR_INFERENCE`. Thread-safe as `jam_predict`.
+ * Errors: `JAM_ERROR_NULL_ARGUMENT`; `JAM_ERROR_IO` (an unreadable file); `JAM_ERROR_FORMAT`
+ * (a file that does not parse); `JAM_ERROR_LIMIT`; `JAM_ERROR_INVALID_INPUT` (invalid
+ * contents); `JAM_ERROR_INFERENCE`. Thread-safe as `jam_predict`.
  *
  * # Safety
  * `predictor` is NULL or a live predictor; `path` is NULL or a NUL-terminated string; `out`

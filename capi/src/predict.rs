@@ -111,8 +111,8 @@ fn predict_scenes(predictor: &JamPredictor, scenes: &[Scene]) -> Result<Vec<JamR
 /// On success `*out` receives a new result, owned by the caller (free it with
 /// `jam_result_free`), in the scenario's global frame. Errors: `JAM_ERROR_NULL_ARGUMENT`;
 /// `JAM_ERROR_INVALID_INPUT`: an id that is not a track of the scenario, the same track twice,
-/// a target without a valid current state (or at x = 0 exactly), a lane graph the search
-/// cannot finish; `JAM_ERROR_INFERENCE`.
+/// a target without a valid current state (or at x = 0 exactly); `JAM_ERROR_LIMIT`: a lane
+/// graph the search cannot finish within its budget; `JAM_ERROR_INFERENCE`.
 ///
 /// Thread-safe: any number of threads may call it at once with the same predictor and
 /// scenario, as long as nobody adds to the scenario meanwhile.
@@ -281,8 +281,9 @@ pub unsafe extern "C" fn jam_predict_tensors(
 /// file. On success `*out` receives a new result, owned by the caller; it is in the global
 /// frame when the file has a pose, else in the scene frame.
 ///
-/// Errors: `JAM_ERROR_NULL_ARGUMENT`; `JAM_ERROR_INVALID_INPUT` (an unreadable or invalid
-/// file); `JAM_ERROR_INFERENCE`. Thread-safe as `jam_predict`.
+/// Errors: `JAM_ERROR_NULL_ARGUMENT`; `JAM_ERROR_IO` (an unreadable file); `JAM_ERROR_FORMAT`
+/// (a file that does not parse); `JAM_ERROR_LIMIT`; `JAM_ERROR_INVALID_INPUT` (invalid
+/// contents); `JAM_ERROR_INFERENCE`. Thread-safe as `jam_predict`.
 ///
 /// # Safety
 /// `predictor` is NULL or a live predictor; `path` is NULL or a NUL-terminated string; `out`

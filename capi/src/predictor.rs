@@ -41,7 +41,9 @@ pub struct JamModelConfig {
 ///
 /// On success `*out` receives a new predictor, owned by the caller (free it with
 /// `jam_predictor_free`). Errors: `JAM_ERROR_NULL_ARGUMENT` (`path` or `out`),
-/// `JAM_ERROR_WEIGHTS` (missing or unreadable file, missing or misshapen weights).
+/// `JAM_ERROR_IO` (the file cannot be read), `JAM_ERROR_FORMAT` (it is not safetensors or a
+/// checkpoint), `JAM_ERROR_LIMIT` (over the weight file size limit), `JAM_ERROR_WEIGHTS`
+/// (missing or misshapen weights).
 ///
 /// # Safety
 /// `path` is NULL or a NUL-terminated string (bytes of a file name); `out` is NULL or points
@@ -68,7 +70,8 @@ pub unsafe extern "C" fn jam_predictor_load(
 /// the call returns.
 ///
 /// On success `*out` receives a new predictor, owned by the caller. Errors:
-/// `JAM_ERROR_NULL_ARGUMENT` (`data` with `len` > 0, or `out`), `JAM_ERROR_WEIGHTS`.
+/// `JAM_ERROR_NULL_ARGUMENT` (`data` with `len` > 0, or `out`), `JAM_ERROR_FORMAT`,
+/// `JAM_ERROR_LIMIT`, `JAM_ERROR_WEIGHTS` (as `jam_predictor_load`).
 ///
 /// # Safety
 /// `data` is NULL or points to `len` readable bytes; `out` is NULL or points to writable

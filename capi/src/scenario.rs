@@ -221,30 +221,6 @@ pub struct JamLane {
     pub right_neighbors_len: usize,
 }
 
-fn finite(value: f64, what: impl FnOnce() -> String) -> Result<f64> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(Failure::invalid(format!(
-            "{}: {value} is not finite",
-            what()
-        )))
-    }
-}
-
-/// `value` as the f32 the model reads; non-finite (also after the conversion) is an error.
-fn finite_f32(value: f64, what: impl FnOnce() -> String) -> Result<f32> {
-    let v = value as f32;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(Failure::invalid(format!(
-            "{}: {value} is not a finite float",
-            what()
-        )))
-    }
-}
-
 fn category(value: i32, max: i32, what: &str) -> Result<i32> {
     if (0..=max).contains(&value) {
         Ok(value)
@@ -255,35 +231,35 @@ fn category(value: i32, max: i32, what: &str) -> Result<i32> {
     }
 }
 
-fn map_points(points: &[JamMapPoint], what: &str) -> Result<Vec<MapPoint>> {
+/// The points as the core takes them. Non-finite numbers pass through: the core's rule for
+/// them (a map feature with one is left out, with a warning) is the same from every front end.
+fn map_points(points: &[JamMapPoint]) -> Vec<MapPoint> {
     points
         .iter()
-        .enumerate()
-        .map(|(i, p)| {
-            let at = |c: &str| format!("{what}, point {i}: {c}");
-            Ok(MapPoint {
-                x: finite(p.x, || at("x"))?,
-                y: finite(p.y, || at("y"))?,
-                z: finite(p.z, || at("z"))?,
-            })
+        .map(|p| MapPoint {
+            x: p.x,
+            y: p.y,
+            z: p.z,
         })
         .collect()
 }
 
-/// The core's track state of one valid C state.
-fn track_state(s: &JamTrackState, what: impl Fn(&str) -> String) -> Result<TrackState> {
-    Ok(TrackState {
-        x: finite(s.x, || what("x"))?,
-        y: finite(s.y, || what("y"))?,
-        z: finite(s.z, || what("z"))?,
-        heading: finite_f32(s.heading, || what("heading"))?,
-        vx: finite_f32(s.vx, || what("vx"))?,
-        vy: finite_f32(s.vy, || what("vy"))?,
-        length: finite_f32(s.length, || what("length"))?,
-        width: finite_f32(s.width, || what("width"))?,
-        height: finite_f32(s.height, || what("height"))?,
+/// The core's track state of one valid C state (the float fields the model reads as `f32`
+/// rounded to it). Non-finite numbers, also from the rounding, pass through: the core treats
+/// such a state as invalid, with a warning.
+fn track_state(s: &JamTrackState) -> TrackState {
+    TrackState {
+        x: s.x,
+        y: s.y,
+        z: s.z,
+        heading: s.heading as f32,
+        vx: s.vx as f32,
+        vy: s.vy as f32,
+        length: s.length as f32,
+        width: s.width as f32,
+        height: s.height as f32,
         valid: true,
-    })
+    }
 }
 
 fn boundaries(items: &[JamBoundary], what: &str) -> Result<Vec<Boundary>> {
@@ -399,15 +375,15 @@ pub unsafe extern "C" fn jam_scenario_clear_dynamic(scenario: *mut JamScenario) 
 ///
 /// The model reads the 11 steps `states[current_index - 10 ..= current_index]`, so
 /// `current_index` must be at least 10 (`JAM_HISTORY_STEPS - 1`): steps without an
-/// observation are passed with `valid` = 0, and only the valid ones are read and must be
-/// finite. States after `current_index` (a future, as WOMD carries) and before the window are
+/// observation are passed with `valid` = 0, and only the valid ones are read. A valid state
+/// with a non-finite number (also after rounding to the model's `f32`) is treated as invalid,
+/// as the library does from every front end; `jam_scenario_warnings` lists where. States after `current_index` (a future, as WOMD carries) and before the window are
 /// ignored. A prediction target needs a valid current state; other tracks without one are
 /// left out of the scene.
 ///
 /// Errors: `JAM_ERROR_NULL_ARGUMENT` (`scenario`, or `states` with `states_len` > 0);
 /// `JAM_ERROR_INVALID_INPUT`: `current_index` not below `states_len`, or below 10 (a
-/// too-short history); a non-finite value in a valid state of the window; `object_type`
-/// outside 0..4; an id already added.
+/// too-short history); `object_type` outside 0..4; an id already added.
 ///
 /// # Safety
 /// `scenario` is NULL or a live scenario used by no other thread during the call; `states` is
@@ -451,15 +427,14 @@ pub unsafe extern "C" fn jam_scenario_add_track(
         let first = current_index + 1 - JAM_HISTORY_STEPS;
         let window = states[first..=current_index]
             .iter()
-            .enumerate()
-            .map(|(t, state)| {
+            .map(|state| {
                 if state.valid == 0 {
-                    return Ok(TrackState::default());
+                    TrackState::default()
+                } else {
+                    track_state(state)
                 }
-                let step = first + t;
-                track_state(state, |c| format!("track {id}, state {step}: {c}"))
             })
-            .collect::<Result<Vec<_>>>()?;
+            .collect::<Vec<_>>();
         s.track_index.insert(id, s.input.tracks.len());
         s.input.tracks.push(Track {
             id,
@@ -476,8 +451,9 @@ pub unsafe extern "C" fn jam_scenario_add_track(
 /// crop) are treated as absent. Everything `lane` points to is copied.
 ///
 /// Errors: `JAM_ERROR_NULL_ARGUMENT` (`scenario`, `lane`, or one of its arrays NULL with a
-/// nonzero length); `JAM_ERROR_INVALID_INPUT`: a non-finite point or speed limit, a negative
-/// speed limit, `lane_type` outside 0..3, a `boundary_type` outside 0..8.
+/// nonzero length); `JAM_ERROR_INVALID_INPUT`: a negative speed limit, `lane_type` outside
+/// 0..3, a `boundary_type` outside 0..8. A lane with a non-finite point or speed limit is left
+/// out of the map (`jam_scenario_warnings` lists it), as the library does from every front end.
 ///
 /// # Safety
 /// `scenario` is NULL or a live scenario used by no other thread during the call; `lane` is
@@ -530,7 +506,7 @@ pub unsafe extern "C" fn jam_scenario_add_lane(
                 "lane.right_neighbors",
             )
         }?;
-        let speed = finite(l.speed_limit_mps, || format!("{what}: speed_limit_mps"))?;
+        let speed = l.speed_limit_mps;
         if speed < 0.0 {
             return Err(Failure::invalid(format!(
                 "{what}: speed_limit_mps {speed} is negative"
@@ -545,7 +521,7 @@ pub unsafe extern "C" fn jam_scenario_add_lane(
             )?,
             speed_limit_mph: speed * MPH_PER_MPS,
             interpolating: l.interpolating != 0,
-            polyline: map_points(polyline, &what)?,
+            polyline: map_points(polyline),
             entry_lanes: entry.to_vec(),
             exit_lanes: exit.to_vec(),
             left_boundaries: boundaries(left_b, &format!("{what}, left boundary"))?,
@@ -560,7 +536,7 @@ pub unsafe extern "C" fn jam_scenario_add_lane(
 
 /// Adds a painted road line (a lane boundary) of type `line_type` (`JAM_ROAD_LINE_*`, 0..8).
 /// The points are copied. Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (a
-/// non-finite point, a type outside 0..8).
+/// type outside 0..8). A non-finite point leaves the feature out (see `jam_scenario_warnings`).
 ///
 /// # Safety
 /// `scenario` is NULL or a live scenario used by no other thread during the call; `points` is
@@ -584,7 +560,7 @@ pub unsafe extern "C" fn jam_scenario_add_road_line(
                 JAM_ROAD_LINE_PASSING_DOUBLE_YELLOW,
                 &format!("{what}: line_type"),
             )?,
-            polyline: map_points(points, &what)?,
+            polyline: map_points(points),
         };
         s.input.road_lines.push(line);
         Ok(())
@@ -592,8 +568,8 @@ pub unsafe extern "C" fn jam_scenario_add_road_line(
 }
 
 /// Adds a road edge (a lane boundary) of type `edge_type` (`JAM_ROAD_EDGE_*`, 0..2). The
-/// points are copied. Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (a
-/// non-finite point, a type outside 0..2).
+/// points are copied. Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (a type
+/// outside 0..2). A non-finite point leaves the feature out (see `jam_scenario_warnings`).
 ///
 /// # Safety
 /// As `jam_scenario_add_road_line`.
@@ -616,7 +592,7 @@ pub unsafe extern "C" fn jam_scenario_add_road_edge(
                 JAM_ROAD_EDGE_MEDIAN,
                 &format!("{what}: edge_type"),
             )?,
-            polyline: map_points(points, &what)?,
+            polyline: map_points(points),
         };
         s.input.road_edges.push(edge);
         Ok(())
@@ -625,7 +601,8 @@ pub unsafe extern "C" fn jam_scenario_add_road_edge(
 
 /// Adds a crosswalk polygon (vertices in order, not closed: the last connects back to the
 /// first). Polygons of fewer than 3 vertices are accepted and never used. The points are
-/// copied. Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (a non-finite point).
+/// copied. Errors: `JAM_ERROR_NULL_ARGUMENT`. A non-finite vertex leaves the crosswalk out
+/// (see `jam_scenario_warnings`).
 ///
 /// # Safety
 /// `scenario` is NULL or a live scenario used by no other thread during the call; `polygon` is
@@ -642,7 +619,7 @@ pub unsafe extern "C" fn jam_scenario_add_crosswalk(
         let polygon = unsafe { slice(polygon, polygon_len, "polygon") }?;
         let crosswalk = Crosswalk {
             id,
-            polygon: map_points(polygon, &format!("crosswalk {id}"))?,
+            polygon: map_points(polygon),
         };
         s.input.crosswalks.push(crosswalk);
         Ok(())
@@ -650,7 +627,8 @@ pub unsafe extern "C" fn jam_scenario_add_crosswalk(
 }
 
 /// Adds a stop sign at `position` controlling the lanes with the ids in `lanes` (copied).
-/// Errors: `JAM_ERROR_NULL_ARGUMENT`, `JAM_ERROR_INVALID_INPUT` (a non-finite position).
+/// Errors: `JAM_ERROR_NULL_ARGUMENT`. A non-finite position leaves the stop sign out (see
+/// `jam_scenario_warnings`).
 ///
 /// # Safety
 /// `scenario` is NULL or a live scenario used by no other thread during the call; `lanes` is
@@ -666,7 +644,7 @@ pub unsafe extern "C" fn jam_scenario_add_stop_sign(
     with_scenario(scenario, |s| {
         // SAFETY: the caller's contract for `lanes`.
         let lanes = unsafe { slice(lanes, lanes_len, "lanes") }?;
-        let position = map_points(&[position], &format!("stop sign {id}"))?;
+        let position = map_points(&[position]);
         s.input.stop_signs.push(StopSign {
             id,
             lanes: lanes.to_vec(),
@@ -679,7 +657,8 @@ pub unsafe extern "C" fn jam_scenario_add_stop_sign(
 /// Adds the state, at the current step, of the traffic signal controlling lane `lane_id`
 /// (`JAM_SIGNAL_*`, 0..8), with the point where its stop line crosses the lane. A later state
 /// for the same lane replaces an earlier one. Errors: `JAM_ERROR_NULL_ARGUMENT`,
-/// `JAM_ERROR_INVALID_INPUT` (a state outside 0..8, a non-finite stop point).
+/// `JAM_ERROR_INVALID_INPUT` (a state outside 0..8). A non-finite stop point leaves the
+/// signal out (see `jam_scenario_warnings`).
 ///
 /// # Safety
 /// `scenario` is NULL or a live scenario used by no other thread during the call.
@@ -697,7 +676,7 @@ pub unsafe extern "C" fn jam_scenario_add_traffic_signal(
             JAM_SIGNAL_FLASHING_CAUTION,
             &format!("{what}: state"),
         )?;
-        let stop = map_points(&[stop_point], &what)?;
+        let stop = map_points(&[stop_point]);
         let signal = TrafficSignal {
             lane: lane_id,
             state,
@@ -706,6 +685,60 @@ pub unsafe extern "C" fn jam_scenario_add_traffic_signal(
         match s.input.traffic_signals.get_mut(HISTORY - 1) {
             Some(current) => current.push(signal),
             None => return Err(Failure::internal("the scenario has no current signal step")),
+        }
+        Ok(())
+    })
+}
+
+/// Where the library's rules for non-finite numbers applied to the scenario so far: one line
+/// per track with a non-finite state (treated as invalid) and per map feature or signal with a
+/// non-finite number (left out), and the crosswalks left out as degenerate, the lines joined
+/// by `\n`; "" for clean input. The same rules and lines as the Rust library's
+/// `ScenarioInput::warnings`, whatever the front end.
+///
+/// On success `*out` receives a new NUL-terminated string owned by the caller: free it with
+/// `jam_string_free`. Errors: `JAM_ERROR_NULL_ARGUMENT` (`scenario` or `out`).
+///
+/// # Safety
+/// `scenario` is NULL or a live scenario no other thread adds to during the call; `out` is
+/// NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn jam_scenario_warnings(
+    scenario: *const JamScenario,
+    out: *mut *mut c_char,
+) -> JamStatus {
+    boundary(|| {
+        // SAFETY: the caller's contract for `scenario`.
+        let scenario = unsafe { arg(scenario, "scenario") }?;
+        let out = Out::new(out, "out")?;
+        let text = scenario.input.warnings().join("\n").replace('\0', "\\0");
+        let text = std::ffi::CString::new(text)
+            .map_err(|_| Failure::internal("a warning with a NUL byte"))?;
+        // SAFETY: `out` was checked by `Out::new`; writable (the caller's contract).
+        unsafe { out.write(text.into_raw()) };
+        Ok(())
+    })
+}
+
+/// Frees a string returned by jam (`jam_scenario_warnings`) and sets `*string` to NULL. NULL,
+/// or a pointer to NULL, is a no-op.
+///
+/// # Safety
+/// `string` is NULL or points to a pointer that is NULL or a string jam returned, not freed
+/// before.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn jam_string_free(string: *mut *mut c_char) -> JamStatus {
+    boundary(|| {
+        if string.is_null() {
+            return Ok(());
+        }
+        // SAFETY: non-NULL; points to the caller's pointer variable (the contract).
+        let inner = unsafe { string.read() };
+        if !inner.is_null() {
+            // SAFETY: `inner` came from `CString::into_raw` and is freed once (the contract).
+            drop(unsafe { std::ffi::CString::from_raw(inner) });
+            // SAFETY: as for the read above.
+            unsafe { string.write(std::ptr::null_mut()) };
         }
         Ok(())
     })

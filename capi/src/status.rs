@@ -7,6 +7,12 @@ use std::panic::{self, AssertUnwindSafe};
 
 /// What a function returns: `JAM_OK` (0) on success, else the kind of failure. On failure
 /// `jam_last_error()` names the problem and no out-parameter has been written.
+///
+/// Every error of the Rust library has a kind (`jam::ErrorKind`), and the status is the
+/// kind's, whatever the function: input → `JAM_ERROR_INVALID_INPUT`, format →
+/// `JAM_ERROR_FORMAT`, weights → `JAM_ERROR_WEIGHTS`, limit → `JAM_ERROR_LIMIT`, io →
+/// `JAM_ERROR_IO`, inference → `JAM_ERROR_INFERENCE`, internal → `JAM_ERROR_INTERNAL`.
+/// `JAM_ERROR_NULL_ARGUMENT` is the C API's own.
 #[repr(i32)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[allow(non_camel_case_types)]
@@ -15,11 +21,12 @@ pub enum JamStatus {
     JAM_OK = 0,
     /// A required pointer argument is NULL (the message names the argument).
     JAM_ERROR_NULL_ARGUMENT = 1,
-    /// An argument is invalid: a non-finite number, a value outside its table, an unknown
-    /// track id, a too-short history or array, an index out of range, an unreadable scene
-    /// file, a misaligned pointer.
+    /// An argument is invalid: a non-finite number in the model's input arrays, a value
+    /// outside its table, an unknown track id, a too-short history or array, an index out of
+    /// range, a misaligned pointer.
     JAM_ERROR_INVALID_INPUT = 2,
-    /// The weights cannot be read or do not describe a JAM model.
+    /// The weights parse but do not describe a JAM model (a weight missing or of the wrong
+    /// shape, an inconsistent configuration).
     JAM_ERROR_WEIGHTS = 3,
     /// The network failed on valid input (for example it produced a non-finite value, which
     /// is never returned as data).
@@ -27,6 +34,29 @@ pub enum JamStatus {
     /// A bug in jam: a panic caught at the boundary or a broken internal invariant. The
     /// objects passed in are unchanged and may still be used and freed.
     JAM_ERROR_INTERNAL = 5,
+    /// A file or buffer could not be parsed (weights, a scene JSON, ...).
+    JAM_ERROR_FORMAT = 6,
+    /// An input claims or needs more than one of the library's documented limits allows.
+    JAM_ERROR_LIMIT = 7,
+    /// A file could not be read (the message names it and the system's reason).
+    JAM_ERROR_IO = 8,
+}
+
+impl JamStatus {
+    /// The status of a library error: its kind's, one table for every function.
+    pub(crate) fn of_kind(kind: jam_core::ErrorKind) -> JamStatus {
+        use jam_core::ErrorKind as K;
+        match kind {
+            K::Input => JamStatus::JAM_ERROR_INVALID_INPUT,
+            K::Format => JamStatus::JAM_ERROR_FORMAT,
+            K::Weights => JamStatus::JAM_ERROR_WEIGHTS,
+            K::Limit => JamStatus::JAM_ERROR_LIMIT,
+            K::Io => JamStatus::JAM_ERROR_IO,
+            K::Inference => JamStatus::JAM_ERROR_INFERENCE,
+            // `ErrorKind` is non-exhaustive: a kind added later is a bug here until mapped.
+            _ => JamStatus::JAM_ERROR_INTERNAL,
+        }
+    }
 }
 
 /// Why a call failed: its status and the message `jam_last_error()` returns.
@@ -68,30 +98,19 @@ impl Failure {
         )
     }
 
-    /// Any error while loading weights.
-    pub(crate) fn weights(e: jam_core::Error) -> Self {
-        Self::new(JamStatus::JAM_ERROR_WEIGHTS, e.to_string())
+    /// A library error, with the status of its kind ([`JamStatus::of_kind`]).
+    pub(crate) fn from_error(e: jam_core::Error) -> Self {
+        Self::new(JamStatus::of_kind(e.kind()), e.to_string())
     }
 
-    /// An error while building scenes or predicting, classified by what it is about.
+    /// An error while loading weights: [`Failure::from_error`].
+    pub(crate) fn weights(e: jam_core::Error) -> Self {
+        Self::from_error(e)
+    }
+
+    /// An error while building scenes or predicting: [`Failure::from_error`].
     pub(crate) fn predict(e: jam_core::Error) -> Self {
-        use jam_core::Error as E;
-        let status = match &e {
-            E::Shape { .. }
-            | E::NonFinite { .. }
-            | E::Category { .. }
-            | E::Invalid(_)
-            | E::Limit { .. }
-            | E::Format { .. }
-            | E::Io { .. }
-            | E::Json(_) => JamStatus::JAM_ERROR_INVALID_INPUT,
-            E::MissingWeight { .. } | E::WeightShape { .. } | E::Config(_) => {
-                JamStatus::JAM_ERROR_WEIGHTS
-            }
-            E::NonFiniteOutput(_) | E::Candle(_) => JamStatus::JAM_ERROR_INFERENCE,
-            E::Render(_) | E::Internal(_) => JamStatus::JAM_ERROR_INTERNAL,
-        };
-        Self::new(status, e.to_string())
+        Self::from_error(e)
     }
 
     /// The same failure with `context` in front of its message.
@@ -189,6 +208,9 @@ pub extern "C" fn jam_status_name(status: i32) -> *const c_char {
         3 => c"JAM_ERROR_WEIGHTS",
         4 => c"JAM_ERROR_INFERENCE",
         5 => c"JAM_ERROR_INTERNAL",
+        6 => c"JAM_ERROR_FORMAT",
+        7 => c"JAM_ERROR_LIMIT",
+        8 => c"JAM_ERROR_IO",
         _ => c"JAM_ERROR_UNKNOWN",
     };
     name.as_ptr()
@@ -281,6 +303,9 @@ mod tests {
             (JamStatus::JAM_ERROR_WEIGHTS, "JAM_ERROR_WEIGHTS"),
             (JamStatus::JAM_ERROR_INFERENCE, "JAM_ERROR_INFERENCE"),
             (JamStatus::JAM_ERROR_INTERNAL, "JAM_ERROR_INTERNAL"),
+            (JamStatus::JAM_ERROR_FORMAT, "JAM_ERROR_FORMAT"),
+            (JamStatus::JAM_ERROR_LIMIT, "JAM_ERROR_LIMIT"),
+            (JamStatus::JAM_ERROR_IO, "JAM_ERROR_IO"),
         ] {
             // SAFETY: `jam_status_name` returns a static NUL-terminated string.
             let got = unsafe { CStr::from_ptr(jam_status_name(status as i32)) };

@@ -289,6 +289,50 @@ fn c_misuse() {
     );
 }
 
+/// The C status of each error kind: the table of the README ("Errors"), written out here
+/// independently of `capi/src/status.rs`.
+fn status_of_kind(kind: &str) -> &'static str {
+    match kind {
+        "input" => "JAM_ERROR_INVALID_INPUT",
+        "format" => "JAM_ERROR_FORMAT",
+        "weights" => "JAM_ERROR_WEIGHTS",
+        "limit" => "JAM_ERROR_LIMIT",
+        "io" => "JAM_ERROR_IO",
+        "inference" => "JAM_ERROR_INFERENCE",
+        "internal" => "JAM_ERROR_INTERNAL",
+        other => panic!("unknown kind {other}"),
+    }
+}
+
+/// The bad inputs the Rust library's and the Python package's tests feed their front ends too
+/// (`tests/data/error_cases.json`): through `jam_predictor_load` and `jam_predict_scene_file`,
+/// each fails with its kind's status (`tests/c/error_kinds.c`).
+#[test]
+fn c_error_kinds_agree_with_the_library() {
+    let root = common::workspace_root();
+    let text = std::fs::read_to_string(root.join("tests/data/error_cases.json")).unwrap();
+    let cases: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let mut args: Vec<std::ffi::OsString> = vec![shipped_weights().into_os_string()];
+    for group in ["weights", "pairs"] {
+        for case in cases[group].as_array().unwrap() {
+            args.push(group.into());
+            args.push(root.join(case["path"].as_str().unwrap()).into_os_string());
+            args.push(status_of_kind(case["kind"].as_str().unwrap()).into());
+        }
+    }
+    assert_eq!(args.len(), 1 + 3 * 11);
+    let dir = tempfile::tempdir().unwrap();
+    let exe = build_c(
+        "error_kinds",
+        &["error_kinds.c"],
+        Link::Static,
+        &[],
+        dir.path(),
+    );
+    let args: Vec<&OsStr> = args.iter().map(|a| a.as_os_str()).collect();
+    run(&exe, &args, &[], &[]);
+}
+
 /// Eight threads share one predictor and one scenario (`tests/c/threads.c`), linked against
 /// the shared library.
 #[test]

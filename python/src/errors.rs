@@ -3,31 +3,33 @@
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 
-/// The class in `jam._errors` that an error becomes.
-fn class_name(e: &jam::Error) -> &'static str {
-    use jam::Error::*;
-    match e {
-        Shape { .. } | NonFinite { .. } | Category { .. } | Invalid(_) | Limit { .. } => {
-            "InvalidInputError"
-        }
-        MissingWeight { .. } | WeightShape { .. } | Config(_) => "WeightsError",
-        Format { .. } | Json(_) => "FormatError",
-        Io { .. } => "FileError",
-        NonFiniteOutput(_) => "PredictionError",
-        _ => "JamError",
+/// The class in `jam._errors` that an error of `kind` becomes: one table for every function
+/// (the C API's status comes from the same kinds).
+pub fn class_name(kind: jam::ErrorKind) -> &'static str {
+    use jam::ErrorKind as K;
+    match kind {
+        K::Input => "InvalidInputError",
+        K::Format => "FormatError",
+        K::Weights => "WeightsError",
+        K::Limit => "LimitError",
+        K::Io => "FileError",
+        K::Inference => "PredictionError",
+        // `ErrorKind` is non-exhaustive: a kind added later is a bug here until mapped.
+        _ => "InternalError",
     }
 }
 
 /// The Python exception for `e`: a `jam.JamError` subclass whose message is the Rust one.
 pub fn to_py(py: Python<'_>, e: jam::Error) -> PyErr {
     let message = e.to_string();
-    let class = py
-        .import("jam._errors")
-        .and_then(|m| m.getattr(class_name(&e)));
+    let name = class_name(e.kind());
+    let class = py.import("jam._errors").and_then(|m| m.getattr(name));
     match class.and_then(|c| c.call1((message.clone(),))) {
         Ok(instance) => PyErr::from_value(instance),
         // Only when the Python half of the package is missing.
-        Err(_) if matches!(class_name(&e), "InvalidInputError") => PyValueError::new_err(message),
+        Err(_) if matches!(name, "InvalidInputError" | "LimitError") => {
+            PyValueError::new_err(message)
+        }
         Err(_) => PyRuntimeError::new_err(message),
     }
 }

@@ -9,7 +9,7 @@ pub(crate) mod json;
 pub(crate) mod npy;
 pub(crate) mod zip;
 
-use crate::error::{Error, Result};
+use crate::error::{Error, ErrorKind, Result};
 use crate::limits;
 use std::io::Read;
 use std::path::Path;
@@ -41,11 +41,18 @@ pub(crate) fn read_text(path: &Path, name: &'static str, limit: u64) -> Result<S
 }
 
 /// `e` as an error about the file `path`: limit, I/O and format errors already say which
-/// input they concern and are kept; any other error becomes an [`Error::Format`] of the file.
+/// input they concern and are kept; an input error (invalid values in a well-formed file) stays
+/// one, its message prefixed with the file; any other error becomes an [`Error::Format`] of it.
 pub(crate) fn in_file(path: &Path, e: Error) -> Error {
-    match e {
-        Error::Limit { .. } | Error::Io { .. } | Error::Format { .. } => e,
-        other => Error::format(path, other),
+    if let Error::Json(_) = e {
+        // A JSON error does not name its file.
+        return Error::format(path, e);
+    }
+    match e.kind() {
+        ErrorKind::Limit | ErrorKind::Io | ErrorKind::Format => e,
+        // Invalid values in a well-formed file stay input errors, named with the file.
+        ErrorKind::Input => Error::Invalid(format!("{}: {e}", path.display())),
+        _ => Error::format(path, e),
     }
 }
 

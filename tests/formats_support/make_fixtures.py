@@ -97,6 +97,20 @@ def write_npz():
         f.write(bytes(data))
 
 
+def write_error_cases():
+    """The bad pair files of tests/data/error_cases.json: a NaN in agent 0's current state, and
+    an agent type outside its table (7; types are 0..3)."""
+    arrays = scene_arrays()
+    nan = dict(arrays)
+    nan["ego"] = arrays["ego"].copy()
+    nan["ego"][0, 10, 0] = np.nan
+    np.savez_compressed(os.path.join(OUT, "ego_nan.npz"), **nan)
+    bad_type = dict(arrays)
+    bad_type["ego"] = arrays["ego"].copy()
+    bad_type["ego"][0, 10, 8] = 7.0
+    np.savez_compressed(os.path.join(OUT, "ego_type_7.npz"), **bad_type)
+
+
 # ---------------------------------------------------------------- .pth
 
 
@@ -263,5 +277,6 @@ def write_safetensors():
 
 if __name__ == "__main__":
     write_npz()
+    write_error_cases()
     write_checkpoints()
     write_safetensors()

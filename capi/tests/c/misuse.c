@@ -51,18 +51,18 @@ static JamPredictor *check_loading(const char *weights, const char *tmp) {
 
     EXPECT_ERROR(jam_predictor_load(NULL, &p), JAM_ERROR_NULL_ARGUMENT, "`path`");
     EXPECT_ERROR(jam_predictor_load(weights, NULL), JAM_ERROR_NULL_ARGUMENT, "`out`");
-    EXPECT_ERROR(jam_predictor_load("/nonexistent/weights.safetensors", &p), JAM_ERROR_WEIGHTS,
+    EXPECT_ERROR(jam_predictor_load("/nonexistent/weights.safetensors", &p), JAM_ERROR_IO,
                  "/nonexistent/weights.safetensors");
     snprintf(path, sizeof path, "%s/garbage.safetensors", tmp);
     write_file(path, "these are not weights");
-    EXPECT_ERROR(jam_predictor_load(path, &p), JAM_ERROR_WEIGHTS, "garbage.safetensors");
+    EXPECT_ERROR(jam_predictor_load(path, &p), JAM_ERROR_FORMAT, "garbage.safetensors");
     snprintf(path, sizeof path, "%s/garbage.pth", tmp);
     write_file(path, "nor is this a checkpoint");
-    EXPECT_ERROR(jam_predictor_load(path, &p), JAM_ERROR_WEIGHTS, "garbage.pth");
+    EXPECT_ERROR(jam_predictor_load(path, &p), JAM_ERROR_FORMAT, "garbage.pth");
     EXPECT_ERROR(jam_predictor_load_buffer(NULL, 10, &p), JAM_ERROR_NULL_ARGUMENT, "`data`");
-    EXPECT_ERROR(jam_predictor_load_buffer("abc", 3, &p), JAM_ERROR_WEIGHTS, "<memory buffer>");
-    EXPECT_ERROR(jam_predictor_load_buffer(NULL, 0, &p), JAM_ERROR_WEIGHTS, "<memory buffer>");
-    EXPECT_ERROR(jam_predictor_load_buffer(zip, sizeof zip, &p), JAM_ERROR_WEIGHTS,
+    EXPECT_ERROR(jam_predictor_load_buffer("abc", 3, &p), JAM_ERROR_FORMAT, "<memory buffer>");
+    EXPECT_ERROR(jam_predictor_load_buffer(NULL, 0, &p), JAM_ERROR_FORMAT, "<memory buffer>");
+    EXPECT_ERROR(jam_predictor_load_buffer(zip, sizeof zip, &p), JAM_ERROR_FORMAT,
                  "<memory buffer>");
     CHECK(p == SENTINEL, "a failed load wrote its out-parameter");
 
@@ -101,9 +101,7 @@ static JamPredictor *check_loading(const char *weights, const char *tmp) {
 static void check_scenario_misuse(JamScenario *s) {
     JamTrackState states[12];
     JamMapPoint points[3] = {{1.0, 2.0, 0.0}, {2.0, 2.0, 0.0}, {3.0, 2.0, 0.0}};
-    JamMapPoint bad_point = {INFINITY, 0.0, 0.0};
     JamBoundary bad_boundary = {0, 2, 100, 12};
-    int64_t ids[1] = {1};
     JamLane lane;
     JamScenario *unwritten = SENTINEL;
 
@@ -122,18 +120,6 @@ static void check_scenario_misuse(JamScenario *s) {
                  JAM_ERROR_INVALID_INPUT, "outside its 11 states");
     EXPECT_ERROR(jam_scenario_add_track(s, 1, 9, states, 11, 10), JAM_ERROR_INVALID_INPUT,
                  "object_type 9");
-    /* Non-finite numbers in observed states (an unobserved state may hold anything). */
-    states[7].heading = NAN;
-    EXPECT_ERROR(jam_scenario_add_track(s, 1, JAM_OBJECT_VEHICLE, states, 11, 10),
-                 JAM_ERROR_INVALID_INPUT, "track 1, state 7: heading");
-    states[7].heading = 0.3;
-    states[3].y = INFINITY;
-    EXPECT_ERROR(jam_scenario_add_track(s, 1, JAM_OBJECT_VEHICLE, states, 11, 10),
-                 JAM_ERROR_INVALID_INPUT, "track 1, state 3: y");
-    states[3].y = 0.0;
-    states[2].vx = 1e300; /* finite as a double, infinite as the model's float */
-    EXPECT_ERROR(jam_scenario_add_track(s, 1, JAM_OBJECT_VEHICLE, states, 11, 10),
-                 JAM_ERROR_INVALID_INPUT, "track 1, state 2: vx");
     /* A track id that exists. */
     demo_track_states(DEMO_EGO, states);
     EXPECT_ERROR(jam_scenario_add_track(s, DEMO_EGO, JAM_OBJECT_VEHICLE, states, 11, 10),
@@ -151,8 +137,6 @@ static void check_scenario_misuse(JamScenario *s) {
     lane.exit_lanes_len = 4;
     EXPECT_ERROR(jam_scenario_add_lane(s, &lane), JAM_ERROR_NULL_ARGUMENT, "`lane.exit_lanes`");
     lane.exit_lanes_len = 0;
-    lane.speed_limit_mps = NAN;
-    EXPECT_ERROR(jam_scenario_add_lane(s, &lane), JAM_ERROR_INVALID_INPUT, "speed_limit_mps");
     lane.speed_limit_mps = -1.0;
     EXPECT_ERROR(jam_scenario_add_lane(s, &lane), JAM_ERROR_INVALID_INPUT, "negative");
     lane.speed_limit_mps = 10.0;
@@ -163,10 +147,6 @@ static void check_scenario_misuse(JamScenario *s) {
     lane.left_boundaries_len = 1;
     EXPECT_ERROR(jam_scenario_add_lane(s, &lane), JAM_ERROR_INVALID_INPUT, "boundary_type 12");
     lane.left_boundaries_len = 0;
-    points[1].y = NAN;
-    EXPECT_ERROR(jam_scenario_add_lane(s, &lane), JAM_ERROR_INVALID_INPUT,
-                 "lane 77, point 1: y");
-    points[1].y = 2.0;
 
     EXPECT_ERROR(jam_scenario_add_road_line(s, 5, 9, points, 3), JAM_ERROR_INVALID_INPUT,
                  "line_type 9");
@@ -174,22 +154,69 @@ static void check_scenario_misuse(JamScenario *s) {
                  "`points`");
     EXPECT_ERROR(jam_scenario_add_road_edge(s, 5, 3, points, 3), JAM_ERROR_INVALID_INPUT,
                  "edge_type 3");
-    EXPECT_ERROR(jam_scenario_add_road_edge(s, 5, 1, &bad_point, 1), JAM_ERROR_INVALID_INPUT,
-                 "road edge 5, point 0: x");
-    EXPECT_ERROR(jam_scenario_add_crosswalk(s, 6, &bad_point, 1), JAM_ERROR_INVALID_INPUT,
-                 "crosswalk 6");
     EXPECT_ERROR(jam_scenario_add_crosswalk(NULL, 6, points, 3), JAM_ERROR_NULL_ARGUMENT,
                  "`scenario`");
-    EXPECT_ERROR(jam_scenario_add_stop_sign(s, 8, bad_point, ids, 1), JAM_ERROR_INVALID_INPUT,
-                 "stop sign 8");
     EXPECT_ERROR(jam_scenario_add_stop_sign(s, 8, points[0], NULL, 1), JAM_ERROR_NULL_ARGUMENT,
                  "`lanes`");
     EXPECT_ERROR(jam_scenario_add_traffic_signal(s, 1, 9, points[0]), JAM_ERROR_INVALID_INPUT,
                  "state 9");
-    EXPECT_ERROR(jam_scenario_add_traffic_signal(s, 1, JAM_SIGNAL_GO, bad_point),
-                 JAM_ERROR_INVALID_INPUT, "traffic signal of lane 1");
     EXPECT_ERROR(jam_scenario_set_id(s, NULL), JAM_ERROR_NULL_ARGUMENT, "`id`");
     EXPECT_ERROR(jam_scenario_clear_dynamic(NULL), JAM_ERROR_NULL_ARGUMENT, "`scenario`");
+}
+
+/* The library's one rule for non-finite numbers in a scenario, as from Rust and Python: not an
+ * error; a state with one is treated as invalid, a map feature or signal with one is left out,
+ * and jam_scenario_warnings lists each place (the Rust library's ScenarioInput::warnings). */
+static void check_non_finite_rule(void) {
+    JamScenario *s = NULL;
+    JamTrackState states[11];
+    JamMapPoint points[3] = {{1.0, 2.0, 0.0}, {2.0, 2.0, 0.0}, {3.0, 2.0, 0.0}};
+    JamMapPoint bad_point = {INFINITY, 0.0, 0.0};
+    int64_t ids[1] = {77};
+    JamLane lane;
+    char *warnings = SENTINEL;
+
+    MUST(jam_scenario_new(&s));
+    EXPECT_ERROR(jam_scenario_warnings(NULL, &warnings), JAM_ERROR_NULL_ARGUMENT, "`scenario`");
+    EXPECT_ERROR(jam_scenario_warnings(s, NULL), JAM_ERROR_NULL_ARGUMENT, "`out`");
+    CHECK(warnings == SENTINEL, "untouched");
+    MUST(jam_scenario_warnings(s, &warnings));
+    CHECK(warnings != NULL && strcmp(warnings, "") == 0, "a clean scenario has no warnings");
+    MUST(jam_string_free(&warnings));
+    CHECK(warnings == NULL, "jam_string_free sets the pointer to NULL");
+    MUST(jam_string_free(&warnings));
+    MUST(jam_string_free(NULL));
+
+    demo_track_states(DEMO_EGO, states);
+    states[7].heading = NAN;
+    states[3].y = INFINITY;
+    MUST(jam_scenario_add_track(s, 1, JAM_OBJECT_VEHICLE, states, 11, 10));
+    demo_track_states(DEMO_EGO, states);
+    states[2].vx = 1e300; /* finite as a double, infinite as the model's float */
+    MUST(jam_scenario_add_track(s, 2, JAM_OBJECT_VEHICLE, states, 11, 10));
+    memset(&lane, 0, sizeof lane);
+    lane.id = 77;
+    lane.lane_type = JAM_LANE_SURFACE_STREET;
+    lane.polyline = points;
+    lane.polyline_len = 3;
+    lane.speed_limit_mps = NAN;
+    MUST(jam_scenario_add_lane(s, &lane));
+    MUST(jam_scenario_add_road_edge(s, 5, 1, &bad_point, 1));
+    MUST(jam_scenario_add_crosswalk(s, 6, &bad_point, 1));
+    MUST(jam_scenario_add_stop_sign(s, 8, bad_point, ids, 1));
+    MUST(jam_scenario_add_traffic_signal(s, 77, JAM_SIGNAL_GO, bad_point));
+    MUST(jam_scenario_warnings(s, &warnings));
+    CHECK(strstr(warnings, "track id 1 (index 0): 2 of 11 states have a non-finite value (the "
+                           "first at step 3)") != NULL, "%s", warnings);
+    CHECK(strstr(warnings, "track id 2 (index 1): 1 of 11 states") != NULL, "%s", warnings);
+    CHECK(strstr(warnings, "lane 77 has a non-finite number") != NULL, "%s", warnings);
+    CHECK(strstr(warnings, "road edge 5 has a non-finite number") != NULL, "%s", warnings);
+    CHECK(strstr(warnings, "crosswalk 6 has a non-finite number") != NULL, "%s", warnings);
+    CHECK(strstr(warnings, "stop sign 8 has a non-finite number") != NULL, "%s", warnings);
+    CHECK(strstr(warnings, "the signal state of lane 77 at step 10 has a non-finite") != NULL,
+          "%s", warnings);
+    MUST(jam_string_free(&warnings));
+    MUST(jam_scenario_free(&s));
 }
 
 /* A result's basic promises: K modes sorted by probability summing to 1, T finite points per
@@ -428,10 +455,10 @@ static void check_scene_file(const JamPredictor *p, const char *scene, const cha
     char path[4096];
     EXPECT_ERROR(jam_predict_scene_file(p, NULL, &r), JAM_ERROR_NULL_ARGUMENT, "`path`");
     EXPECT_ERROR(jam_predict_scene_file(p, "/nonexistent/scene.json", &r),
-                 JAM_ERROR_INVALID_INPUT, "/nonexistent/scene.json");
+                 JAM_ERROR_IO, "/nonexistent/scene.json");
     snprintf(path, sizeof path, "%s/bad_scene.json", tmp);
     write_file(path, "{\"ego_state\": [[1, 2]]}");
-    EXPECT_ERROR(jam_predict_scene_file(p, path, &r), JAM_ERROR_INVALID_INPUT, "bad_scene.json");
+    EXPECT_ERROR(jam_predict_scene_file(p, path, &r), JAM_ERROR_FORMAT, "bad_scene.json");
     CHECK(r == SENTINEL, "untouched");
     if (quick) {
         return;
@@ -461,6 +488,7 @@ int main(int argc, char **argv) {
     add_demo_scenario(misused);
     add_demo_scenario(clean);
     check_scenario_misuse(misused);
+    check_non_finite_rule();
     check_prediction_misuse(predictor, misused);
     check_results(predictor, misused, clean);
     check_tensors(predictor);

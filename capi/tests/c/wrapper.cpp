@@ -85,8 +85,8 @@ int main(int argc, char **argv) {
         // Errors are exceptions with the status and the library's message.
         expect_error([&] { predictor.predict(scenario, DEMO_EGO, 4242); },
                      JAM_ERROR_INVALID_INPUT, "no track with id 4242", __LINE__);
-        expect_error([&] { jam::Predictor("/nonexistent.safetensors"); }, JAM_ERROR_WEIGHTS,
-                     "JAM_ERROR_WEIGHTS: /nonexistent.safetensors", __LINE__);
+        expect_error([&] { jam::Predictor("/nonexistent.safetensors"); }, JAM_ERROR_IO,
+                     "JAM_ERROR_IO: /nonexistent.safetensors", __LINE__);
         expect_error([&] { moved.mode(6); }, JAM_ERROR_INVALID_INPUT, "mode rank 6", __LINE__);
         expect_error(
             [&] {

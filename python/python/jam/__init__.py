@@ -16,8 +16,10 @@ from jam import metrics, womd
 from jam._errors import (
     FileError,
     FormatError,
+    InternalError,
     InvalidInputError,
     JamError,
+    LimitError,
     PredictionError,
     WeightsError,
 )
@@ -35,5 +37,7 @@ __all__ = [
     "WeightsError",
     "FileError",
     "PredictionError",
+    "LimitError",
+    "InternalError",
     "__version__",
 ]

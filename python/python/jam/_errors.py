@@ -1,6 +1,11 @@
 """The exceptions of `jam`. Every error the Rust crate reports arrives as one of these, with the
 crate's message; all derive from `JamError`, and the input and file errors also from the
-built-in class a caller would catch (`ValueError`, `OSError`)."""
+built-in class a caller would catch (`ValueError`, `OSError`).
+
+The class is the error's kind (`jam::ErrorKind` in Rust), the same table as the C status:
+input → `InvalidInputError`, format → `FormatError`, weights → `WeightsError`, limit →
+`LimitError` (an `InvalidInputError`), io → `FileError`, inference → `PredictionError`,
+internal → `InternalError`."""
 
 __all__ = [
     "JamError",
@@ -9,6 +14,8 @@ __all__ = [
     "WeightsError",
     "FileError",
     "PredictionError",
+    "LimitError",
+    "InternalError",
 ]
 
 
@@ -17,8 +24,12 @@ class JamError(Exception):
 
 
 class InvalidInputError(JamError, ValueError):
-    """An input is invalid: a wrong shape, a non-finite value, a category outside its table, a
-    missing target agent, an inconsistent metrics case, a size over a documented limit."""
+    """An input is invalid: a wrong shape, a non-finite value in the model's input arrays, a
+    category outside its table, a missing target agent, an inconsistent metrics case."""
+
+
+class LimitError(InvalidInputError):
+    """An input claims or needs more than one of the documented limits (`jam::limits`) allows."""
 
 
 class FormatError(JamError, ValueError):
@@ -34,4 +45,9 @@ class FileError(JamError, OSError):
 
 
 class PredictionError(JamError, RuntimeError):
-    """The network produced a non-finite value (never returned as data)."""
+    """The network failed on valid input: it produced a non-finite value (never returned as
+    data), or the tensor library failed."""
+
+
+class InternalError(JamError, RuntimeError):
+    """A bug in jam: a broken internal invariant (please report it)."""
