@@ -20,8 +20,10 @@ from jam import metrics, womd
 from jam._errors import (
     FileError,
     FormatError,
+    InternalError,
     InvalidInputError,
     JamError,
+    LimitError,
     PredictionError,
     WeightsError,
 )
@@ -41,5 +43,7 @@ __all__ = [
     "WeightsError",
     "FileError",
     "PredictionError",
+    "LimitError",
+    "InternalError",
     "__version__",
 ]
