@@ -377,7 +377,7 @@ impl PySession {
         };
         let predictor = predictor.get().shared();
         let map_source = match map.cast::<PyScenario>() {
-            Ok(s) => Ok(HdMap::from_scenario(s.get().input())),
+            Ok(s) => Ok(HdMap::from_scenario(&s.get().input())),
             Err(_) => Err(map.extract::<PathBuf>().map_err(|_| {
                 invalid(
                     py,

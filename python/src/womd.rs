@@ -147,13 +147,6 @@ impl PyScenario {
     }
 }
 
-impl PyScenario {
-    /// The decoded scenario.
-    pub(crate) fn input(&self) -> &ScenarioInput {
-        &self.input
-    }
-}
-
 impl PyTrack {
     fn track(&self) -> &jam::scene::input::Track {
         &self.input.tracks[self.index]

@@ -44,8 +44,8 @@ pub(crate) mod validate;
 
 pub use builder::{AgentMapCache, NpzArray, NpzData, PairArrays, SceneBuilder};
 pub use input::ScenarioInput;
-pub use map::HdMap;
 pub use json::SceneJson;
+pub use map::HdMap;
 pub use pairs::{AgentPair, PairMode, select_pairs};
 
 use crate::error::{Error, Result};
