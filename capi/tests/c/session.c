@@ -174,7 +174,7 @@ static int demo(const char *weights) {
     EXPECT_ERROR(jam_session_new_from_map_file(predictor, NULL, NULL, &session),
                  JAM_ERROR_NULL_ARGUMENT, "path");
     EXPECT_ERROR(jam_session_new_from_map_file(predictor, "/nonexistent/map.json", NULL, &session),
-                 JAM_ERROR_INVALID_INPUT, "/nonexistent/map.json");
+                 JAM_ERROR_IO, "/nonexistent/map.json");
     EXPECT_ERROR(jam_session_new_from_map_file(predictor, "map.osm", NULL, &session),
                  JAM_ERROR_INVALID_INPUT, "a map file is");
     CHECK(session == (JamSession *)&test_failures, "out written on failure");
