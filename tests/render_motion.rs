@@ -136,6 +136,22 @@ fn gif_frame_count_size_and_delays_follow_the_options() {
 }
 
 #[test]
+fn gif_bytes_do_not_depend_on_the_thread_count() {
+    let (_, _, timeline) = synthetic();
+    let o = options(300, 200, None, true);
+    let on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| motion::render_gif(&timeline, &o).unwrap())
+    };
+    let one = on(1);
+    assert_eq!(one, on(3));
+    assert_eq!(one, on(8));
+}
+
+#[test]
 fn gif_agent_pixels_move_where_the_transform_puts_them() {
     let (_, _, timeline) = synthetic();
     let centre = Vec2::ZERO;

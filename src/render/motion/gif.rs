@@ -292,8 +292,9 @@ impl Palette {
     }
 }
 
-/// RGB → palette index through cells of 6 bits per channel, filled as they are met; a cell
-/// holding a palette entry maps to it, so every palette colour maps to itself exactly.
+/// RGB → palette index through cells of 6 bits per channel, filled as they are met with the
+/// entry nearest the cell's centre (so the result depends on no order of pixels or threads);
+/// a cell holding a palette entry maps to it, so every palette colour maps to itself exactly.
 struct Lut {
     palette: &'static Palette,
     /// Per cell: the palette index, or [`UNKNOWN`].
@@ -337,7 +338,11 @@ impl Lut {
     fn index(&mut self, c: &[u8]) -> u8 {
         let cell = Lut::cell(c);
         if self.cells[cell] == UNKNOWN {
-            self.cells[cell] = u16::from(self.palette.nearest([c[0], c[1], c[2]]));
+            let centre = |v: u8| (v & !3) | 2;
+            let nearest = self
+                .palette
+                .nearest([centre(c[0]), centre(c[1]), centre(c[2])]);
+            self.cells[cell] = u16::from(nearest);
         }
         self.cells[cell] as u8
     }
