@@ -34,7 +34,7 @@ pub use model::{JamConfig, Kernels};
 pub use modes::{
     AgentTrajectory, JointMode, JointModes, MarginalProposal, RawOutputs, TrajectoryPoint,
 };
-pub use predictor::{Predictor, PredictorOptions};
+pub use predictor::{Predictor, PredictorOptions, WeightSource};
 pub use scene::{
     AgentPair, PairArrays, PairMode, Pose, ScenarioInput, Scene, SceneArrays, SceneBuilder,
     SceneMeta,

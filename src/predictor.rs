@@ -1,11 +1,13 @@
 //! The public pipeline: weights in, [`JointModes`] out.
 
 use crate::error::Result;
+use crate::model::weights::Weights;
 use crate::model::{Jam, JamConfig, Kernels};
 use crate::modes::JointModes;
 use crate::scene::Scene;
 use candle_core::{DType, Device};
-use std::path::Path;
+use std::borrow::Cow;
+use std::path::{Path, PathBuf};
 
 /// How a [`Predictor`] computes: where, in which dtype, and with which layer implementations.
 #[derive(Clone, Debug)]
@@ -31,6 +33,80 @@ impl Default for PredictorOptions {
     }
 }
 
+impl From<&Device> for PredictorOptions {
+    /// The default options on `device`.
+    fn from(device: &Device) -> Self {
+        PredictorOptions {
+            device: device.clone(),
+            ..PredictorOptions::default()
+        }
+    }
+}
+
+impl From<&PredictorOptions> for PredictorOptions {
+    fn from(options: &PredictorOptions) -> Self {
+        options.clone()
+    }
+}
+
+/// Where [`Predictor::load`] reads weights from: a file, or a file's bytes in memory. Made
+/// from a path (`&str`, `String`, `&Path`, `PathBuf`) or from bytes (`&[u8]`, `&Vec<u8>`).
+#[derive(Clone, Debug)]
+pub enum WeightSource<'a> {
+    /// A weight file.
+    Path(Cow<'a, Path>),
+    /// The bytes of a weight file; errors name the source `<memory buffer>`.
+    Bytes(&'a [u8]),
+}
+
+impl<'a> From<&'a Path> for WeightSource<'a> {
+    fn from(path: &'a Path) -> Self {
+        WeightSource::Path(Cow::Borrowed(path))
+    }
+}
+
+impl<'a> From<&'a PathBuf> for WeightSource<'a> {
+    fn from(path: &'a PathBuf) -> Self {
+        WeightSource::Path(Cow::Borrowed(path.as_path()))
+    }
+}
+
+impl From<PathBuf> for WeightSource<'_> {
+    fn from(path: PathBuf) -> Self {
+        WeightSource::Path(Cow::Owned(path))
+    }
+}
+
+impl<'a> From<&'a str> for WeightSource<'a> {
+    fn from(path: &'a str) -> Self {
+        WeightSource::Path(Cow::Borrowed(Path::new(path)))
+    }
+}
+
+impl<'a> From<&'a String> for WeightSource<'a> {
+    fn from(path: &'a String) -> Self {
+        WeightSource::Path(Cow::Borrowed(Path::new(path.as_str())))
+    }
+}
+
+impl From<String> for WeightSource<'_> {
+    fn from(path: String) -> Self {
+        WeightSource::Path(Cow::Owned(PathBuf::from(path)))
+    }
+}
+
+impl<'a> From<&'a [u8]> for WeightSource<'a> {
+    fn from(bytes: &'a [u8]) -> Self {
+        WeightSource::Bytes(bytes)
+    }
+}
+
+impl<'a> From<&'a Vec<u8>> for WeightSource<'a> {
+    fn from(bytes: &'a Vec<u8>) -> Self {
+        WeightSource::Bytes(bytes.as_slice())
+    }
+}
+
 /// A loaded JAM model, ready to predict.
 pub struct Predictor {
     model: Jam,
@@ -38,14 +114,49 @@ pub struct Predictor {
 }
 
 impl Predictor {
+    /// Loads weights from a file or from bytes, computing as `options` say (a `&Device` gives
+    /// the default options on it). The format is told by the data's first bytes, whatever the
+    /// file is called: a reference training checkpoint (`.pth`, a zip; tensors under
+    /// `model_states` with the DDP `module.` prefix, or a plain state dict) or safetensors
+    /// with the reference's key names (f32, f16 or bf16). The one loading entry point: the
+    /// other constructors, the C API and the Python package all come here.
+    ///
+    /// ```no_run
+    /// use jam::{Kernels, Predictor, PredictorOptions};
+    /// let predictor = Predictor::load("weights/jam_paper_f16.safetensors", &candle_core::Device::Cpu)?;
+    /// let bytes = std::fs::read("runs/JAM/model_29.pth").unwrap_or_default();
+    /// let options = PredictorOptions { kernels: Kernels::CandleOnly, ..PredictorOptions::default() };
+    /// let from_memory = Predictor::load(&bytes, &options);
+    /// # Ok::<(), jam::Error>(())
+    /// ```
+    pub fn load<'a>(
+        source: impl Into<WeightSource<'a>>,
+        options: impl Into<PredictorOptions>,
+    ) -> Result<Self> {
+        let options = options.into();
+        let weights = match source.into() {
+            WeightSource::Path(path) => Weights::from_file(&path, options.dtype, &options.device)?,
+            WeightSource::Bytes(bytes) => {
+                Weights::from_bytes(bytes, "<memory buffer>", options.dtype, &options.device)?
+            }
+        };
+        Self::from_weights(weights, options)
+    }
+
+    /// [`Predictor::load`] of a file with `options`.
+    pub fn load_with(path: impl AsRef<Path>, options: &PredictorOptions) -> Result<Self> {
+        Self::load(path.as_ref(), options)
+    }
+
     /// Loads weights from a safetensors file with the reference's key names (f32, f16 or bf16);
-    /// computes in f32.
+    /// computes in f32. [`Predictor::load`] takes either format.
     pub fn from_safetensors(path: impl AsRef<Path>, device: &Device) -> Result<Self> {
         Self::from_safetensors_in(path, device, DType::F32)
     }
 
     /// Loads a reference training checkpoint (`.pth`; tensors under `model_states` with the
-    /// DDP `module.` prefix, or a plain state dict); computes in f32.
+    /// DDP `module.` prefix, or a plain state dict); computes in f32. [`Predictor::load`] takes
+    /// either format.
     pub fn from_checkpoint(path: impl AsRef<Path>, device: &Device) -> Result<Self> {
         Self::from_checkpoint_in(path, device, DType::F32)
     }
@@ -57,31 +168,8 @@ impl Predictor {
         device: &Device,
         dtype: DType,
     ) -> Result<Self> {
-        let model = Jam::from_safetensors(path.as_ref(), device, dtype)?;
-        Ok(Predictor {
-            model,
-            device: device.clone(),
-        })
-    }
-
-    /// Loads `.pth`/`.pt`/`.ckpt`/`.bin` files as checkpoints and everything else as
-    /// safetensors, computing as `options` say.
-    pub fn load_with(path: impl AsRef<Path>, options: &PredictorOptions) -> Result<Self> {
-        let path = path.as_ref();
-        let PredictorOptions {
-            device,
-            dtype,
-            kernels,
-        } = options;
-        let model = if is_checkpoint(path) {
-            Jam::from_checkpoint_with(path, device, *dtype, *kernels)?
-        } else {
-            Jam::from_safetensors_with(path, device, *dtype, *kernels)?
-        };
-        Ok(Predictor {
-            model,
-            device: device.clone(),
-        })
+        let weights = Weights::from_safetensors(path.as_ref(), dtype, device)?;
+        Self::from_weights(weights, Self::options(device, dtype))
     }
 
     /// [`Predictor::from_checkpoint`], computing in `dtype`.
@@ -90,46 +178,39 @@ impl Predictor {
         device: &Device,
         dtype: DType,
     ) -> Result<Self> {
-        let model = Jam::from_checkpoint(path.as_ref(), device, dtype)?;
-        Ok(Predictor {
-            model,
-            device: device.clone(),
-        })
+        let weights = Weights::from_checkpoint(path.as_ref(), dtype, device)?;
+        Self::from_weights(weights, Self::options(device, dtype))
     }
 
     /// Loads weights from safetensors bytes in memory (as [`Predictor::from_safetensors`]);
     /// errors name the source `<memory buffer>`.
     pub fn from_safetensors_buffer(bytes: &[u8], device: &Device) -> Result<Self> {
-        let weights =
-            crate::model::weights::Weights::from_safetensors_bytes(bytes, DType::F32, device)?;
-        Self::from_weights(weights, device)
+        let weights = Weights::from_safetensors_bytes(bytes, DType::F32, device)?;
+        Self::from_weights(weights, device.into())
     }
 
     /// Loads a reference training checkpoint from its bytes in memory (as
     /// [`Predictor::from_checkpoint`]); errors name the source `<memory buffer>`.
     pub fn from_checkpoint_buffer(bytes: &[u8], device: &Device) -> Result<Self> {
-        let weights =
-            crate::model::weights::Weights::from_checkpoint_bytes(bytes, DType::F32, device)?;
-        Self::from_weights(weights, device)
+        let weights = Weights::from_checkpoint_bytes(bytes, DType::F32, device)?;
+        Self::from_weights(weights, device.into())
     }
 
-    fn from_weights(weights: crate::model::weights::Weights, device: &Device) -> Result<Self> {
-        Ok(Predictor {
-            model: Jam::new(weights)?,
+    fn options(device: &Device, dtype: DType) -> PredictorOptions {
+        PredictorOptions {
             device: device.clone(),
-        })
+            dtype,
+            ..PredictorOptions::default()
+        }
     }
 
-    /// Loads `.pth`/`.pt`/`.ckpt`/`.bin` files as checkpoints and everything else as
-    /// safetensors; computes in f32.
-    pub fn load(path: impl AsRef<Path>, device: &Device) -> Result<Self> {
-        Self::load_with(
-            path,
-            &PredictorOptions {
-                device: device.clone(),
-                ..PredictorOptions::default()
-            },
-        )
+    /// Every constructor ends here: the network on `weights`, its layers running
+    /// `options.kernels`.
+    fn from_weights(weights: Weights, options: PredictorOptions) -> Result<Self> {
+        Ok(Predictor {
+            model: Jam::new(weights.with_kernels(options.kernels))?,
+            device: options.device,
+        })
     }
 
     /// The configuration inferred from the weights.
@@ -158,12 +239,4 @@ impl Predictor {
             .map(|(s, r)| JointModes::from_raw(s, r))
             .collect())
     }
-}
-
-/// Whether `path` names a PyTorch checkpoint by its extension.
-fn is_checkpoint(path: &Path) -> bool {
-    matches!(
-        path.extension().and_then(|e| e.to_str()),
-        Some("pth" | "pt" | "ckpt" | "bin")
-    )
 }

@@ -298,3 +298,41 @@ fn golden_predictor_f64() {
     assert_eq!(predictor.model().dtype(), DType::F64);
     check_predictor(&predictor, "golden/womd_ee519cf571686d19.safetensors");
 }
+
+/// `Predictor::load` tells the format by the first bytes, not the name: safetensors named
+/// `.pth`, a checkpoint named `.safetensors` (a checkpoint without JAM's weights: parsed as a
+/// checkpoint, it fails on the missing weight, not on the format), bytes in memory, and
+/// garbage refused as neither format.
+#[test]
+fn load_sniffs_the_format() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let shipped = root.join("weights/jam_paper_f16.safetensors");
+    let dir = tempfile::tempdir().unwrap();
+    let renamed = dir.path().join("weights.pth");
+    std::fs::copy(&shipped, &renamed).unwrap();
+    let by_path = Predictor::load(&shipped, &Device::Cpu).unwrap();
+    let by_renamed = Predictor::load(&renamed, &Device::Cpu).unwrap();
+    let bytes = std::fs::read(&shipped).unwrap();
+    let by_bytes = Predictor::load(&bytes, &jam::PredictorOptions::default()).unwrap();
+    assert_eq!(by_path.config(), by_renamed.config());
+    assert_eq!(by_path.config(), by_bytes.config());
+
+    let checkpoint = dir.path().join("tiny.safetensors");
+    std::fs::copy(root.join("tests/formats_support/tiny.pth"), &checkpoint).unwrap();
+    let e = Predictor::load(&checkpoint, &Device::Cpu)
+        .err()
+        .expect("not a JAM model");
+    assert_eq!(e.kind(), jam::ErrorKind::Weights, "{e}");
+
+    for garbage in [&b"not weights at all"[..], b"", b"PK"] {
+        let e = Predictor::load(garbage, &Device::Cpu)
+            .err()
+            .expect("garbage accepted");
+        assert_eq!(e.kind(), jam::ErrorKind::Format, "{e}");
+        assert!(e.to_string().contains("<memory buffer>"), "{e}");
+    }
+    let e = Predictor::load(&b"not weights at all"[..], &Device::Cpu)
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("neither a safetensors file"), "{e}");
+}

@@ -34,10 +34,10 @@ pub struct JamModelConfig {
     pub encoder_layers: usize,
 }
 
-/// Loads a predictor from a weights file: a `.pth`, `.pt`, `.ckpt` or `.bin` file is read as a
-/// reference PyTorch training checkpoint (tensors under `model_states`, `module.` prefixes), any
-/// other file as safetensors with the reference's key names (f32, f16 or bf16; the model
-/// computes in f32).
+/// Loads a predictor from a weights file, its format told by its first bytes whatever its
+/// name: a reference PyTorch training checkpoint (a zip; tensors under `model_states`,
+/// `module.` prefixes) or safetensors with the reference's key names (f32, f16 or bf16; the
+/// model computes in f32).
 ///
 /// On success `*out` receives a new predictor, owned by the caller (free it with
 /// `jam_predictor_free`). Errors: `JAM_ERROR_NULL_ARGUMENT` (`path` or `out`),
@@ -86,12 +86,8 @@ pub unsafe extern "C" fn jam_predictor_load_buffer(
         // SAFETY: the caller's contract for `data` and `len`.
         let bytes = unsafe { slice(data.cast::<u8>(), len, "data") }?;
         let out = Out::new(out, "out")?;
-        let inner = if bytes.starts_with(b"PK\x03\x04") {
-            jam_core::Predictor::from_checkpoint_buffer(bytes, &Device::Cpu)
-        } else {
-            jam_core::Predictor::from_safetensors_buffer(bytes, &Device::Cpu)
-        }
-        .map_err(Failure::weights)?;
+        // The library tells the format by the first bytes.
+        let inner = jam_core::Predictor::load(bytes, &Device::Cpu).map_err(Failure::weights)?;
         // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
         unsafe { out.write(into_handle(JamPredictor { inner })) };
         Ok(())

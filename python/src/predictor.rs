@@ -23,7 +23,7 @@ const INPUTS: [(&str, &[usize]); 4] = [
 ];
 
 /// A loaded JAM model: a `.safetensors` file with the reference's key names (f32, f16 or
-/// bf16) or a reference training checkpoint (`.pth`, `.pt`, `.ckpt`, `.bin`); the
+/// bf16) or a reference training checkpoint (told apart by the file's first bytes); the
 /// configuration is inferred from the weight shapes. It computes in float32 on the CPU,
 /// reproducing the reference model, and releases the GIL while predicting.
 #[pyclass(module = "jam", name = "Predictor", frozen)]
@@ -171,7 +171,7 @@ impl PyPredictor {
     fn new(py: Python<'_>, weights_path: PathBuf) -> PyResult<Self> {
         let path = weights_path.clone();
         let inner = py
-            .detach(move || jam::Predictor::load_with(&path, &PredictorOptions::default()))
+            .detach(move || jam::Predictor::load(&path, PredictorOptions::default()))
             .py(py)?;
         Ok(PyPredictor {
             inner,

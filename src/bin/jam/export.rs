@@ -1,7 +1,6 @@
 //! `jam export-weights`: a reference checkpoint (or any weight file) → safetensors.
 
 use candle_core::{DType, Device};
-use jam::model::Jam;
 use std::path::PathBuf;
 
 /// Arguments of `jam export-weights`.
@@ -37,11 +36,9 @@ impl From<WeightType> for DType {
 
 /// Loads, checks (the configuration must be a consistent JAM), writes.
 pub fn run(args: Args) -> jam::Result<()> {
-    let device = Device::Cpu;
-    let jam = match args.input.extension().and_then(|e| e.to_str()) {
-        Some("safetensors") => Jam::from_safetensors(&args.input, &device, DType::F32)?,
-        _ => Jam::from_checkpoint(&args.input, &device, DType::F32)?,
-    };
+    // Either format, told by the file's first bytes.
+    let predictor = jam::Predictor::load(&args.input, &Device::Cpu)?;
+    let jam = predictor.model();
     jam.export_safetensors(&args.output, args.dtype.into())?;
     println!(
         "wrote {} ({} tensors, config {})",

@@ -38,6 +38,26 @@ fn column_major(t: Tensor) -> Result<Tensor> {
     })
 }
 
+/// The two weight file formats.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum WeightFormat {
+    Safetensors,
+    Checkpoint,
+}
+
+impl WeightFormat {
+    /// The format `bytes` begin like, if any.
+    fn sniff(bytes: &[u8]) -> Option<Self> {
+        if bytes.starts_with(b"PK\x03\x04") {
+            return Some(WeightFormat::Checkpoint);
+        }
+        match bytes.get(8) {
+            Some(b'{') => Some(WeightFormat::Safetensors),
+            _ => None,
+        }
+    }
+}
+
 /// The float types weights may be stored and computed in.
 const FLOATS: [DType; 4] = [DType::F32, DType::F16, DType::BF16, DType::F64];
 
@@ -117,6 +137,35 @@ impl Weights {
     /// [`Weights::from_checkpoint`] on the bytes of a file.
     pub fn from_checkpoint_bytes(bytes: &[u8], dtype: DType, device: &Device) -> Result<Self> {
         Self::from_tensors(pth::read(bytes, "<memory buffer>")?, dtype, device)
+    }
+
+    /// Reads weights of either format from `bytes`, the format told by its magic bytes: a
+    /// PyTorch checkpoint is a zip (`PK\x03\x04`), a safetensors file an 8-byte header length
+    /// and a JSON header (`{`). `source` names the bytes in errors (a path, `<memory buffer>`).
+    pub fn from_bytes(bytes: &[u8], source: &str, dtype: DType, device: &Device) -> Result<Self> {
+        match WeightFormat::sniff(bytes) {
+            Some(WeightFormat::Checkpoint) => {
+                Self::from_tensors(pth::read(bytes, source)?, dtype, device)
+            }
+            Some(WeightFormat::Safetensors) => {
+                Self::from_tensors(safetensors::read(bytes, source)?, dtype, device)
+            }
+            None => Err(Error::format(
+                source,
+                "neither a safetensors file (an 8-byte header length, then `{`) nor a PyTorch \
+                 checkpoint (a zip archive)",
+            )),
+        }
+    }
+
+    /// [`Weights::from_bytes`] on a file of at most [`limits::WEIGHTS_MAX_FILE_BYTES`].
+    pub fn from_file(path: &Path, dtype: DType, device: &Device) -> Result<Self> {
+        let bytes = read_file(
+            path,
+            "WEIGHTS_MAX_FILE_BYTES",
+            limits::WEIGHTS_MAX_FILE_BYTES,
+        )?;
+        Self::from_bytes(&bytes, &path.display().to_string(), dtype, device)
     }
 
     /// The dtype float weights are held and computed in.
