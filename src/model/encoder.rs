@@ -269,7 +269,7 @@ pub struct EncoderOutput {
     /// `[B, 2, S]`: 1.0 where a token is padding.
     pub masks: Tensor,
     /// Intermediates, for golden tests and inspection; `None` when the pass was asked not to
-    /// keep them ([`crate::Jam::infer`]).
+    /// keep them ([`crate::model::Jam::infer`]).
     pub trace: Option<EncoderTrace>,
 }
 
