@@ -354,8 +354,10 @@ fn c_threads_shared_library() {
 }
 
 /// The misuse and threads programs under AddressSanitizer (with leak detection), linked
-/// against the static library.
+/// against the static library. One of the slow checks: not in the default `cargo test`,
+/// `.ci/run` always runs it (`cargo test --release -p jam-capi --test c_api -- --ignored`).
 #[test]
+#[ignore = "slow check (AddressSanitizer): run by .ci/run, or cargo test --release -p jam-capi --test c_api -- --ignored"]
 fn c_address_sanitizer() {
     let dir = tempfile::tempdir().unwrap();
     let flags = ["-fsanitize=address", "-fno-omit-frame-pointer", "-pthread"];
@@ -396,12 +398,11 @@ fn c_address_sanitizer() {
 /// are still running at exit). A prediction takes about two minutes under valgrind (its CPU
 /// emulation is over 1000 times slower than this code natively), so the program runs in its
 /// `quick` mode: every misuse, one successful prediction. The threaded program runs under
-/// AddressSanitizer instead. Ignored where valgrind is not installed (outside CI).
+/// AddressSanitizer instead. One of the slow checks: not in the default `cargo test`,
+/// `.ci/run` always runs it (`cargo test --release -p jam-capi --test c_api -- --ignored`),
+/// where a missing valgrind fails it.
 #[test]
-#[cfg_attr(
-    not(jam_tool_valgrind),
-    ignore = "needs valgrind (apt-get install valgrind)"
-)]
+#[ignore = "slow check (valgrind): run by .ci/run, or cargo test --release -p jam-capi --test c_api -- --ignored"]
 fn c_valgrind() {
     require_tool("valgrind", "the valgrind run of the C tests");
     let dir = tempfile::tempdir().unwrap();
