@@ -827,10 +827,10 @@ const char *jam_last_error(void);
 const char *jam_status_name(int32_t status);
 
 /**
- * Loads a predictor from a weights file: a `.pth`, `.pt`, `.ckpt` or `.bin` file is read as a
- * reference PyTorch training checkpoint (tensors under `model_states`, `module.` prefixes), any
- * other file as safetensors with the reference's key names (f32, f16 or bf16; the model
- * computes in f32).
+ * Loads a predictor from a weights file, its format told by its first bytes whatever its
+ * name: a reference PyTorch training checkpoint (a zip; tensors under `model_states`,
+ * `module.` prefixes) or safetensors with the reference's key names (f32, f16 or bf16; the
+ * model computes in f32).
  *
  * On success `*out` receives a new predictor, owned by the caller (free it with
  * `jam_predictor_free`). Errors: `JAM_ERROR_NULL_ARGUMENT` (`path` or `out`),
