@@ -354,8 +354,10 @@ fn c_threads_shared_library() {
 }
 
 /// The misuse and threads programs under AddressSanitizer (with leak detection), linked
-/// against the static library.
+/// against the static library. One of the slow checks: not in the default `cargo test`,
+/// `.ci/run` always runs it (`cargo test --release -p jam-capi --test c_api -- --ignored`).
 #[test]
+#[ignore = "slow check (AddressSanitizer): run by .ci/run, or cargo test --release -p jam-capi --test c_api -- --ignored"]
 fn c_address_sanitizer() {
     let dir = tempfile::tempdir().unwrap();
     let flags = ["-fsanitize=address", "-fno-omit-frame-pointer", "-pthread"];
@@ -396,12 +398,11 @@ fn c_address_sanitizer() {
 /// are still running at exit). A prediction takes about two minutes under valgrind (its CPU
 /// emulation is over 1000 times slower than this code natively), so the program runs in its
 /// `quick` mode: every misuse, one successful prediction. The threaded program runs under
-/// AddressSanitizer instead. Ignored where valgrind is not installed (outside CI).
+/// AddressSanitizer instead. One of the slow checks: not in the default `cargo test`,
+/// `.ci/run` always runs it (`cargo test --release -p jam-capi --test c_api -- --ignored`),
+/// where a missing valgrind fails it.
 #[test]
-#[cfg_attr(
-    not(jam_tool_valgrind),
-    ignore = "needs valgrind (apt-get install valgrind)"
-)]
+#[ignore = "slow check (valgrind): run by .ci/run, or cargo test --release -p jam-capi --test c_api -- --ignored"]
 fn c_valgrind() {
     require_tool("valgrind", "the valgrind run of the C tests");
     let dir = tempfile::tempdir().unwrap();
@@ -659,7 +660,7 @@ fn c_session_womd_replay() {
 }
 
 /// The session on the demo scenario's `JamScenario` map against `jam_predict_batch`, fallback
-/// reasons and points, and misuse (`tests/c/session.c demo`); also under AddressSanitizer.
+/// reasons and points, and misuse (`tests/c/session.c demo`).
 #[test]
 fn c_session_demo_and_misuse() {
     let dir = tempfile::tempdir().unwrap();
@@ -670,6 +671,14 @@ fn c_session_demo_and_misuse() {
         &[],
         &[],
     );
+}
+
+/// The same under AddressSanitizer (with leak detection). One of the slow checks: not in the
+/// default `cargo test`, `.ci/run` always runs it.
+#[test]
+#[ignore = "slow check (AddressSanitizer): run by .ci/run, or cargo test --release -p jam-capi --test c_api -- --ignored"]
+fn c_session_demo_under_address_sanitizer() {
+    let dir = tempfile::tempdir().unwrap();
     let flags = ["-fsanitize=address", "-fno-omit-frame-pointer"];
     let asan = build_c(
         "session-asan",
