@@ -98,6 +98,9 @@ use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
+/// The factor on the estimated cost of a batch before it is started under a deadline.
+const COST_MARGIN: f64 = 1.25;
+
 /// How a [`Session`] runs.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SessionOptions {
@@ -689,7 +692,8 @@ impl Session {
     }
 
     /// How many of the `left` pairs the next batch takes: all that fit the time left by the
-    /// cost estimate (with a 10 % margin), at most `max_batch`; one when nothing was measured
+    /// cost estimate with a 25 % margin (the run-to-run spread of a forward pass on a busy
+    /// host is about 20 %), at most `max_batch`; one when nothing was measured
     /// yet and time is left; all (up to `max_batch`) without a deadline.
     fn batch_size(&self, left: usize, start: Instant) -> usize {
         let cap = left.min(self.options.max_batch);
@@ -702,7 +706,7 @@ impl Session {
         }
         match self.pair_cost {
             None => 1,
-            Some(cost) => ((remaining / (cost * 1.1)).floor() as usize).min(cap),
+            Some(cost) => ((remaining / (cost * COST_MARGIN)).floor() as usize).min(cap),
         }
     }
 
