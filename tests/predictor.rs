@@ -313,7 +313,7 @@ fn load_sniffs_the_format() {
     let by_path = Predictor::load(&shipped, &Device::Cpu).unwrap();
     let by_renamed = Predictor::load(&renamed, &Device::Cpu).unwrap();
     let bytes = std::fs::read(&shipped).unwrap();
-    let by_bytes = Predictor::load(&bytes, &jam::PredictorOptions::default()).unwrap();
+    let by_bytes = Predictor::load(&bytes, jam::PredictorOptions::default()).unwrap();
     assert_eq!(by_path.config(), by_renamed.config());
     assert_eq!(by_path.config(), by_bytes.config());
 
