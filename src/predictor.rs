@@ -19,7 +19,8 @@ pub struct PredictorOptions {
     /// always compute in f64, see [`crate::model::decoder::GmmPredictor`]).
     pub dtype: DType,
     /// [`Kernels::Auto`] (default): the fast CPU kernels where they apply;
-    /// [`Kernels::CandleOnly`]: plain candle ops everywhere (device-neutral).
+    /// [`Kernels::CandleOnly`]: plain candle ops everywhere (device-neutral);
+    /// [`Kernels::Required`]: the fast kernels everywhere, or an error.
     pub kernels: Kernels,
 }
 

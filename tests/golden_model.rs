@@ -291,7 +291,7 @@ fn golden_synthetic_batch() {
     golden_batch("golden/synthetic.safetensors", Kernels::Auto);
 }
 
-/// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
+/// The same through the device-neutral path (plain candle ops), forced on the CPU.
 #[test]
 #[cfg_attr(
     not(jam_fixtures),
@@ -310,7 +310,7 @@ fn golden_synthetic_single() {
     golden_single("golden/synthetic.safetensors", Kernels::Auto);
 }
 
-/// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
+/// The same through the device-neutral path (plain candle ops), forced on the CPU.
 #[test]
 #[cfg_attr(
     not(jam_fixtures),
@@ -329,7 +329,7 @@ fn golden_womd_batch() {
     golden_batch("golden/womd_ee519cf571686d19.safetensors", Kernels::Auto);
 }
 
-/// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
+/// The same through the device-neutral path (plain candle ops), forced on the CPU.
 #[test]
 #[cfg_attr(
     not(jam_fixtures),
@@ -351,7 +351,7 @@ fn golden_womd_single() {
     golden_single("golden/womd_ee519cf571686d19.safetensors", Kernels::Auto);
 }
 
-/// The same through the device-neutral path (plain candle ops, as on CUDA or Metal).
+/// The same through the device-neutral path (plain candle ops), forced on the CPU.
 #[test]
 #[cfg_attr(
     not(jam_fixtures),
@@ -361,5 +361,55 @@ fn golden_womd_single_candle_only() {
     golden_single(
         "golden/womd_ee519cf571686d19.safetensors",
         Kernels::CandleOnly,
+    );
+}
+
+/// The same with every op on its fast CPU kernel (`Kernels::Required`: a kernel that does not
+/// run is an error), at the same tolerances.
+#[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
+fn golden_synthetic_batch_required() {
+    golden_batch("golden/synthetic.safetensors", Kernels::Required);
+}
+
+/// The same with every op on its fast CPU kernel (`Kernels::Required`: a kernel that does not
+/// run is an error), at the same tolerances.
+#[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
+fn golden_synthetic_single_required() {
+    golden_single("golden/synthetic.safetensors", Kernels::Required);
+}
+
+/// The same with every op on its fast CPU kernel (`Kernels::Required`: a kernel that does not
+/// run is an error), at the same tolerances.
+#[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
+fn golden_womd_batch_required() {
+    golden_batch(
+        "golden/womd_ee519cf571686d19.safetensors",
+        Kernels::Required,
+    );
+}
+
+/// The same with every op on its fast CPU kernel (`Kernels::Required`: a kernel that does not
+/// run is an error), at the same tolerances.
+#[test]
+#[cfg_attr(
+    not(jam_fixtures),
+    ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
+)]
+fn golden_womd_single_required() {
+    golden_single(
+        "golden/womd_ee519cf571686d19.safetensors",
+        Kernels::Required,
     );
 }

@@ -117,10 +117,23 @@ fn golden_shipped_single() {
     single(Kernels::Auto);
 }
 
-/// The device-neutral path (plain candle ops, as on CUDA or Metal), forced on the CPU.
+/// The device-neutral path (plain candle ops), forced on the CPU.
 #[test]
 fn golden_shipped_batch_candle_only() {
     batch(Kernels::CandleOnly);
+}
+
+/// Every op on its fast CPU kernel (`Kernels::Required`: a kernel that does not run is an
+/// error), at the same tolerances.
+#[test]
+fn golden_shipped_batch_required() {
+    batch(Kernels::Required);
+}
+
+/// Each row alone, every op on its fast CPU kernel.
+#[test]
+fn golden_shipped_single_required() {
+    single(Kernels::Required);
 }
 
 /// Each row alone through the device-neutral path.

@@ -91,6 +91,7 @@ fn to_scene_frame(gmm: &Tensor, state: &Tensor, kernels: Kernels) -> Result<Tens
     {
         return Ok(out);
     }
+    kernels.declined("scene_frame")?;
     let n = state.dim(0)?;
     let yaw = state.narrow(1, 2, 1)?.reshape((n, 1, 1, 1))?;
     let xy0 = state.narrow(1, 0, 2)?.reshape((n, 1, 1, 2))?;
@@ -221,6 +222,7 @@ pub fn gmm_state_process(gmm: &Tensor, current: &Tensor, kernels: Kernels) -> Re
     {
         return Ok(out);
     }
+    kernels.declined("proposal_states")?;
     let (b, n, m, t, _) = gmm.dims5()?;
     let xy = gmm.narrow(D::Minus1, 0, 2)?;
     let start = current
@@ -286,7 +288,13 @@ impl GmmFutureEncoder {
             true => super::kernels::future_frame(traj, current)?,
             false => None,
         };
-        let rot = fast.map_or_else(|| future_frame_generic(traj, current), Ok)?;
+        let rot = match fast {
+            Some(rot) => rot,
+            None => {
+                self.kernels.declined("future_frame")?;
+                future_frame_generic(traj, current)?
+            }
+        };
         let traj_feature = self.mlp.forward_max(&rot)?; // [B, N, M, 256]
         let pose = current.narrow(D::Minus1, 0, 3)?;
         let h = pose.narrow(D::Minus1, 2, 1)?;
@@ -636,14 +644,14 @@ mod tests {
         let (b, n, m, t) = (2, 2, 5, 9);
         let gmm = proposals(&[b, n, m, t, 4], 0.3)?;
         let current = proposals(&[b, n, 9], 1.7)?;
-        let fast = gmm_state_process(&gmm, &current, Kernels::Auto)?;
+        let fast = gmm_state_process(&gmm, &current, Kernels::Required)?;
         let slow = gmm_state_process(&gmm, &current, Kernels::CandleOnly)?;
         assert_eq!(fast.dims(), slow.dims());
         assert_eq!(bits(&fast), bits(&slow), "gmm_state_process");
 
         let state = current.reshape((b * n, 9))?;
         let local = gmm.reshape((b * n, m, t, 4))?;
-        let fast = to_scene_frame(&local, &state, Kernels::Auto)?;
+        let fast = to_scene_frame(&local, &state, Kernels::Required)?;
         let slow = to_scene_frame(&local, &state, Kernels::CandleOnly)?;
         assert_eq!(bits(&fast), bits(&slow), "to_scene_frame");
 

@@ -252,6 +252,7 @@ fn segment_tokens(
             ));
         }
     }
+    kernels.declined("segment_max")?;
     let (tokens, mask) = segment_map(
         &map.unsqueeze(0)?,
         &raw.broadcast_add(cur_pos)?.unsqueeze(0)?,
@@ -554,7 +555,7 @@ mod tests {
         let raw = Tensor::from_vec(raw, (e, p, d), &dev)?;
         let cur: Vec<f32> = (0..e * d).map(|i| (i as f32 * 1.3).cos()).collect();
         let cur = Tensor::from_vec(cur, (e, 1, d), &dev)?;
-        let (fast, fast_mask) = segment_tokens(&map, &raw, &cur, Kernels::Auto)?;
+        let (fast, fast_mask) = segment_tokens(&map, &raw, &cur, Kernels::Required)?;
         let (slow, slow_mask) = segment_tokens(&map, &raw, &cur, Kernels::CandleOnly)?;
         let bits = |t: &Tensor| -> Result<Vec<u32>> {
             Ok(t.flatten_all()?

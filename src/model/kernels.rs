@@ -32,12 +32,28 @@ pub enum Kernels {
     /// would take. Slower on the CPU; it exists so that path can be checked against the
     /// reference on the CPU (the crate enables no GPU backend of candle).
     CandleOnly,
+    /// The fast CPU kernels everywhere, or an error: an op whose kernel does not apply (another
+    /// device or dtype, or a kernel that declines) fails instead of taking candle's path. For
+    /// checking that a run is entirely on the fast path (the golden tests run in this mode too).
+    Required,
 }
 
 impl Kernels {
     /// Whether the fast CPU kernels may be tried.
     pub(crate) fn fast(self) -> bool {
-        self == Kernels::Auto
+        matches!(self, Kernels::Auto | Kernels::Required)
+    }
+
+    /// Called where `op`'s fast kernel did not run and the generic path would: an error under
+    /// [`Kernels::Required`], nothing otherwise.
+    pub(crate) fn declined(self, op: &str) -> Result<()> {
+        match self {
+            Kernels::Required => Err(crate::Error::Invalid(format!(
+                "Kernels::Required: the fast `{op}` kernel does not apply here (device, dtype or \
+                 shape); use Kernels::Auto to fall back to candle's ops"
+            ))),
+            Kernels::Auto | Kernels::CandleOnly => Ok(()),
+        }
     }
 }
 
@@ -812,6 +828,7 @@ pub(crate) fn max_over(x: &Tensor, dim: usize, kernels: Kernels) -> Result<Tenso
             return Ok(out);
         }
     }
+    kernels.declined("max_over")?;
     Ok(x.max(dim)?)
 }
 
@@ -1260,7 +1277,7 @@ mod max_over_tests {
         let dev = candle_core::Device::Cpu;
         let x = Tensor::randn(0f32, 1.0, (3, 5, 7, 64), &dev)?;
         for dim in 0..4 {
-            let fast = max_over(&x, dim, Kernels::Auto)?;
+            let fast = max_over(&x, dim, Kernels::Required)?;
             let reference = max_over(&x, dim, Kernels::CandleOnly)?;
             assert_eq!(fast.dims(), reference.dims());
             let (a, b) = (
@@ -1275,7 +1292,7 @@ mod max_over_tests {
         let mut v = x.flatten_all()?.to_vec1::<f32>()?;
         v[64 + 3] = f32::NAN; // element (0, 0, 1, 3)
         let x = Tensor::from_vec(v, (3, 5, 7, 64), &dev)?;
-        let out = max_over(&x, 2, Kernels::Auto)?.to_vec3::<f32>()?;
+        let out = max_over(&x, 2, Kernels::Required)?.to_vec3::<f32>()?;
         assert!(out[0][0][3].is_nan());
         assert!(out[0][0][4].is_finite());
         Ok(())

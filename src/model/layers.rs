@@ -62,6 +62,7 @@ impl Linear {
         {
             return Ok(y);
         }
+        self.kernels.declined("linear")?;
         let y = self.forward_generic(&x)?;
         match act {
             Some(act) => act.apply(&y),
@@ -162,6 +163,7 @@ impl Mlp {
                 return Ok(y);
             }
         }
+        kernels.declined("mlp_max")?;
         super::kernels::max_over(&self.forward(x)?, x.rank() - 2, kernels)
     }
 
@@ -243,6 +245,7 @@ impl LayerNorm {
         {
             return Ok(y);
         }
+        self.kernels.declined("layer_norm")?;
         match residual {
             Some(r) => self.forward_generic(&(x + r)?),
             None => self.forward_generic(&x),
@@ -319,6 +322,7 @@ impl LstmLayer {
         {
             return Ok(out);
         }
+        self.input.kernels.declined("lstm_layer")?;
         let gates = self.input.forward(seq)?; // [N, T, 4H], both biases in
         self.forward_generic(&gates)
     }
@@ -432,6 +436,7 @@ impl MultiheadAttention {
         {
             return self.out_proj.forward(&out);
         }
+        self.kernels.declined("attention")?;
         self.out_proj.forward(&Self::attend_generic(q, k, v, bias)?)
     }
 
@@ -611,7 +616,8 @@ mod tests {
                 .collect();
             tensors.insert(name.to_string(), Tensor::from_vec(values, shape, &dev)?);
         }
-        let w = Weights::from_tensors(tensors, DType::F32, &dev)?;
+        // `Required`: the fast side must be the kernel (a declined kernel is an error).
+        let w = Weights::from_tensors(tensors, DType::F32, &dev)?.with_kernels(Kernels::Required);
         let lstm = Lstm::new(&w, inp, hs, 1)?;
         let x: Vec<f32> = (0..n * t * inp)
             .map(|j| (j as f32 * 0.11).cos() * 2.0)
@@ -657,7 +663,7 @@ mod tests {
         x[3 * steps * inp + 17] = f32::NAN; // group 3, step 1
         let x = Tensor::from_vec(x, (1, groups, steps, inp), &dev)?;
         let layers = [(0, inp, hidden), (2, hidden, out)];
-        for kernels in [Kernels::Auto, Kernels::CandleOnly] {
+        for kernels in [Kernels::Required, Kernels::CandleOnly] {
             let w = Weights::from_tensors(tensors.clone(), DType::F32, &dev)?.with_kernels(kernels);
             let mlp = Mlp::new(&w, &layers, Activation::Relu)?;
             let fused = mlp.forward_max(&x)?;
@@ -697,7 +703,7 @@ mod tests {
                 &Weights::from_tensors(tensors.clone(), DType::F32, &dev)?.with_kernels(kernels),
             )
         };
-        let fast = norm(Kernels::Auto)?.forward_residual(&x, &r)?;
+        let fast = norm(Kernels::Required)?.forward_residual(&x, &r)?;
         let slow = norm(Kernels::CandleOnly)?.forward(&(&x + &r)?)?;
         let diff = (fast - slow)?.abs()?.max_all()?.to_scalar::<f32>()?;
         assert!(diff < 2e-6, "residual LayerNorm differs by {diff}");
@@ -757,6 +763,34 @@ mod tests {
             let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
             assert!(diff < 1e-6, "kernel misread a batch broadcast: {diff}");
         }
+        Ok(())
+    }
+
+    /// `Kernels::Required` turns a kernel that does not apply (here: f16, which the CPU
+    /// kernels do not serve) into an error naming the op; `Auto` falls back to candle's ops.
+    #[test]
+    fn required_kernels_fail_where_they_do_not_apply() -> Result<()> {
+        let dev = Device::Cpu;
+        let weight = Tensor::from_vec(values(4 * 3, 1.0), (4, 3), &dev)?.to_dtype(DType::F16)?;
+        let bias = Tensor::from_vec(values(4, 2.0), 4, &dev)?.to_dtype(DType::F16)?;
+        let x = Tensor::from_vec(values(2 * 3, 3.0), (2, 3), &dev)?.to_dtype(DType::F16)?;
+        let required = Linear::from_parts(&weight, &bias, Kernels::Required)?;
+        let e = required.forward(&x).err().map(|e| e.to_string());
+        let e = e.unwrap_or_default();
+        assert!(
+            e.contains("Kernels::Required") && e.contains("`linear`"),
+            "{e}"
+        );
+        let auto = Linear::from_parts(&weight, &bias, Kernels::Auto)?;
+        assert_eq!(auto.forward(&x)?.dims(), &[2, 4]);
+        // f32 on the CPU: the kernel runs, so `Required` succeeds.
+        let (weight, bias, x) = (
+            weight.to_dtype(DType::F32)?,
+            bias.to_dtype(DType::F32)?,
+            x.to_dtype(DType::F32)?,
+        );
+        let required = Linear::from_parts(&weight, &bias, Kernels::Required)?;
+        assert_eq!(required.forward(&x)?.dims(), &[2, 4]);
         Ok(())
     }
 }
