@@ -334,16 +334,28 @@ pub fn full_history_pairs(scenario: &ScenarioInput) -> Vec<[usize; 2]> {
         })
         .collect();
     let now = |i: usize| scenario.tracks[i].states[current];
-    let mut pairs: Vec<[usize; 2]> = Vec::new();
-    for &a in &full {
-        let nearest = full.iter().copied().filter(|&b| b != a).min_by(|&b, &c| {
-            let d = |j: usize| (now(j).x - now(a).x).hypot(now(j).y - now(a).y);
-            d(b).total_cmp(&d(c))
-        });
-        if let Some(b) = nearest
-            && !pairs.contains(&[b, a])
+    let agents: Vec<(usize, [f64; 2])> = full.iter().map(|&i| (i, [now(i).x, now(i).y])).collect();
+    nearest_pairs(&agents)
+        .into_iter()
+        .map(|(a, b)| [a, b])
+        .collect()
+}
+
+/// The rule of [`full_history_pairs`] on `agents` (key, position now), in their order: each
+/// with its nearest other (the first at equal distance), a pair already taken the other way
+/// round not repeated.
+pub fn nearest_pairs<K: Copy + PartialEq>(agents: &[(K, [f64; 2])]) -> Vec<(K, K)> {
+    let mut pairs: Vec<(K, K)> = Vec::new();
+    for &(a, pa) in agents {
+        let d = |p: [f64; 2]| (p[0] - pa[0]).hypot(p[1] - pa[1]);
+        let nearest = agents
+            .iter()
+            .filter(|b| b.0 != a)
+            .min_by(|b, c| d(b.1).total_cmp(&d(c.1)));
+        if let Some(&(b, _)) = nearest
+            && !pairs.contains(&(b, a))
         {
-            pairs.push([a, b]);
+            pairs.push((a, b));
         }
     }
     pairs

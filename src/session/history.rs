@@ -58,7 +58,11 @@ impl AgentHistory {
 
     /// Observed steps in the window ending at `current`.
     pub fn observed_steps(&self, current: i64) -> usize {
-        self.window(current).iter().filter(|s| s.valid).count()
+        let first = current - (HISTORY as i64 - 1);
+        self.slots
+            .iter()
+            .filter(|(s, _)| (first..=current).contains(s))
+            .count()
     }
 }
 

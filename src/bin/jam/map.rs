@@ -36,6 +36,33 @@ pub fn load(path: &Path, origin: Option<GeoOrigin>) -> Result<Lanelet2Map> {
     Ok(map)
 }
 
+/// The scenario of the Lanelet2 map `path` with the INTERACTION `tracks` at `at_ms` (named
+/// `<map stem>_<t>ms`) and its pairs ([`jam::map::interaction::full_history_pairs`]); an error
+/// when no two agents have the 11 steps of history.
+pub fn lanelet2_scenario_at(
+    path: &Path,
+    origin: Option<GeoOrigin>,
+    tracks: &[std::path::PathBuf],
+    at_ms: i64,
+) -> Result<(jam::scene::ScenarioInput, Vec<[usize; 2]>)> {
+    use jam::map::interaction;
+    let l2 = load(path, origin)?;
+    let frames = interaction::read_tracks(tracks)?;
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "map".into());
+    let id = format!("{stem}_{at_ms}ms");
+    let scenario = interaction::scenario_at(&l2.map, &frames, at_ms as f64 / 1000.0, &id)?;
+    let pairs = interaction::full_history_pairs(&scenario);
+    if pairs.is_empty() {
+        return Err(jam::Error::Invalid(format!(
+            "at {at_ms} ms no two agents have 11 steps of history (100 ms apart) in the tracks"
+        )));
+    }
+    Ok((scenario, pairs))
+}
+
 fn lane_type_name(t: i32) -> &'static str {
     match t {
         lane_type::FREEWAY => "freeway",

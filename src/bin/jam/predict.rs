@@ -85,23 +85,11 @@ fn lanelet2_scenes(
     map: &std::path::Path,
     file: &mut PredictionFile,
 ) -> Result<Vec<(String, Scene)>> {
-    use jam::map::interaction;
     use jam::scene::{AgentPair, SceneBuilder};
-    let l2 = crate::map::load(map, args.origin)?;
-    let frames = interaction::read_tracks(&args.tracks)?;
     let at_ms = args.at_ms.unwrap_or_default();
-    let stem = map
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "map".into());
-    let id = format!("{stem}_{at_ms}ms");
-    let scenario = interaction::scenario_at(&l2.map, &frames, at_ms as f64 / 1000.0, &id)?;
-    let pairs = interaction::full_history_pairs(&scenario);
-    if pairs.is_empty() {
-        return Err(Error::Invalid(format!(
-            "at {at_ms} ms no two agents have 11 steps of history (100 ms apart) in the tracks"
-        )));
-    }
+    let (scenario, pairs) =
+        crate::map::lanelet2_scenario_at(map, args.origin, &args.tracks, at_ms)?;
+    let id = scenario.scenario_id.clone();
     let builder = SceneBuilder::new(&scenario)?;
     let mut scenes = Vec::new();
     for [a, b] in pairs {

@@ -216,25 +216,8 @@ impl Painter {
         tracks: &[PathBuf],
         at_ms: i64,
     ) {
-        use jam::map::interaction;
         use jam::scene::AgentPair;
-        let result = (|| {
-            let l2 = crate::map::load(path, origin)?;
-            let frames = interaction::read_tracks(tracks)?;
-            let stem = path
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| "map".into());
-            let id = format!("{stem}_{at_ms}ms");
-            let scenario = interaction::scenario_at(&l2.map, &frames, at_ms as f64 / 1000.0, &id)?;
-            let pairs = interaction::full_history_pairs(&scenario);
-            if pairs.is_empty() {
-                return Err(Error::Invalid(format!(
-                    "at {at_ms} ms no two agents have 11 steps of history in the tracks"
-                )));
-            }
-            Ok((scenario, pairs))
-        })();
+        let result = crate::map::lanelet2_scenario_at(path, origin, tracks, at_ms);
         let (scenario, pairs) = match result {
             Ok(r) => r,
             Err(e) => return self.fail(Some(&path.display().to_string()), &e),

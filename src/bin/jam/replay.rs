@@ -134,29 +134,15 @@ fn scenario_pairs(input: &ScenarioInput, mode: PairMode) -> Result<Vec<(i64, i64
 }
 
 /// The pairs of [`PairRule::FullHistory`] now: agents observed at all 11 steps, in the
-/// session's order, each with its nearest such agent, a pair taken the other way round not
-/// repeated.
+/// session's order, by [`jam::map::interaction::nearest_pairs`].
 fn full_history_pairs(session: &Session) -> Vec<(i64, i64)> {
-    let full: Vec<(i64, f64, f64)> = session
+    let full: Vec<(i64, [f64; 2])> = session
         .agents()
         .into_iter()
         .filter(|(id, _, s)| s.valid && session.observed_steps(*id) == Some(11))
-        .map(|(id, _, s)| (id, s.x, s.y))
+        .map(|(id, _, s)| (id, [s.x, s.y]))
         .collect();
-    let mut pairs: Vec<(i64, i64)> = Vec::new();
-    for &(a, ax, ay) in &full {
-        let nearest = full.iter().filter(|b| b.0 != a).min_by(|b, c| {
-            (b.1 - ax)
-                .hypot(b.2 - ay)
-                .total_cmp(&(c.1 - ax).hypot(c.2 - ay))
-        });
-        if let Some(&(b, _, _)) = nearest
-            && !pairs.contains(&(b, a))
-        {
-            pairs.push((a, b));
-        }
-    }
-    pairs
+    jam::map::interaction::nearest_pairs(&full)
 }
 
 /// The sources of the run: every scenario of the WOMD files, or the Lanelet2 map with its
