@@ -3,7 +3,6 @@
 use super::input::{ScenarioInput, TrackState};
 use crate::error::{Error, Result};
 use crate::limits::{MAX_SCENARIO_PAIRS, check};
-use crate::scene::HISTORY;
 use serde::{Deserialize, Serialize};
 
 /// Which of the reference's two pair selections to reproduce.
@@ -56,19 +55,6 @@ fn distance(a: &TrackState, b: &TrackState) -> f64 {
 /// Stable sort by distance (Python's `sorted(key=...)`).
 fn sort_by_distance(candidates: &mut [(usize, f64)]) {
     candidates.sort_by(|a, b| a.1.total_cmp(&b.1));
-}
-
-/// Checks that the scenario has the reference's fixed 11-step history (current step 10).
-pub(crate) fn check_current_time(input: &ScenarioInput) -> Result<()> {
-    if input.current_time_index != HISTORY - 1 {
-        return Err(Error::Invalid(format!(
-            "scenario {}: current_time_index is {}, the reference preprocessing needs {}",
-            input.scenario_id,
-            input.current_time_index,
-            HISTORY - 1
-        )));
-    }
-    Ok(())
 }
 
 /// The pairs of a scenario, in the reference's order.

@@ -10,14 +10,28 @@ use crate::limits::{
     MAX_MAP_POINTS, MAX_OBJECTS_OF_INTEREST, MAX_POLYLINE_POINTS, MAX_SCENARIO_STATES,
     MAX_SIGNALS_PER_STEP, MAX_TRACK_STATES, MAX_TRACKS, MAX_TRACKS_TO_PREDICT, check,
 };
+use crate::scene::HISTORY;
 use std::collections::HashMap;
 
 /// The checks every entry point of the builder runs first: the current step (10), the limits,
 /// and unique track ids.
 pub(crate) fn check_scenario(input: &ScenarioInput) -> Result<()> {
-    super::pairs::check_current_time(input)?;
+    check_current_time(input)?;
     check_limits(input)?;
     check_unique_track_ids(input)
+}
+
+/// Checks that the scenario has the reference's fixed 11-step history (current step 10).
+fn check_current_time(input: &ScenarioInput) -> Result<()> {
+    if input.current_time_index != HISTORY - 1 {
+        return Err(Error::Invalid(format!(
+            "scenario {}: current_time_index is {}, the reference preprocessing needs {}",
+            input.scenario_id,
+            input.current_time_index,
+            HISTORY - 1
+        )));
+    }
+    Ok(())
 }
 
 fn len(n: usize) -> u64 {
