@@ -60,6 +60,18 @@ pub enum Error {
     /// A file could not be parsed (weights, npz, JSON, TFRecord, ...).
     #[error("{path}: {message}")]
     Format { path: PathBuf, message: String },
+    /// [`crate::Kernels::Required`] was asked for, and an op's fast CPU kernel does not apply to
+    /// its inputs (another device, dtype or layout).
+    #[error(
+        "Kernels::Required: the fast `{op}` kernel does not apply here ({reason}); \
+         Kernels::Auto would take candle's ops"
+    )]
+    KernelUnavailable {
+        /// The op.
+        op: &'static str,
+        /// Why its kernel does not apply.
+        reason: &'static str,
+    },
     /// The network produced a NaN or infinite value (never returned to the caller as data).
     #[error("the network produced a non-finite value in `{0}`")]
     NonFiniteOutput(String),
@@ -122,7 +134,7 @@ pub type Result<T, E = Error> = std::result::Result<T, E>;
 /// | `Weights` | `MissingWeight`, `WeightShape`, `Config` | `JAM_ERROR_WEIGHTS` | `WeightsError` |
 /// | `Limit` | `Limit` | `JAM_ERROR_LIMIT` | `LimitError` |
 /// | `Io` | `Io` | `JAM_ERROR_IO` | `FileError` |
-/// | `Inference` | `NonFiniteOutput`, `Candle` | `JAM_ERROR_INFERENCE` | `PredictionError` |
+/// | `Inference` | `NonFiniteOutput`, `KernelUnavailable`, `Candle` | `JAM_ERROR_INFERENCE` | `PredictionError` |
 /// | `Internal` | `Internal`, `Render` | `JAM_ERROR_INTERNAL` | `InternalError` |
 #[non_exhaustive]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -189,7 +201,9 @@ impl Error {
             }
             Error::Format { .. } | Error::Json(_) => ErrorKind::Format,
             Error::Io { .. } => ErrorKind::Io,
-            Error::NonFiniteOutput(_) | Error::Candle(_) => ErrorKind::Inference,
+            Error::NonFiniteOutput(_) | Error::KernelUnavailable { .. } | Error::Candle(_) => {
+                ErrorKind::Inference
+            }
             Error::Render(_) | Error::Internal(_) => ErrorKind::Internal,
         }
     }

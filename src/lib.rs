@@ -27,6 +27,7 @@
 //! `jam` binary) and `render` (`jam::render`) features. Every error is an [`Error`] with an
 //! [`ErrorKind`].
 
+pub mod batch;
 pub mod error;
 pub mod eval;
 mod formats;

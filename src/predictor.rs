@@ -233,7 +233,7 @@ impl Predictor {
 
     /// Predicts several scenes as one batch (in order).
     pub fn predict_batch(&self, scenes: &[Scene]) -> Result<Vec<JointModes>> {
-        let raw = self.model.forward_scenes(scenes, &self.device)?;
+        let raw = crate::batch::forward_scenes(&self.model, scenes, &self.device)?;
         Ok(scenes
             .iter()
             .zip(raw)

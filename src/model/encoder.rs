@@ -3,11 +3,11 @@
 //! scene transformer (`agent2map_attn`) per target agent — here both target agents at once.
 
 use super::geometry::{inverse_rotate, sine_embed};
-use super::kernels::{Kernels, max_over};
 use super::layers::{
     Activation, D_MODEL, Embedding, Linear, Lstm, Mlp, SelfTransformer, TransformerEncoderLayer,
     key_padding_bias,
 };
+use super::ops::{self, Kernels};
 use super::weights::Weights;
 use crate::error::Result;
 use candle_core::{D, DType, IndexOp, Tensor};
@@ -201,64 +201,35 @@ impl CrosswalkEncoder {
     }
 }
 
-/// `Encoder.segment_map`: zero the features of padding points (x exactly 0), max-pool each
-/// run of 10 points; a segment is padding when all its points are.
-/// `map` `[N, E, P, F]`, `features` `[N, E, P, 256]` → (`[N, E·P/10, 256]`, mask `[N, E·P/10]`).
-pub fn segment_map(map: &Tensor, features: &Tensor, kernels: Kernels) -> Result<(Tensor, Tensor)> {
-    let (n, e, p, _) = map.dims4()?;
-    let d = features.dim(D::Minus1)?;
-    let padding = map.narrow(D::Minus1, 0, 1)?.eq(0.0f32)?; // [N, E, P, 1] u8
-    let valid = padding.eq(0u8)?.to_dtype(features.dtype())?;
-    let zeroed = features.broadcast_mul(&valid)?;
-    let pooled = max_over(
-        &zeroed.reshape((n, e * p / SEGMENT, SEGMENT, d))?,
-        2,
-        kernels,
-    )?;
-    let mask = padding
-        .reshape((n, e * p / SEGMENT, SEGMENT))?
-        .min(D::Minus1)?
-        .to_dtype(DType::F32)?;
-    Ok((pooled, mask))
-}
-
-/// One target agent's map elements as segment tokens: `segment_map` of `map` `[E, P, F]` and
-/// the features `raw + cur_pos` (`raw` `[E, P, 256]`, `cur_pos` `[E, 1, 256]`). With the fast
-/// kernels the add, the padding mask and the max-pool are one pass. Returns (tokens
-/// `[E·P/10, 256]`, mask `[E·P/10]`).
+/// `Encoder.segment_map` of one target agent's map elements: the features `raw + cur_pos`
+/// (`raw` `[E, P, 256]`, `cur_pos` `[E, 1, 256]`) zeroed at padding points (x exactly 0 in
+/// `map` `[E, P, F]`) and max-pooled over each run of 10 points ([`ops::segment_max`]); a
+/// segment is padding when all its points are. Returns (tokens `[E·P/10, 256]`, mask
+/// `[E·P/10]`).
 fn segment_tokens(
     map: &Tensor,
     raw: &Tensor,
     cur_pos: &Tensor,
     kernels: Kernels,
 ) -> Result<(Tensor, Tensor)> {
-    if kernels.fast() {
-        let (e, p, _) = map.dims3()?;
-        let x = map.narrow(D::Minus1, 0, 1)?.flatten_all()?;
-        let valid: Vec<bool> = x
-            .to_dtype(DType::F32)?
-            .to_vec1::<f32>()?
-            .iter()
-            .map(|&x| x != 0.0)
-            .collect();
-        if let Some(tokens) = super::kernels::segment_max(&valid, raw, cur_pos, SEGMENT)? {
-            let mask: Vec<f32> = valid
-                .chunks_exact(SEGMENT)
-                .map(|s| if s.iter().any(|&v| v) { 0.0 } else { 1.0 })
-                .collect();
-            return Ok((
-                tokens,
-                Tensor::from_vec(mask, e * p / SEGMENT, map.device())?,
-            ));
-        }
-    }
-    kernels.declined("segment_max")?;
-    let (tokens, mask) = segment_map(
-        &map.unsqueeze(0)?,
-        &raw.broadcast_add(cur_pos)?.unsqueeze(0)?,
-        kernels,
-    )?;
-    Ok((tokens.squeeze(0)?, mask.squeeze(0)?))
+    let (e, p, _) = map.dims3()?;
+    let valid: Vec<bool> = map
+        .narrow(D::Minus1, 0, 1)?
+        .flatten_all()?
+        .to_dtype(DType::F32)?
+        .to_vec1::<f32>()?
+        .iter()
+        .map(|&x| x != 0.0)
+        .collect();
+    let tokens = ops::segment_max(&valid, raw, cur_pos, SEGMENT, kernels)?;
+    let mask: Vec<f32> = valid
+        .chunks_exact(SEGMENT)
+        .map(|s| if s.iter().any(|&v| v) { 0.0 } else { 1.0 })
+        .collect();
+    Ok((
+        tokens,
+        Tensor::from_vec(mask, e * p / SEGMENT, map.device())?,
+    ))
 }
 
 /// What the encoder hands to the decoder.
@@ -381,7 +352,7 @@ impl Encoder {
     ) -> Result<(Tensor, Tensor, Vec<Tensor>)> {
         let input = Tensor::cat(&[agent2agent, &map.tokens], 0)?;
         let mask = Tensor::cat(&[agent_mask, &map.mask], 0)?;
-        let (mut tokens, index) = super::kernels::valid_tokens(&input, &mask)?;
+        let (mut tokens, index) = ops::valid_tokens(&input, &mask)?;
         let zeros = input.zeros_like()?;
         let scatter = |tokens: &Tensor| -> Result<Tensor> {
             Ok(zeros.index_add(&index, &tokens.squeeze(0)?, 0)?)
@@ -439,7 +410,7 @@ impl Encoder {
             ))
         };
         let maps_part = || {
-            super::kernels::per_sequence(b * n, device, |i| {
+            ops::per_sequence(b * n, device, |i| {
                 self.encode_map(
                     &lanes.get(i / n)?.get(i % n)?,
                     &crosswalks.get(i / n)?.get(i % n)?,
@@ -456,7 +427,7 @@ impl Encoder {
         let maps = maps?;
 
         // The scene transformer, each (row, target agent) on its own.
-        let fused = super::kernels::per_sequence(b * n, device, |i| {
+        let fused = ops::per_sequence(b * n, device, |i| {
             self.fuse(
                 &agent2agent.get(i / n)?,
                 &agent_mask.get(i / n)?,

@@ -31,7 +31,7 @@ pub fn sine_embed(pos: &Tensor) -> Result<Tensor> {
     let mut out = vec![0f32; data.len() / 4 * 4 * HALF];
     // Each vector's embedding is its own: large batches split over the threads.
     const PER_TASK: usize = 256;
-    if super::kernels::threads() > 1 && data.len() >= 4 * 4 * PER_TASK {
+    if super::ops::threads() > 1 && data.len() >= 4 * 4 * PER_TASK {
         use rayon::prelude::*;
         out.par_chunks_mut(4 * HALF * PER_TASK)
             .zip(data.par_chunks(4 * PER_TASK))

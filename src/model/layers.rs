@@ -2,10 +2,12 @@
 //! Embedding, LayerNorm, a two-layer LSTM, MultiheadAttention, and the reference's
 //! `SelfTransformer` / `CrossTransformer` / `nn.TransformerEncoderLayer` blocks.
 
-use super::kernels::Kernels;
+pub use super::ops::Activation;
+
+use super::ops::{self, Kernels};
 use super::weights::Weights;
 use crate::error::{Error, Result};
-use candle_core::{D, IndexOp, Tensor};
+use candle_core::{D, Tensor};
 
 /// Model width of every attention block.
 pub const D_MODEL: usize = 256;
@@ -21,7 +23,6 @@ const LN_EPS: f64 = 1e-5;
 pub struct Linear {
     weight_t: Tensor,
     bias: Tensor,
-    out: usize,
     kernels: Kernels,
 }
 
@@ -33,18 +34,15 @@ impl Linear {
         Ok(Linear {
             weight_t,
             bias,
-            out,
             kernels: w.kernels(),
         })
     }
 
     /// From an explicit weight `[out, in]` and bias `[out]` (slices of a packed projection).
     pub fn from_parts(weight: &Tensor, bias: &Tensor, kernels: Kernels) -> Result<Self> {
-        let out = weight.dim(0)?;
         Ok(Linear {
             weight_t: weight.t()?.contiguous()?,
-            bias: bias.clone(),
-            out,
+            bias: bias.contiguous()?,
             kernels,
         })
     }
@@ -56,52 +54,7 @@ impl Linear {
 
     /// `act(x @ weightᵀ + bias)`: one fused GEMM on the CPU.
     pub fn forward_act(&self, x: &Tensor, act: Option<Activation>) -> Result<Tensor> {
-        let x = x.contiguous()?;
-        if self.kernels.fast()
-            && let Some(y) = super::kernels::linear(&x, &self.weight_t, &self.bias, act)?
-        {
-            return Ok(y);
-        }
-        self.kernels.declined("linear")?;
-        let y = self.forward_generic(&x)?;
-        match act {
-            Some(act) => act.apply(&y),
-            None => Ok(y),
-        }
-    }
-
-    fn forward_generic(&self, x: &Tensor) -> Result<Tensor> {
-        let dims = x.dims();
-        let inp = dims[dims.len() - 1];
-        let rows = x.elem_count() / inp.max(1);
-        let y = x
-            .reshape((rows, inp))?
-            .matmul(&self.weight_t)?
-            .broadcast_add(&self.bias)?;
-        let mut out_dims = dims.to_vec();
-        *out_dims.last_mut().unwrap_or(&mut 0) = self.out;
-        Ok(y.reshape(out_dims)?)
-    }
-}
-
-/// The activation between the layers of an [`Mlp`].
-#[derive(Clone, Copy, Debug)]
-pub enum Activation {
-    /// `nn.ReLU`
-    Relu,
-    /// `nn.ELU` (alpha 1)
-    Elu,
-    /// `nn.GELU` / `F.gelu`: the exact (erf) form.
-    Gelu,
-}
-
-impl Activation {
-    fn apply(self, x: &Tensor) -> Result<Tensor> {
-        Ok(match self {
-            Activation::Relu => x.relu()?,
-            Activation::Elu => x.elu(1.0)?,
-            Activation::Gelu => x.gelu_erf()?,
-        })
+        ops::linear(x, &self.weight_t, &self.bias, act, self.kernels)
     }
 }
 
@@ -132,7 +85,6 @@ impl Mlp {
                 Ok(Linear {
                     weight_t: l.weight_t.to_dtype(dtype)?,
                     bias: l.bias.to_dtype(dtype)?,
-                    out: l.out,
                     kernels: l.kernels,
                 })
             })
@@ -152,19 +104,13 @@ impl Mlp {
             .first()
             .map_or(Kernels::CandleOnly, |l| l.kernels);
         let last = self.layers.len().saturating_sub(1);
-        if kernels.fast() {
-            let layers: Vec<super::kernels::DenseLayer<'_>> = self
-                .layers
-                .iter()
-                .enumerate()
-                .map(|(i, l)| (&l.weight_t, &l.bias, (i < last).then_some(self.act)))
-                .collect();
-            if let Some(y) = super::kernels::mlp_max(x, &layers)? {
-                return Ok(y);
-            }
-        }
-        kernels.declined("mlp_max")?;
-        super::kernels::max_over(&self.forward(x)?, x.rank() - 2, kernels)
+        let layers: Vec<ops::DenseLayer<'_>> = self
+            .layers
+            .iter()
+            .enumerate()
+            .map(|(i, l)| (&l.weight_t, &l.bias, (i < last).then_some(self.act)))
+            .collect();
+        ops::mlp_max(x, &layers, kernels)
     }
 
     /// Linear, activation, Linear, ... (no activation after the last).
@@ -238,28 +184,7 @@ impl LayerNorm {
     }
 
     fn normalise(&self, x: &Tensor, residual: Option<&Tensor>) -> Result<Tensor> {
-        let x = x.contiguous()?;
-        if self.kernels.fast()
-            && let Some(y) =
-                super::kernels::layer_norm(&x, residual, &self.weight, &self.bias, LN_EPS)?
-        {
-            return Ok(y);
-        }
-        self.kernels.declined("layer_norm")?;
-        match residual {
-            Some(r) => self.forward_generic(&(x + r)?),
-            None => self.forward_generic(&x),
-        }
-    }
-
-    fn forward_generic(&self, x: &Tensor) -> Result<Tensor> {
-        let mean = x.mean_keepdim(D::Minus1)?;
-        let centred = x.broadcast_sub(&mean)?;
-        let var = centred.sqr()?.mean_keepdim(D::Minus1)?;
-        let normed = centred.broadcast_div(&(var + LN_EPS)?.sqrt()?)?;
-        Ok(normed
-            .broadcast_mul(&self.weight)?
-            .broadcast_add(&self.bias)?)
+        ops::layer_norm(x, residual, &self.weight, &self.bias, LN_EPS, self.kernels)
     }
 }
 
@@ -268,7 +193,6 @@ impl LayerNorm {
 struct LstmLayer {
     input: Linear,
     hidden_t: Tensor,
-    hidden: usize,
 }
 
 /// A multi-layer `nn.LSTM(batch_first=True)` run over all sequences of a batch at once.
@@ -291,7 +215,6 @@ impl Lstm {
                 Ok(LstmLayer {
                     input: Linear::from_parts(&w_ih, &(b_ih + b_hh)?, w.kernels())?,
                     hidden_t: w_hh.t()?.contiguous()?,
-                    hidden,
                 })
             })
             .collect::<Result<_>>()?;
@@ -313,42 +236,8 @@ impl Lstm {
 
 impl LstmLayer {
     fn forward(&self, seq: &Tensor) -> Result<Tensor> {
-        if self.input.kernels.fast()
-            && let Some(out) = super::kernels::lstm_layer(
-                seq,
-                (&self.input.weight_t, &self.input.bias),
-                &self.hidden_t,
-            )?
-        {
-            return Ok(out);
-        }
-        self.input.kernels.declined("lstm_layer")?;
-        let gates = self.input.forward(seq)?; // [N, T, 4H], both biases in
-        self.forward_generic(&gates)
-    }
-
-    /// The recurrence with candle ops, for devices and dtypes without a CPU kernel.
-    fn forward_generic(&self, gates: &Tensor) -> Result<Tensor> {
-        let (n, t, _) = gates.dims3()?;
-        let hs = self.hidden;
-        let mut h = Tensor::zeros((n, hs), gates.dtype(), gates.device())?;
-        let mut c = h.clone();
-        let mut out = Vec::with_capacity(t);
-        for step in 0..t {
-            let mut g = gates.i((.., step))?;
-            if step > 0 {
-                g = (g + h.matmul(&self.hidden_t)?)?;
-            }
-            let gate = |k: usize| g.narrow(D::Minus1, k * hs, hs);
-            let i = candle_nn::ops::sigmoid(&gate(0)?)?;
-            let f = candle_nn::ops::sigmoid(&gate(1)?)?;
-            let cand = gate(2)?.tanh()?;
-            let o = candle_nn::ops::sigmoid(&gate(3)?)?;
-            c = (f.mul(&c)? + i.mul(&cand)?)?;
-            h = o.mul(&c.tanh()?)?;
-            out.push(h.clone());
-        }
-        Ok(Tensor::stack(&out, 1)?)
+        let input = (&self.input.weight_t, &self.input.bias);
+        ops::lstm_layer(seq, input, &self.hidden_t, self.input.kernels)
     }
 }
 
@@ -423,37 +312,9 @@ impl MultiheadAttention {
         ))
     }
 
-    fn heads(x: &Tensor) -> Result<Tensor> {
-        let (b, l, _) = x.dims3()?;
-        Ok(x.reshape((b, l, HEADS, D_MODEL / HEADS))?
-            .transpose(1, 2)?
-            .contiguous()?)
-    }
-
     fn attend(&self, q: &Tensor, k: &Tensor, v: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
-        if self.kernels.fast()
-            && let Some(out) = super::kernels::attention(q, k, v, bias, HEADS)?
-        {
-            return self.out_proj.forward(&out);
-        }
-        self.kernels.declined("attention")?;
-        self.out_proj.forward(&Self::attend_generic(q, k, v, bias)?)
-    }
-
-    /// The heads' attention with candle ops, for devices and dtypes without a CPU kernel.
-    fn attend_generic(q: &Tensor, k: &Tensor, v: &Tensor, bias: Option<&Tensor>) -> Result<Tensor> {
-        let (b, lq, _) = q.dims3()?;
-        let scale = 1.0 / ((D_MODEL / HEADS) as f64).sqrt();
-        let (q, k, v) = (Self::heads(q)?, Self::heads(k)?, Self::heads(v)?);
-        let mut scores = (q.matmul(&k.t()?)? * scale)?;
-        if let Some(bias) = bias {
-            scores = scores.broadcast_add(&bias.to_dtype(scores.dtype())?)?;
-        }
-        let attn = candle_nn::ops::softmax_last_dim(&scores)?;
-        Ok(attn
-            .matmul(&v)?
-            .transpose(1, 2)?
-            .reshape((b, lq, D_MODEL))?)
+        let heads = ops::attention(q, k, v, bias, HEADS, self.kernels)?;
+        self.out_proj.forward(&heads)
     }
 
     /// Self-attention of `x` `[B, L, 256]`; `bias` from [`key_padding_bias`].
@@ -588,209 +449,5 @@ impl TransformerEncoderLayer {
             .forward_residual(x, &self.self_attn.self_attention(x, bias)?)?;
         self.norm2
             .forward_residual(&x, &ffn_forward(&self.ffn, &x)?)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use candle_core::{DType, Device};
-    use std::collections::HashMap;
-
-    /// The CPU kernel and the candle-ops recurrence are two implementations of the same
-    /// equations: they must agree (the kernel serves f32/f64 on the CPU, the other the rest).
-    #[test]
-    fn lstm_kernel_matches_the_generic_recurrence() -> Result<()> {
-        let dev = Device::Cpu;
-        let (inp, hs, n, t) = (8, 16, 12, 7);
-        let mut tensors = HashMap::new();
-        for (k, name, shape) in [
-            (1.0, "weight_ih_l0", vec![4 * hs, inp]),
-            (2.0, "weight_hh_l0", vec![4 * hs, hs]),
-            (3.0, "bias_ih_l0", vec![4 * hs]),
-            (4.0, "bias_hh_l0", vec![4 * hs]),
-        ] {
-            let len: usize = shape.iter().product();
-            let values: Vec<f32> = (0..len)
-                .map(|j| ((j as f32 * 0.37 + k).sin()) * 0.4)
-                .collect();
-            tensors.insert(name.to_string(), Tensor::from_vec(values, shape, &dev)?);
-        }
-        // `Required`: the fast side must be the kernel (a declined kernel is an error).
-        let w = Weights::from_tensors(tensors, DType::F32, &dev)?.with_kernels(Kernels::Required);
-        let lstm = Lstm::new(&w, inp, hs, 1)?;
-        let x: Vec<f32> = (0..n * t * inp)
-            .map(|j| (j as f32 * 0.11).cos() * 2.0)
-            .collect();
-        let x = Tensor::from_vec(x, (n, t, inp), &dev)?;
-        let layer = &lstm.layers[0];
-        let gates = layer.input.forward(&x)?;
-        let fast = layer.forward(&x)?;
-        let generic = layer.forward_generic(&gates)?;
-        let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
-        assert!(diff < 1e-6, "kernel and generic LSTM differ by {diff}");
-        Ok(())
-    }
-
-    fn values(len: usize, k: f32) -> Vec<f32> {
-        (0..len)
-            .map(|j| ((j as f32 * 0.37 + k).sin()) * 0.4)
-            .collect()
-    }
-
-    /// The fused MLP + max kernel against the same layers run one by one and then reduced: the
-    /// same dot products, so bit for bit, over a group count that is not a multiple of the
-    /// kernel's task size and with a NaN in one input (whatever the layers make of it, both
-    /// ways must make the same).
-    #[test]
-    fn mlp_max_matches_layer_by_layer() -> Result<()> {
-        let dev = Device::Cpu;
-        let (inp, hidden, out, steps, groups) = (10, 64, 32, 80, 7);
-        let mut tensors = HashMap::new();
-        for (k, name, shape) in [
-            (1.0, "0.weight", vec![hidden, inp]),
-            (2.0, "0.bias", vec![hidden]),
-            (3.0, "2.weight", vec![out, hidden]),
-            (4.0, "2.bias", vec![out]),
-        ] {
-            let len = shape.iter().product();
-            tensors.insert(
-                name.to_string(),
-                Tensor::from_vec(values(len, k), shape, &dev)?,
-            );
-        }
-        let mut x = values(groups * steps * inp, 5.0);
-        x[3 * steps * inp + 17] = f32::NAN; // group 3, step 1
-        let x = Tensor::from_vec(x, (1, groups, steps, inp), &dev)?;
-        let layers = [(0, inp, hidden), (2, hidden, out)];
-        for kernels in [Kernels::Required, Kernels::CandleOnly] {
-            let w = Weights::from_tensors(tensors.clone(), DType::F32, &dev)?.with_kernels(kernels);
-            let mlp = Mlp::new(&w, &layers, Activation::Relu)?;
-            let fused = mlp.forward_max(&x)?;
-            let stepwise = mlp.forward(&x)?.max(2)?;
-            assert_eq!(fused.dims(), &[1, groups, out]);
-            let (a, b) = (
-                fused.flatten_all()?.to_vec1::<f32>()?,
-                stepwise.flatten_all()?.to_vec1::<f32>()?,
-            );
-            for (i, (a, b)) in a.iter().zip(&b).enumerate() {
-                let same = a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan());
-                assert!(same, "{kernels:?} at {i}: {a} vs {b}");
-            }
-        }
-        Ok(())
-    }
-
-    /// `norm(x + residual)` in the kernel against the candle ops (f32 statistics there, f64 in
-    /// the kernel: equal within float32 rounding).
-    #[test]
-    fn layer_norm_residual_matches_the_candle_ops() -> Result<()> {
-        let dev = Device::Cpu;
-        let rows = 37;
-        let mut tensors = HashMap::new();
-        tensors.insert(
-            "weight".to_string(),
-            Tensor::from_vec(values(D_MODEL, 1.0), D_MODEL, &dev)?,
-        );
-        tensors.insert(
-            "bias".to_string(),
-            Tensor::from_vec(values(D_MODEL, 2.0), D_MODEL, &dev)?,
-        );
-        let x = Tensor::from_vec(values(rows * D_MODEL, 3.0), (rows, D_MODEL), &dev)?;
-        let r = (Tensor::from_vec(values(rows * D_MODEL, 4.0), (rows, D_MODEL), &dev)? * 3.0)?;
-        let norm = |kernels| -> Result<LayerNorm> {
-            LayerNorm::new(
-                &Weights::from_tensors(tensors.clone(), DType::F32, &dev)?.with_kernels(kernels),
-            )
-        };
-        let fast = norm(Kernels::Required)?.forward_residual(&x, &r)?;
-        let slow = norm(Kernels::CandleOnly)?.forward(&(&x + &r)?)?;
-        let diff = (fast - slow)?.abs()?.max_all()?.to_scalar::<f32>()?;
-        assert!(diff < 2e-6, "residual LayerNorm differs by {diff}");
-        Ok(())
-    }
-
-    /// The attention kernel against the candle-ops path, on column views of a packed
-    /// projection (as self-attention passes them) with a padded key.
-    #[test]
-    fn attention_kernel_matches_the_generic_attention() -> Result<()> {
-        let dev = Device::Cpu;
-        let (b, l) = (3, 9);
-        let values: Vec<f32> = (0..b * l * 3 * D_MODEL)
-            .map(|j| (j as f32 * 0.013).sin())
-            .collect();
-        let qkv = Tensor::from_vec(values, (b, l, 3 * D_MODEL), &dev)?;
-        let q = qkv.narrow(D::Minus1, 0, D_MODEL)?;
-        let k = qkv.narrow(D::Minus1, D_MODEL, D_MODEL)?;
-        let v = qkv.narrow(D::Minus1, 2 * D_MODEL, D_MODEL)?;
-        let mut mask = vec![0f32; b * l];
-        mask[l - 1] = 1.0;
-        mask[2 * l + 3] = 1.0;
-        let bias = key_padding_bias(&Tensor::from_vec(mask, (b, l), &dev)?)?;
-        for bias in [None, Some(&bias)] {
-            let fast = super::super::kernels::attention(&q, &k, &v, bias, HEADS)?;
-            let Some(fast) = fast else {
-                panic!("the kernel declined a CPU f32 attention");
-            };
-            let generic = MultiheadAttention::attend_generic(&q, &k, &v, bias)?;
-            let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
-            assert!(diff < 1e-6, "kernel and generic attention differ by {diff}");
-        }
-        // Views the kernel cannot read row by row (a batch broadcast, rows of a transpose)
-        // must be declined or computed right, never read as if they were laid out in rows.
-        let shared = qkv.narrow(0, 0, 1)?.narrow(D::Minus1, D_MODEL, D_MODEL)?;
-        let broadcast = shared.broadcast_as((b, l, D_MODEL))?;
-        let square = Tensor::from_vec(
-            (0..b * D_MODEL * D_MODEL)
-                .map(|j| (j as f32 * 0.007).cos())
-                .collect::<Vec<_>>(),
-            (b, D_MODEL, D_MODEL),
-            &dev,
-        )?;
-        let transposed = square.transpose(1, 2)?.narrow(1, 0, l)?;
-        for kv in [&broadcast, &transposed] {
-            let generic = MultiheadAttention::attend_generic(&q, kv, kv, Some(&bias))?;
-            if let Some(fast) = super::super::kernels::attention(&q, kv, kv, Some(&bias), HEADS)? {
-                let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
-                assert!(diff < 1e-6, "kernel misread a strided view: {diff}");
-            }
-        }
-        // One key per batch row, broadcast from a single row of a larger buffer.
-        let q1 = q.narrow(1, 0, 1)?;
-        let one = shared.narrow(1, 0, 1)?.broadcast_as((b, 1, D_MODEL))?;
-        let generic = MultiheadAttention::attend_generic(&q1, &one, &one, None)?;
-        if let Some(fast) = super::super::kernels::attention(&q1, &one, &one, None, HEADS)? {
-            let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
-            assert!(diff < 1e-6, "kernel misread a batch broadcast: {diff}");
-        }
-        Ok(())
-    }
-
-    /// `Kernels::Required` turns a kernel that does not apply (here: f16, which the CPU
-    /// kernels do not serve) into an error naming the op; `Auto` falls back to candle's ops.
-    #[test]
-    fn required_kernels_fail_where_they_do_not_apply() -> Result<()> {
-        let dev = Device::Cpu;
-        let weight = Tensor::from_vec(values(4 * 3, 1.0), (4, 3), &dev)?.to_dtype(DType::F16)?;
-        let bias = Tensor::from_vec(values(4, 2.0), 4, &dev)?.to_dtype(DType::F16)?;
-        let x = Tensor::from_vec(values(2 * 3, 3.0), (2, 3), &dev)?.to_dtype(DType::F16)?;
-        let required = Linear::from_parts(&weight, &bias, Kernels::Required)?;
-        let e = required.forward(&x).err().map(|e| e.to_string());
-        let e = e.unwrap_or_default();
-        assert!(
-            e.contains("Kernels::Required") && e.contains("`linear`"),
-            "{e}"
-        );
-        let auto = Linear::from_parts(&weight, &bias, Kernels::Auto)?;
-        assert_eq!(auto.forward(&x)?.dims(), &[2, 4]);
-        // f32 on the CPU: the kernel runs, so `Required` succeeds.
-        let (weight, bias, x) = (
-            weight.to_dtype(DType::F32)?,
-            bias.to_dtype(DType::F32)?,
-            x.to_dtype(DType::F32)?,
-        );
-        let required = Linear::from_parts(&weight, &bias, Kernels::Required)?;
-        assert_eq!(required.forward(&x)?.dims(), &[2, 4]);
-        Ok(())
     }
 }

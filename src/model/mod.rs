@@ -5,20 +5,14 @@
 
 pub mod decoder;
 pub mod encoder;
-mod fastmath;
 pub mod geometry;
-mod kernels;
 pub mod layers;
+pub(crate) mod ops;
 pub mod weights;
 
-pub use kernels::Kernels;
+pub use ops::Kernels;
 
 use crate::error::{Error, Result};
-use crate::modes::RawOutputs;
-use crate::scene::{
-    CROSSWALK_DIM, CROSSWALK_POINTS, CROSSWALKS, HISTORY, LANE_DIM, LANE_POINTS, LANES, NEIGHBORS,
-    PREDICTED, STATE_DIM, Scene,
-};
 use candle_core::{DType, Device, Tensor};
 use decoder::{Decoder, DecoderOutput};
 use encoder::{Encoder, EncoderOutput};
@@ -110,9 +104,10 @@ impl JamConfig {
                 "stage 1 predicts {predicted_agents} agents, stage 2 {joint_agents}"
             )));
         }
-        if predicted_agents != PREDICTED {
+        if predicted_agents != crate::scene::PREDICTED {
             return Err(Error::Config(format!(
-                "{predicted_agents} predicted agents; this crate's scenes carry {PREDICTED}"
+                "{predicted_agents} predicted agents; this crate's scenes carry {}",
+                crate::scene::PREDICTED
             )));
         }
         let future_len = out_marginal / 4;
@@ -157,32 +152,6 @@ impl Inputs {
             neighbors_state: self.neighbors_state.to_dtype(dtype)?,
             map_lanes: self.map_lanes.to_dtype(dtype)?,
             map_crosswalks: self.map_crosswalks.to_dtype(dtype)?,
-        })
-    }
-
-    /// Stacks validated scenes into a batch.
-    pub fn from_scenes(scenes: &[Scene], device: &Device) -> Result<Self> {
-        if scenes.is_empty() {
-            return Err(Error::Invalid("an empty batch of scenes".into()));
-        }
-        let b = scenes.len();
-        let stack = |get: fn(&Scene) -> &[f32], shape: &[usize]| -> Result<Tensor> {
-            let mut data = Vec::with_capacity(b * shape.iter().product::<usize>());
-            for s in scenes {
-                data.extend_from_slice(get(s));
-            }
-            let mut dims = vec![b];
-            dims.extend_from_slice(shape);
-            Ok(Tensor::from_vec(data, dims, device)?)
-        };
-        Ok(Inputs {
-            ego_state: stack(Scene::ego_state, &[HISTORY, STATE_DIM])?,
-            neighbors_state: stack(Scene::neighbors_state, &[NEIGHBORS, HISTORY, STATE_DIM])?,
-            map_lanes: stack(Scene::map_lanes, &[PREDICTED, LANES, LANE_POINTS, LANE_DIM])?,
-            map_crosswalks: stack(
-                Scene::map_crosswalks,
-                &[PREDICTED, CROSSWALKS, CROSSWALK_POINTS, CROSSWALK_DIM],
-            )?,
         })
     }
 }
@@ -349,38 +318,6 @@ impl Jam {
         let decoder = self.decoder.forward_with(&encoder, lap)?;
         Ok(Outputs { encoder, decoder })
     }
-
-    /// Predicts validated scenes and returns each one's raw outputs; an error (never NaN) if
-    /// the network produces a non-finite value.
-    pub fn forward_scenes(&self, scenes: &[Scene], device: &Device) -> Result<Vec<RawOutputs>> {
-        let inputs = Inputs::from_scenes(scenes, device)?.to_dtype(self.dtype)?;
-        let out = self.infer(&inputs)?;
-        let flat = |name: &str, t: &Tensor| -> Result<Vec<f32>> {
-            let v = t.to_dtype(DType::F32)?.flatten_all()?.to_vec1::<f32>()?;
-            if v.iter().any(|x| !x.is_finite()) {
-                return Err(Error::NonFiniteOutput(name.to_string()));
-            }
-            Ok(v)
-        };
-        let mi = flat("marginal_interactions", out.marginal_interactions())?;
-        let ms = flat("marginal_scores", out.marginal_scores())?;
-        let ji = flat("joint_interactions", out.joint_interactions())?;
-        let js = flat("joint_scores", out.joint_scores())?;
-        let c = &self.config;
-        let b = scenes.len();
-        let chunk = |v: &[f32], i: usize| v[i * v.len() / b..(i + 1) * v.len() / b].to_vec();
-        Ok((0..b)
-            .map(|i| RawOutputs {
-                marginal_interactions: chunk(&mi, i),
-                marginal_scores: chunk(&ms, i),
-                joint_interactions: chunk(&ji, i),
-                joint_scores: chunk(&js, i),
-                marginal_modes: c.marginal_modes,
-                joint_modes: c.joint_modes,
-                future_len: c.future_len,
-            })
-            .collect())
-    }
 }
 
 #[cfg(test)]
@@ -443,10 +380,9 @@ mod tests {
     fn a_shorter_model_predicts_its_own_step_count() {
         let jam = Jam::new(weights_with_future(60)).unwrap();
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/intersection.json");
-        let mut scene = Scene::from_json(&path).unwrap();
-        let raw = jam
-            .forward_scenes(std::slice::from_ref(&scene), &Device::Cpu)
-            .unwrap();
+        let mut scene = crate::Scene::from_json(&path).unwrap();
+        let raw =
+            crate::batch::forward_scenes(&jam, std::slice::from_ref(&scene), &Device::Cpu).unwrap();
         let raw = raw.into_iter().next().unwrap();
         assert_eq!(raw.future_len, 60);
         assert_eq!(raw.joint_interactions.len(), 2 * 6 * 60 * 4);

@@ -219,7 +219,7 @@ fn scene_inputs(scenes: Vec<Scene>, batch: usize) -> Result<Inputs> {
         return Err(Error::Invalid("the input holds no scene".into()));
     }
     let rows: Vec<Scene> = scenes.iter().cycle().take(batch).cloned().collect();
-    Inputs::from_scenes(&rows, &candle_core::Device::Cpu)
+    jam::batch::inputs(&rows, &candle_core::Device::Cpu)
 }
 
 /// The rows of a safetensors file with the reference input names, each validated as a

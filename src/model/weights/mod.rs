@@ -5,7 +5,7 @@ mod pickle;
 mod pth;
 mod safetensors;
 
-use super::kernels::Kernels;
+use super::ops::Kernels;
 use crate::error::{Error, Result};
 use crate::formats::read_file;
 use crate::limits;

@@ -5,16 +5,21 @@
 //! joint stage's part that is identical for both (future and keypoint encodings,
 //! before-mode-to-mode and agent-to-agent attention) is computed once.
 
+mod frames;
+
+pub use frames::gmm_state_process;
+
 use super::encoder::{EncoderOutput, category};
-use super::geometry::{clamped_heading, inverse_rotate, rotate, sine_embed};
-use super::kernels::{per_sequence, valid_tokens};
+use super::geometry::sine_embed;
 use super::layers::{
     Activation, CrossTransformer, D_MODEL, Embedding, Mlp, SelfTransformer, key_padding_bias,
 };
+use super::ops::{per_sequence, valid_tokens};
 use super::weights::Weights;
 use super::{Kernels, Stage};
 use crate::error::Result;
 use candle_core::{D, DType, IndexOp, Tensor};
+use frames::{future_frame, to_scene_frame};
 
 /// The fixed future time indices of the first two keypoints (the reference's `30:31` and
 /// `50:51`); the third is the last step, `future_len - 1` ([`keypoint_steps`]).
@@ -33,9 +38,6 @@ pub fn keypoint_steps(future_len: usize) -> [usize; 3] {
         future_len.saturating_sub(1),
     ]
 }
-
-/// Time step of the predictions (s).
-const DT: f64 = crate::scene::STEP_SECONDS;
 
 /// `GMMPredictor`: the Gaussian head (→ T × 4) and the mode score head.
 ///
@@ -81,22 +83,6 @@ impl GmmPredictor {
         let score = self.modal_score.forward(x)?.squeeze(D::Minus1)?;
         Ok((res, score))
     }
-}
-
-/// The decoders' post-processing: means rotated by +heading and moved to the agent's current
-/// position (scene frame); scale channels untouched. `gmm` `[N, M, T, 4]`, `state` `[N, 9]`.
-fn to_scene_frame(gmm: &Tensor, state: &Tensor, kernels: Kernels) -> Result<Tensor> {
-    if kernels.fast()
-        && let Some(out) = super::kernels::scene_frame(gmm, state)?
-    {
-        return Ok(out);
-    }
-    kernels.declined("scene_frame")?;
-    let n = state.dim(0)?;
-    let yaw = state.narrow(1, 2, 1)?.reshape((n, 1, 1, 1))?;
-    let xy0 = state.narrow(1, 0, 2)?.reshape((n, 1, 1, 2))?;
-    let xy = rotate(&gmm.narrow(D::Minus1, 0, 2)?, &yaw)?.broadcast_add(&xy0)?;
-    Ok(Tensor::cat(&[xy, gmm.narrow(D::Minus1, 2, 2)?], D::Minus1)?)
 }
 
 /// A decoding stage's mode queries over the scene: `query` `[S, M, 256]` cross-attends `kv`
@@ -212,34 +198,6 @@ impl MarginalInitialDecoder {
     }
 }
 
-/// `Decoder.gmm_state_process`: proposals `[B, N, M, T, 4]` → `[B, N, M, T, 10]` with
-/// (mu_x, mu_y, ls_x, ls_y, theta, vx, vy, L, W, H): theta = atan2(dy, max(dx, 1e-3)),
-/// v = step difference / 0.1 (the first step against the current position), sizes from the
-/// current state. With [`Kernels::Auto`] on the CPU (f32) one pass of the same arithmetic.
-pub fn gmm_state_process(gmm: &Tensor, current: &Tensor, kernels: Kernels) -> Result<Tensor> {
-    if kernels.fast()
-        && let Some(out) = super::kernels::proposal_states(gmm, current, DT)?
-    {
-        return Ok(out);
-    }
-    kernels.declined("proposal_states")?;
-    let (b, n, m, t, _) = gmm.dims5()?;
-    let xy = gmm.narrow(D::Minus1, 0, 2)?;
-    let start = current
-        .narrow(D::Minus1, 0, 2)?
-        .reshape((b, n, 1, 1, 2))?
-        .broadcast_as((b, n, m, 1, 2))?;
-    let prev = Tensor::cat(&[start, xy.narrow(3, 0, t - 1)?], 3)?;
-    let dxy = (&xy - prev)?;
-    let v = (&dxy / DT)?;
-    let theta = clamped_heading(&dxy.narrow(D::Minus1, 0, 1)?, &dxy.narrow(D::Minus1, 1, 1)?)?;
-    let size = current
-        .narrow(D::Minus1, 5, 3)?
-        .reshape((b, n, 1, 1, 3))?
-        .broadcast_as((b, n, m, t, 3))?;
-    Ok(Tensor::cat(&[gmm.clone(), theta, v, size], D::Minus1)?)
-}
-
 /// `Decoder.find_keypoint`: (x, y, vx, vy) of every proposal at [`keypoint_steps`]`(T)`.
 /// `[B, N, M, T, 10]` → `[B, N, M, 3, 4]`; an error when `T` is under [`MIN_FUTURE_LEN`].
 pub fn find_keypoints(traj: &Tensor) -> Result<Tensor> {
@@ -284,17 +242,7 @@ impl GmmFutureEncoder {
 
     /// `traj` `[B, N, M, T, 10]`, `current` `[B, N, 9]` → `[B, N, M, 256]`.
     pub fn forward(&self, traj: &Tensor, current: &Tensor) -> Result<Tensor> {
-        let fast = match self.kernels.fast() {
-            true => super::kernels::future_frame(traj, current)?,
-            false => None,
-        };
-        let rot = match fast {
-            Some(rot) => rot,
-            None => {
-                self.kernels.declined("future_frame")?;
-                future_frame_generic(traj, current)?
-            }
-        };
+        let rot = future_frame(traj, current, self.kernels)?;
         let traj_feature = self.mlp.forward_max(&rot)?; // [B, N, M, 256]
         let pose = current.narrow(D::Minus1, 0, 3)?;
         let h = pose.narrow(D::Minus1, 2, 1)?;
@@ -310,23 +258,6 @@ impl GmmFutureEncoder {
             .broadcast_add(&type_feature)?
             .broadcast_add(&cur_pos)?)
     }
-}
-
-/// The proposal states in each target agent's frame with candle ops (see
-/// [`GmmFutureEncoder::forward`]).
-fn future_frame_generic(traj: &Tensor, current: &Tensor) -> Result<Tensor> {
-    let (b, n, _, _, _) = traj.dims5()?;
-    let h0 = current.narrow(D::Minus1, 2, 1)?.reshape((b, n, 1, 1, 1))?;
-    Ok(Tensor::cat(
-        &[
-            inverse_rotate(&traj.narrow(D::Minus1, 0, 2)?, &h0)?,
-            traj.narrow(D::Minus1, 2, 2)?,
-            traj.narrow(D::Minus1, 4, 1)?.broadcast_sub(&h0)?,
-            inverse_rotate(&traj.narrow(D::Minus1, 5, 2)?, &h0)?,
-            traj.narrow(D::Minus1, 7, 3)?,
-        ],
-        D::Minus1,
-    )?)
 }
 
 /// `KeyPointEncoder`: sine embeddings of the keypoints → MLP, mean over keypoints, plus the
@@ -615,55 +546,6 @@ impl Decoder {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use candle_core::Device;
-
-    fn bits(t: &Tensor) -> Vec<u32> {
-        let v = t.flatten_all().and_then(|t| t.to_vec1::<f32>());
-        v.map(|v| v.iter().map(|x| x.to_bits()).collect())
-            .unwrap_or_default()
-    }
-
-    /// Values on the scale of real proposals (tens of metres), some exactly repeated so that
-    /// zero steps (the clamped heading's `max(dx, 1e-3)`) occur.
-    fn proposals(shape: &[usize], seed: f32) -> Result<Tensor> {
-        let len: usize = shape.iter().product();
-        let v: Vec<f32> = (0..len)
-            .map(|i| match i % 7 {
-                3 => 0.0,
-                _ => ((i as f32 * 0.731 + seed).sin() * 40.0).round() / 4.0,
-            })
-            .collect();
-        Ok(Tensor::from_vec(v, shape, &Device::Cpu)?)
-    }
-
-    /// The one-pass kernels and the candle ops they replace are the same arithmetic: equal
-    /// bit for bit (so the candle-only path, checked against the reference by its own golden
-    /// tests, and the fast path cannot drift apart).
-    #[test]
-    fn frame_and_state_kernels_equal_the_candle_ops() -> Result<()> {
-        let (b, n, m, t) = (2, 2, 5, 9);
-        let gmm = proposals(&[b, n, m, t, 4], 0.3)?;
-        let current = proposals(&[b, n, 9], 1.7)?;
-        let fast = gmm_state_process(&gmm, &current, Kernels::Required)?;
-        let slow = gmm_state_process(&gmm, &current, Kernels::CandleOnly)?;
-        assert_eq!(fast.dims(), slow.dims());
-        assert_eq!(bits(&fast), bits(&slow), "gmm_state_process");
-
-        let state = current.reshape((b * n, 9))?;
-        let local = gmm.reshape((b * n, m, t, 4))?;
-        let fast = to_scene_frame(&local, &state, Kernels::Required)?;
-        let slow = to_scene_frame(&local, &state, Kernels::CandleOnly)?;
-        assert_eq!(bits(&fast), bits(&slow), "to_scene_frame");
-
-        let traj = gmm_state_process(&gmm, &current, Kernels::CandleOnly)?;
-        let fast = super::super::kernels::future_frame(&traj, &current)?;
-        let Some(fast) = fast else {
-            panic!("future_frame declined a CPU f32 input");
-        };
-        let slow = future_frame_generic(&traj, &current)?;
-        assert_eq!(bits(&fast), bits(&slow), "future_frame");
-        Ok(())
-    }
 
     /// The reference's `find_keypoint` takes `[..., 30:31]`, `[..., 50:51]` and `[..., -1:]`:
     /// worked out by hand on a trajectory whose every channel holds its time index.
