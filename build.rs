@@ -10,6 +10,6 @@ fn main() {
     println!("cargo::rerun-if-changed=build_support/test_cfg.rs");
     let root = std::path::PathBuf::from(std::env::var_os("CARGO_MANIFEST_DIR").unwrap_or_default());
     fixtures_cfg(&root);
-    // The HTML viewer's tests run it in headless Chromium (`tests/render_motion.rs`).
+    // The HTML viewer's tests run it in headless Chromium (`tests/render/render_motion.rs`).
     tool_cfg("chromium");
 }

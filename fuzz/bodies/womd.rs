@@ -1,5 +1,5 @@
 //! The bodies of the WOMD fuzz targets, shared with their stable replay test
-//! (`tests/fuzz_replay_womd.rs`, which includes this file), so both run the same code.
+//! (`tests/library/fuzz_replay_womd.rs`, which includes this file), so both run the same code.
 //! Whatever the input, these must return without panicking; errors are expected.
 
 #![allow(dead_code)] // each target uses one body

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the small npz and .pth fixtures of tests/formats.rs, independently of our readers.
+"""Writes the small npz and .pth fixtures of tests/cli/formats.rs, independently of our readers.
 
 npz files are written by numpy itself (`np.savez_compressed`); hand-made archives and the
 checkpoints by Python's own `zipfile` and `pickle`. The checkpoints use the layout of

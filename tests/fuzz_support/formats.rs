@@ -1,5 +1,5 @@
 //! What each file-format fuzz target does with its input, shared by the `cargo fuzz` targets
-//! (`fuzz/fuzz_targets/*.rs`) and the stable replay test (`tests/fuzz_replay_formats.rs`), so
+//! (`fuzz/fuzz_targets/*.rs`) and the stable replay test (`tests/library/fuzz_replay_formats.rs`), so
 //! a regression input is replayed through exactly the code that found it. Every function
 //! accepts any bytes; a result of `Ok` or `Err` is fine, a panic is the bug.
 #![allow(dead_code)]

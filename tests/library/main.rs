@@ -1,0 +1,34 @@
+//! The library's tests, one binary: the golden model and shipped-weight parity, the predictor,
+//! the input formats and their hardening, WOMD decoding and pairs, metrics and submissions.
+//!
+//! Each file is one module: a group of tests as it was one binary, linked once here.
+
+#[path = "../common/mod.rs"]
+mod common;
+#[path = "../fuzz_support/formats.rs"]
+mod fuzz_formats;
+#[path = "../../fuzz/bodies/womd.rs"]
+mod fuzz_womd;
+#[path = "../metrics_support/mod.rs"]
+mod metrics_support;
+
+mod concurrency;
+mod dependencies;
+mod errors;
+mod format_mutations;
+mod fuzz_replay_formats;
+mod fuzz_replay_womd;
+mod golden_model;
+mod golden_shipped;
+mod metrics_api;
+mod metrics_scoring;
+mod metrics_waymo_cases;
+mod predictor;
+mod scenario_input_synthetic;
+mod submit_bytes;
+mod submit_rules;
+mod womd_bad_input;
+mod womd_decode;
+mod womd_golden;
+mod womd_pairs;
+mod womd_properties;
