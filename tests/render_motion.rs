@@ -341,6 +341,59 @@ fn a_replay_shows_each_frames_prediction_from_that_frame() {
     }
 }
 
+/// The RGB pixels of a PNG (8-bit RGB, as `render_frame_png` writes it).
+fn png_pixels(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
+    let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    let mut reader = decoder.read_info().expect("a PNG");
+    let mut buffer = vec![0; reader.output_buffer_size().expect("a size")];
+    let info = reader.next_frame(&mut buffer).expect("a frame");
+    assert_eq!(info.color_type, png::ColorType::Rgb);
+    buffer.truncate(info.buffer_size());
+    (info.width, info.height, buffer)
+}
+
+#[test]
+fn a_frame_as_a_still_is_that_frame_of_the_animation() {
+    let timeline = replay().unwrap();
+    let o = options(400, 400, None, true);
+    let gif = decode(&motion::render_gif(&timeline, &o).unwrap());
+    let (w, h, frame5) = png_pixels(&motion::render_frame_png(&timeline, &o, 5).unwrap());
+    assert_eq!((w, h), (400, 400));
+    let at = |rgb: &[u8], (x, y): (i64, i64)| {
+        let i = (y as usize * w as usize + x as usize) * 3;
+        [rgb[i], rgb[i + 1], rgb[i + 2]]
+    };
+    // Mode 0's marker where the GIF's frame 5 has it (opaque: the same colour in both).
+    let p = timeline.predictions[0].modes[0].trajectories[0][4];
+    let marker = to_px(&o.picture, timeline.focus, p);
+    assert_eq!(at(&frame5, marker), rgb(mode_colour(0, 0)));
+    assert_eq!(at(&frame5, marker), gif.at(5, marker));
+    // Further along mode 0, the path is at full opacity at issue (frame 0) and lighter once
+    // the agent is on its way (frame 5: the part ahead; a blend the GIF's palette rounds, the
+    // PNG keeps).
+    let (_, _, frame0) = png_pixels(&motion::render_frame_png(&timeline, &o, 0).unwrap());
+    let ahead = to_px(
+        &o.picture,
+        timeline.focus,
+        timeline.predictions[0].modes[0].trajectories[0][19],
+    );
+    assert_eq!(at(&frame0, ahead), rgb(mode_colour(0, 0)));
+    assert_ne!(at(&frame5, ahead), rgb(mode_colour(0, 0)));
+    // The SVG of frame 12 names the fallback's reason in its legend; frame 5's does not.
+    let reason = "the scene could not be built";
+    let svg12 = motion::render_frame_svg(&timeline, &o, 12).unwrap();
+    assert!(svg12.trim_start().starts_with("<svg") && svg12.contains(reason));
+    assert!(
+        !motion::render_frame_svg(&timeline, &o, 5)
+            .unwrap()
+            .contains(reason)
+    );
+    // A frame that does not exist, and bad picture options, are errors.
+    let e = motion::render_frame_png(&timeline, &o, 20).unwrap_err();
+    assert!(e.to_string().contains("20 frame(s)"), "{e}");
+    assert!(motion::render_frame_svg(&timeline, &options(0, 10, None, true), 0).is_err());
+}
+
 #[test]
 fn bad_replays_and_options_are_errors() {
     let mut builder = ReplayBuilder::new(HdMap::default(), None);

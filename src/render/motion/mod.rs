@@ -1,5 +1,6 @@
 //! Motion: a [`Timeline`] of frames at 10 Hz, drawn as an animated GIF ([`render_gif`]) or as a
-//! self-contained interactive HTML viewer ([`render_html`]).
+//! self-contained interactive HTML viewer ([`render_html`]); one of its frames as a still
+//! ([`render_frame_png`], [`render_frame_svg`]).
 //!
 //! The drawing model: a timeline holds the static map once, every track's state per frame, the
 //! signal states per frame, and the predictions, each issued at one frame and shown in the
@@ -39,11 +40,13 @@ mod gif;
 mod html;
 mod replay;
 mod scenario;
+mod still;
 
 pub use draw::FALLBACK;
 pub use gif::render_gif;
 pub use html::render_html;
 pub use replay::{ReplayBuilder, ReplayMode, ReplayPrediction};
+pub use still::{render_frame_png, render_frame_svg};
 
 use super::input::{AgentKind, AgentRole, MapLayer, RenderMode, SignalMark};
 use super::style::RenderOptions;
