@@ -1,8 +1,11 @@
 //! `jam._jam`, the extension module of the `jam` Python package: the crate's predictor, WOMD
-//! reader and preprocessing, metrics, challenge submissions, and pictures and animations, for Python. The public modules (`jam`, `jam.womd`,
-//! `jam.metrics`) are in `python/jam/`; `python/README.md` documents them.
+//! reader and preprocessing, metrics, challenge submissions, and pictures and animations, for
+//! Python. The public modules (`jam`, `jam.womd`, `jam.metrics`) and the result classes that
+//! display themselves in Jupyter (`jam.Prediction`, `jam.SessionPrediction`) are in
+//! `python/jam/`; `python/README.md` documents them.
 
 mod arrays;
+mod display;
 mod errors;
 mod metrics;
 mod predictor;
@@ -25,6 +28,8 @@ fn _jam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_class::<predictor::PyPredictor>()?;
     m.add_class::<session::PySession>()?;
+    m.add_class::<display::PredictionDisplay>()?;
+    m.add_class::<display::SessionDisplay>()?;
     m.add_class::<womd::PyScenario>()?;
     m.add_class::<womd::PyTrack>()?;
     m.add_class::<womd::ScenarioIterator>()?;

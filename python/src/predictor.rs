@@ -1,6 +1,7 @@
 //! `jam.Predictor`: weights in, the reference's output arrays out.
 
 use crate::arrays::{Input, output};
+use crate::display::take_raw;
 use crate::errors::{IntoPy, invalid};
 use jam::scene::{
     CROSSWALK_DIM, CROSSWALK_POINTS, CROSSWALKS, HISTORY, LANE_DIM, LANE_POINTS, LANES, NEIGHBORS,
@@ -207,8 +208,9 @@ impl PyPredictor {
     /// Predicts a batch: a dict of the reference's input arrays `ego_state` [B, 11, 9],
     /// `neighbors_state` [B, 33, 11, 9], `map_lanes` [B, 2, 6, 100, 17], `map_crosswalks`
     /// [B, 2, 4, 50, 3], or the path of a reference `.npz` pair file, or a list of them.
-    /// Returns float32 arrays under the reference's names (`marginal_interactions`,
-    /// `marginal_scores`, `joint_interactions`, `joint_scores`) plus `joint_probs` [B, K].
+    /// Returns a `jam.Prediction` (a dict) of float32 arrays under the reference's names
+    /// (`marginal_interactions`, `marginal_scores`, `joint_interactions`, `joint_scores`) plus
+    /// `joint_probs` [B, K]; it keeps the scenes and their ranked modes to draw itself.
     /// Invalid scenes raise `jam.InvalidInputError` naming the row and value.
     fn predict<'py>(
         &self,
@@ -216,9 +218,11 @@ impl PyPredictor {
         inputs: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let source = Source::read(inputs)?;
-        let modes = py
-            .detach(|| -> jam::Result<Vec<JointModes>> {
-                self.inner.predict_batch(&source.scenes()?)
+        let (scenes, mut modes) = py
+            .detach(|| -> jam::Result<(Vec<Scene>, Vec<JointModes>)> {
+                let scenes = source.scenes()?;
+                let modes = self.inner.predict_batch(&scenes)?;
+                Ok((scenes, modes))
             })
             .py(py)?;
         let c = self.inner.config();
@@ -231,14 +235,19 @@ impl PyPredictor {
         );
         let (mut mi, mut ms, mut ji, mut js, mut probs) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
-        for scene in modes {
+        for scene in &mut modes {
             probs.extend(scene.probabilities_in_network_order());
-            mi.extend(scene.raw.marginal_interactions);
-            ms.extend(scene.raw.marginal_scores);
-            ji.extend(scene.raw.joint_interactions);
-            js.extend(scene.raw.joint_scores);
+            // The picture draws the scene-frame points only.
+            for agent in scene.modes.iter_mut().flat_map(|m| m.agents.iter_mut()) {
+                agent.global = None;
+            }
+            let raw = take_raw(scene);
+            mi.extend(raw.marginal_interactions);
+            ms.extend(raw.marginal_scores);
+            ji.extend(raw.joint_interactions);
+            js.extend(raw.joint_scores);
         }
-        let out = PyDict::new(py);
+        let out = crate::display::prediction(py, scenes.into_iter().zip(modes).collect())?;
         let arrays = [
             ("marginal_interactions", mi, vec![b, a, m, t, 4]),
             ("marginal_scores", ms, vec![b, a, m]),

@@ -1,5 +1,6 @@
-//! `jam.render` and the Jupyter displays of `jam.womd.Scenario`: stills (PNG, SVG) and
-//! animations (GIF, the self-contained HTML viewer) of a scenario's pair or of a scene file.
+//! `jam.render` and the Jupyter displays of `jam.womd.Scenario`, `jam.Prediction` and
+//! `jam.SessionPrediction`: stills (PNG, SVG) and animations (GIF, the self-contained HTML
+//! viewer) of a scenario's pair, of a scene file, of a predicted scene or of a session frame.
 
 use crate::errors::{IntoPy, invalid};
 use crate::predictor::PyPredictor;
@@ -7,7 +8,7 @@ use crate::womd::PyScenario;
 use jam::render::motion::{self, AnimationOptions, Timeline};
 use jam::render::{RenderInput, RenderOptions, render_png, render_svg};
 use jam::scene::{PairMode, ScenarioInput};
-use jam::{Error, Scene};
+use jam::{Error, JointModes, Scene};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 use std::path::{Path, PathBuf};
@@ -15,7 +16,7 @@ use std::sync::Arc;
 
 /// The picture formats.
 #[derive(Clone, Copy, PartialEq, Eq)]
-enum Format {
+pub(crate) enum Format {
     Png,
     Svg,
     Gif,
@@ -31,6 +32,100 @@ impl Format {
             "html" => Some(Format::Html),
             _ => None,
         }
+    }
+
+    /// `format`, or an `InvalidInputError` listing the formats.
+    pub(crate) fn read(py: Python<'_>, format: &str) -> PyResult<Format> {
+        Format::parse(format).ok_or_else(|| {
+            invalid(
+                py,
+                format!("format must be \"png\", \"svg\", \"gif\" or \"html\", not {format:?}"),
+            )
+        })
+    }
+}
+
+/// The drawing options of `render`'s keyword arguments.
+pub(crate) fn animation_options(
+    width: u32,
+    height: u32,
+    pixels_per_metre: f32,
+    fps: f32,
+    modes: Option<Vec<usize>>,
+    legend: bool,
+) -> AnimationOptions {
+    AnimationOptions {
+        picture: RenderOptions {
+            width,
+            height,
+            pixels_per_metre,
+            legend,
+            ..RenderOptions::default()
+        },
+        fps,
+        modes,
+    }
+}
+
+/// `scene` with its prediction `modes` (when given) in `format`, on the scene's own map:
+/// the still of `RenderInput::from_scene` or the animation of `Timeline::from_scene`. `title`
+/// replaces the scene's own (its name) when given.
+pub(crate) fn scene_picture(
+    scene: &Scene,
+    modes: Option<&JointModes>,
+    title: Option<String>,
+    format: Format,
+    options: &AnimationOptions,
+) -> jam::Result<Vec<u8>> {
+    match format {
+        Format::Png | Format::Svg => {
+            let mut still = RenderInput::from_scene(scene, modes);
+            if title.is_some() {
+                still.title = title;
+            }
+            if format == Format::Png {
+                render_png(&still, &options.picture)
+            } else {
+                Ok(render_svg(&still, &options.picture)?.into_bytes())
+            }
+        }
+        Format::Gif | Format::Html => {
+            let mut timeline = Timeline::from_scene(scene, modes);
+            if title.is_some() {
+                timeline.title = title;
+            }
+            timeline_picture(&timeline, format, options)
+        }
+    }
+}
+
+/// `timeline` in `format`: the animation (GIF, HTML viewer), or its first frame as a still
+/// (PNG, SVG).
+pub(crate) fn timeline_picture(
+    timeline: &Timeline,
+    format: Format,
+    options: &AnimationOptions,
+) -> jam::Result<Vec<u8>> {
+    match format {
+        Format::Png => motion::render_frame_png(timeline, options, 0),
+        Format::Svg => Ok(motion::render_frame_svg(timeline, options, 0)?.into_bytes()),
+        Format::Gif => motion::render_gif(timeline, options),
+        Format::Html => Ok(motion::render_html(timeline, options)?.into_bytes()),
+    }
+}
+
+/// `bytes` written to `path` (then None), or as Python bytes.
+pub(crate) fn deliver(
+    py: Python<'_>,
+    bytes: &[u8],
+    path: Option<PathBuf>,
+) -> PyResult<Option<Py<PyBytes>>> {
+    match path {
+        Some(path) => {
+            write(&path, bytes).py(py)?;
+            Ok(None)
+        }
+        None => Ok(Some(PyBytes::new(py, bytes).unbind())),
     }
 }
 
@@ -52,7 +147,7 @@ fn draw(
     options: &AnimationOptions,
 ) -> jam::Result<Vec<u8>> {
     let predict = |scene: &Scene| predictor.map(|p| p.predict(scene)).transpose();
-    let (still, timeline) = match source {
+    match source {
         Source::Scenario { input, pair, mode } => {
             let pairs = jam::pipeline::scenario_pairs(input, *mode)?;
             let count = pairs.len();
@@ -65,14 +160,18 @@ fn draw(
             let scene = chosen.scene?;
             let modes = predict(&scene)?;
             match format {
-                Format::Png | Format::Svg => (
-                    Some(RenderInput::from_scenario(input, &scene, modes.as_ref())?),
-                    None,
-                ),
-                _ => (
-                    None,
-                    Some(Timeline::from_scenario(input, &scene, modes.as_ref())?),
-                ),
+                Format::Png | Format::Svg => {
+                    let still = RenderInput::from_scenario(input, &scene, modes.as_ref())?;
+                    if format == Format::Png {
+                        render_png(&still, &options.picture)
+                    } else {
+                        Ok(render_svg(&still, &options.picture)?.into_bytes())
+                    }
+                }
+                Format::Gif | Format::Html => {
+                    let timeline = Timeline::from_scenario(input, &scene, modes.as_ref())?;
+                    timeline_picture(&timeline, format, options)
+                }
             }
         }
         Source::File(path) => {
@@ -81,20 +180,8 @@ fn draw(
                 _ => Scene::from_json(path)?,
             };
             let modes = predict(&scene)?;
-            match format {
-                Format::Png | Format::Svg => {
-                    (Some(RenderInput::from_scene(&scene, modes.as_ref())), None)
-                }
-                _ => (None, Some(Timeline::from_scene(&scene, modes.as_ref()))),
-            }
+            scene_picture(&scene, modes.as_ref(), None, format, options)
         }
-    };
-    match (format, still, timeline) {
-        (Format::Png, Some(s), _) => render_png(&s, &options.picture),
-        (Format::Svg, Some(s), _) => Ok(render_svg(&s, &options.picture)?.into_bytes()),
-        (Format::Gif, _, Some(t)) => motion::render_gif(&t, options),
-        (Format::Html, _, Some(t)) => Ok(motion::render_html(&t, options)?.into_bytes()),
-        _ => Err(Error::Render("no picture was drawn".into())),
     }
 }
 
@@ -133,12 +220,7 @@ pub fn render(
     modes: Option<Vec<usize>>,
     legend: bool,
 ) -> PyResult<Option<Py<PyBytes>>> {
-    let format = Format::parse(format).ok_or_else(|| {
-        invalid(
-            py,
-            format!("format must be \"png\", \"svg\", \"gif\" or \"html\", not {format:?}"),
-        )
-    })?;
+    let format = Format::read(py, format)?;
     let mode = if test_mode {
         PairMode::Test
     } else {
@@ -161,28 +243,12 @@ pub fn render(
             ),
         ));
     };
-    let options = AnimationOptions {
-        picture: RenderOptions {
-            width,
-            height,
-            pixels_per_metre,
-            legend,
-            ..RenderOptions::default()
-        },
-        fps,
-        modes,
-    };
+    let options = animation_options(width, height, pixels_per_metre, fps, modes, legend);
     let predictor = predictor.as_ref().map(|p| p.inner());
     let bytes = py
         .detach(|| draw(&source, format, predictor, &options))
         .py(py)?;
-    match path {
-        Some(path) => {
-            write(&path, &bytes).py(py)?;
-            Ok(None)
-        }
-        None => Ok(Some(PyBytes::new(py, &bytes).unbind())),
-    }
+    deliver(py, &bytes, path)
 }
 
 /// The scenario's first test-style pair, without a prediction, in `format`.
@@ -211,4 +277,24 @@ pub(crate) fn iframe(html: &str, width: u32, height: u32) -> String {
         width + 290,
         height + 60
     )
+}
+
+/// [`iframe`] with `caption` (plain text) above it when there is one.
+pub(crate) fn captioned_iframe(
+    caption: Option<&str>,
+    html: &str,
+    width: u32,
+    height: u32,
+) -> String {
+    let frame = iframe(html, width, height);
+    match caption {
+        None => frame,
+        Some(text) => {
+            let text = text
+                .replace('&', "&amp;")
+                .replace('<', "&lt;")
+                .replace('>', "&gt;");
+            format!("<div style=\"font:13px sans-serif;margin:4px 0\">{text}</div>{frame}")
+        }
+    }
 }

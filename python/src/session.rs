@@ -2,6 +2,7 @@
 //! predictions within a deadline out, on an HD map indexed once.
 
 use crate::arrays::output;
+use crate::display::take_raw;
 use crate::errors::{IntoPy, invalid};
 use crate::lock;
 use crate::predictor::PyPredictor;
@@ -15,7 +16,7 @@ use jam::session::{
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::path::PathBuf;
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
 /// The keys of an object dict: (name, required).
@@ -41,10 +42,19 @@ const SIGNAL_KEYS: [&str; 3] = ["lane", "state", "stop_point"];
 /// path of a map file (`ScenarioInput` / `HdMap` JSON, or a WOMD `.tfrecord`: its first
 /// scenario's map); it is checked and indexed once here. A session is meant to be driven by
 /// one thread (calls from several are serialised); any number of sessions may share one
-/// predictor. `predict` and `predict_around` release the GIL.
+/// predictor. `predict` and `predict_around` release the GIL; their results
+/// (`jam.SessionPrediction`) draw the frame they were predicted from on this map.
 #[pyclass(module = "jam", name = "Session", frozen)]
 pub struct PySession {
-    inner: Mutex<Session>,
+    inner: Mutex<State>,
+    /// The map as given (the session holds only its index), for the results' pictures.
+    map: Arc<HdMap>,
+}
+
+/// The session and the latest frame it took.
+struct State {
+    session: Session,
+    frame: Option<Arc<Frame>>,
 }
 
 /// A deadline in milliseconds: None is none; negative, NaN, infinite or too large is an
@@ -247,11 +257,12 @@ fn wrap_angle(a: f64) -> f64 {
     (a + PI).rem_euclid(2.0 * PI) - PI
 }
 
-/// One pair's result as a dict (see `PySession::predict`).
-fn pair_dict<'py>(py: Python<'py>, p: PairResult) -> PyResult<Bound<'py, PyDict>> {
+/// One pair's result as a dict (see `PySession::predict`). The raw tensors move into the
+/// dict's arrays; what is left of `p` is what its picture draws.
+fn pair_dict<'py>(py: Python<'py>, p: &mut PairResult) -> PyResult<Bound<'py, PyDict>> {
     let d = PyDict::new(py);
     d.set_item("track_ids", (p.track_ids[0], p.track_ids[1]))?;
-    match p.outcome {
+    match &mut p.outcome {
         PairOutcome::Predicted(m) => {
             let (k, t) = (m.modes.len(), m.raw.future_len);
             let pose = m.pose;
@@ -280,7 +291,7 @@ fn pair_dict<'py>(py: Python<'py>, p: PairResult) -> PyResult<Bound<'py, PyDict>
             let probabilities: Vec<f32> = m.modes.iter().map(|m| m.probability).collect();
             let index: Vec<i64> = m.modes.iter().map(|m| m.index as i64).collect();
             let joint_probs = m.probabilities_in_network_order();
-            let r = m.raw;
+            let r = take_raw(m);
             let (mm, km) = (r.marginal_modes, r.joint_modes);
             let raw = PyDict::new(py);
             raw.set_item(
@@ -319,7 +330,7 @@ fn pair_dict<'py>(py: Python<'py>, p: PairResult) -> PyResult<Bound<'py, PyDict>
                     ]
                 })
                 .collect();
-            let code = match &reason {
+            let code = match reason {
                 FallbackReason::Deadline => "deadline",
                 FallbackReason::ShortHistory { .. } => "short_history",
                 FallbackReason::NoCurrentState { .. } => "no_current_state",
@@ -339,9 +350,21 @@ fn pair_dict<'py>(py: Python<'py>, p: PairResult) -> PyResult<Bound<'py, PyDict>
     Ok(d)
 }
 
-fn prediction_dict(py: Python<'_>, p: FramePrediction) -> PyResult<Bound<'_, PyDict>> {
+/// `p` as a `jam.SessionPrediction`, drawn on `map` at `frame`.
+fn prediction_dict<'py>(
+    py: Python<'py>,
+    mut p: FramePrediction,
+    map: &Arc<HdMap>,
+    frame: Option<Arc<Frame>>,
+) -> PyResult<Bound<'py, PyDict>> {
     let ms = |d: Duration| d.as_secs_f64() * 1000.0;
-    let d = PyDict::new(py);
+    let pairs = PyList::empty(py);
+    for pair in &mut p.pairs {
+        pairs.append(pair_dict(py, pair)?)?;
+    }
+    // A prediction needs a frame, so `frame` is there; an empty one draws nothing otherwise.
+    let frame = frame.unwrap_or_default();
+    let d = crate::display::session_prediction(py, Arc::clone(map), frame, p.step, p.pairs)?;
     d.set_item("time", p.time)?;
     d.set_item("step", p.step)?;
     let timing = PyDict::new(py);
@@ -349,10 +372,6 @@ fn prediction_dict(py: Python<'_>, p: FramePrediction) -> PyResult<Bound<'_, PyD
     timing.set_item("network_ms", ms(p.timing.network))?;
     timing.set_item("total_ms", ms(p.timing.total))?;
     d.set_item("timing", timing)?;
-    let pairs = PyList::empty(py);
-    for pair in p.pairs {
-        pairs.append(pair_dict(py, pair)?)?;
-    }
     d.set_item("pairs", pairs)?;
     Ok(d)
 }
@@ -389,17 +408,21 @@ impl PySession {
                 )
             })?),
         };
-        let session = py
+        let (session, map) = py
             .detach(move || {
                 let map = match map_source {
                     Ok(map) => map,
                     Err(path) => HdMap::read(path)?,
                 };
-                Session::new(predictor, &map, options)
+                Ok((Session::new(predictor, &map, options)?, map))
             })
             .py(py)?;
         Ok(PySession {
-            inner: Mutex::new(session),
+            inner: Mutex::new(State {
+                session,
+                frame: None,
+            }),
+            map: Arc::new(map),
         })
     }
 
@@ -417,7 +440,14 @@ impl PySession {
         signals: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {
         let frame = read_frame(time, objects, signals)?;
-        let report = py.detach(|| lock(&self.inner).observe(&frame)).py(py)?;
+        let report = py
+            .detach(|| {
+                let mut state = lock(&self.inner);
+                let report = state.session.observe(&frame)?;
+                state.frame = Some(Arc::new(frame));
+                Ok(report)
+            })
+            .py(py)?;
         let d = PyDict::new(py);
         d.set_item("step", report.step)?;
         d.set_item("missed_steps", report.missed_steps)?;
@@ -427,15 +457,21 @@ impl PySession {
     }
 
     /// Predicts `pairs` (a list of (track id, track id), priority order) from the latest
-    /// frame, releasing the GIL. Returns `{time, step, timing, pairs}`; see the stubs for a
-    /// pair's keys.
+    /// frame, releasing the GIL. Returns a `jam.SessionPrediction` (a dict: `{time, step,
+    /// timing, pairs}`; see the stubs for a pair's keys) that draws that frame.
     fn predict<'py>(
         &self,
         py: Python<'py>,
         pairs: Vec<(i64, i64)>,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let out = py.detach(|| lock(&self.inner).predict(&pairs)).py(py)?;
-        prediction_dict(py, out)
+        let (out, frame) = py
+            .detach(|| {
+                let mut state = lock(&self.inner);
+                let out = state.session.predict(&pairs)?;
+                Ok((out, state.frame.clone()))
+            })
+            .py(py)?;
+        prediction_dict(py, out, &self.map, frame)
     }
 
     /// Predicts the ego with its `k` most relevant partners within `max_distance` m (ranked by
@@ -454,10 +490,14 @@ impl PySession {
             max_distance,
             horizon,
         };
-        let out = py
-            .detach(|| lock(&self.inner).predict_around(ego, &policy))
+        let (out, frame) = py
+            .detach(|| {
+                let mut state = lock(&self.inner);
+                let out = state.session.predict_around(ego, &policy)?;
+                Ok((out, state.frame.clone()))
+            })
             .py(py)?;
-        prediction_dict(py, out)
+        prediction_dict(py, out, &self.map, frame)
     }
 
     /// The pairs `predict_around` would predict, most relevant first.
@@ -475,14 +515,14 @@ impl PySession {
             max_distance,
             horizon,
         };
-        py.detach(|| lock(&self.inner).pairs_around(ego, &policy))
+        py.detach(|| lock(&self.inner).session.pairs_around(ego, &policy))
             .py(py)
     }
 
     /// Measures the cost per pair (one synthetic pair through the network) before the first
     /// frame; returns the milliseconds it took. Releases the GIL.
     fn warm_up(&self, py: Python<'_>) -> PyResult<f64> {
-        let took = py.detach(|| lock(&self.inner).warm_up()).py(py)?;
+        let took = py.detach(|| lock(&self.inner).session.warm_up()).py(py)?;
         Ok(took.as_secs_f64() * 1000.0)
     }
 
@@ -490,6 +530,7 @@ impl PySession {
     #[getter]
     fn get_deadline_ms(&self) -> Option<f64> {
         lock(&self.inner)
+            .session
             .options()
             .deadline
             .map(|d| d.as_secs_f64() * 1000.0)
@@ -498,18 +539,19 @@ impl PySession {
     #[setter]
     fn set_deadline_ms(&self, py: Python<'_>, value: Option<f64>) -> PyResult<()> {
         let d = deadline(py, value)?;
-        lock(&self.inner).set_deadline(d);
+        lock(&self.inner).session.set_deadline(d);
         Ok(())
     }
 
     /// (time, step) of the latest frame, or None before the first.
     #[getter]
     fn now(&self) -> Option<(f64, i64)> {
-        lock(&self.inner).now()
+        lock(&self.inner).session.now()
     }
 
     fn __repr__(&self) -> String {
-        let s = lock(&self.inner);
+        let state = lock(&self.inner);
+        let s = &state.session;
         let now = s
             .now()
             .map_or_else(|| "None".to_string(), |(t, k)| format!("{t} s (step {k})"));

@@ -1,9 +1,11 @@
 """jam: JAM joint motion prediction (IROS 2025), Waymo Open Motion Dataset preprocessing and
 Waymo's interaction-prediction metrics, in Rust, without TensorFlow.
 
-- `jam.Predictor`: reference weights in, the reference model's output arrays out.
+- `jam.Predictor`: reference weights in, the reference model's output arrays out (a
+  `jam.Prediction`: a dict of the arrays that displays itself in Jupyter).
 - `jam.Session`: the 10 Hz loop: tracker frames in, the pairs around an ego predicted within
-  a deadline out (constant-velocity fallbacks with reasons), on an HD map indexed once.
+  a deadline out (constant-velocity fallbacks with reasons), on an HD map indexed once (a
+  `jam.SessionPrediction`: a dict that displays the frame with its predictions).
 - `jam.womd`: Scenario TFRecords (streamed, CRC-checked) and the reference preprocessing's
   per-pair arrays, identical to its `.npz` files.
 - `jam.metrics`: a drop-in for Waymo's `py_metrics_ops.motion_metrics`, plus soft mAP and an
@@ -11,7 +13,9 @@ Waymo's interaction-prediction metrics, in Rust, without TensorFlow.
 - `jam.submit` / `jam.submit_check`: the Waymo interaction-challenge submission archive of
   `jam submit`, and its check against the server's rules.
 - `jam.render`: a scenario's pair or a scene file as PNG, SVG, an animated GIF or the
-  self-contained interactive HTML viewer; `jam.womd.Scenario` displays itself in Jupyter.
+  self-contained interactive HTML viewer. `jam.womd.Scenario`, `jam.Prediction` and
+  `jam.SessionPrediction` display themselves in Jupyter (the viewer in an iframe, or the PNG
+  still); the results' own `render(format, path=None, ...)` draws them in every format.
 
 Errors are `jam.JamError` subclasses carrying the Rust crate's message.
 """
@@ -28,10 +32,13 @@ from jam._errors import (
     WeightsError,
 )
 from jam._jam import Predictor, Session, __version__, render, submit, submit_check
+from jam._results import Prediction, SessionPrediction
 
 __all__ = [
     "Predictor",
     "Session",
+    "Prediction",
+    "SessionPrediction",
     "render",
     "submit",
     "submit_check",
