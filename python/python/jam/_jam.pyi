@@ -7,6 +7,7 @@ from typing import Any, Dict, Iterator, List, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from jam._errors import JamError
+from jam._results import Prediction, SessionPrediction
 
 __version__: str
 
@@ -34,7 +35,7 @@ class Predictor:
         """The weight file it was loaded from."""
     def predict(
         self, inputs: Union[Dict[str, np.ndarray], PathLike, List[PathLike]]
-    ) -> Dict[str, np.ndarray]:
+    ) -> Prediction:
         """Predicts a batch.
 
         `inputs` is a dict with the reference's four input arrays (other keys are ignored),
@@ -49,12 +50,14 @@ class Predictor:
         target agents present); a bad one raises `jam.InvalidInputError` naming the batch row
         and the value.
 
-        Returns float32 arrays under the reference's names: `marginal_interactions`
-        [B, 2, 64, 80, 4], `marginal_scores` [B, 2, 64], `joint_interactions`
-        [B, 2, 6, 80, 4], `joint_scores` [B, 2, 6], and `joint_probs` [B, 6] =
-        softmax(joint_scores.sum(1)), the scene-level mode probabilities of the reference's
-        submission code. Channels of the interactions: mean x, mean y (scene frame), then the
-        two raw scale channels (std = exp(clip(raw, 0, 5))).
+        Returns a `jam.Prediction`, a dict of float32 arrays under the reference's names:
+        `marginal_interactions` [B, 2, 64, 80, 4], `marginal_scores` [B, 2, 64],
+        `joint_interactions` [B, 2, 6, 80, 4], `joint_scores` [B, 2, 6], and `joint_probs`
+        [B, 6] = softmax(joint_scores.sum(1)), the scene-level mode probabilities of the
+        reference's submission code. Channels of the interactions: mean x, mean y (scene
+        frame), then the two raw scale channels (std = exp(clip(raw, 0, 5))). In Jupyter it
+        displays batch row 0 with its joint modes (the interactive viewer; `_repr_png_`: the
+        still); `render(format, path=None, *, row=0, ...)` draws any row.
         """
     def __repr__(self) -> str: ...
 
@@ -107,12 +110,15 @@ class Session:
         twice; a non-finite number; a type or state out of range; a bad key) raises
         `jam.InvalidInputError` and leaves the session unchanged.
         """
-    def predict(self, pairs: Sequence[Tuple[int, int]]) -> Dict[str, Any]:
+    def predict(self, pairs: Sequence[Tuple[int, int]]) -> SessionPrediction:
         """Predicts `pairs` ((track id of agent 0, of agent 1), priority order) from the
         latest frame; pairs run in batches of `max_batch`.
 
-        Returns `{"time", "step", "timing": {"scenes_ms", "network_ms", "total_ms"},
-        "pairs": [...]}`, one dict per pair in the order asked for:
+        Returns a `jam.SessionPrediction`, the dict `{"time", "step", "timing": {"scenes_ms",
+        "network_ms", "total_ms"}, "pairs": [...]}` that displays in Jupyter the frame
+        predicted from, on the session's map, with each pair's modes (fallbacks dashed grey,
+        with their reasons); `render(format, path=None, ...)` draws it. One dict per pair in
+        the order asked for:
 
         - `track_ids` (a, b); `predicted` (bool); `fallback`: None, or "deadline",
           "short_history", "no_current_state", "scene"; `reason`: None or its text;
@@ -133,7 +139,7 @@ class Session:
         """
     def predict_around(
         self, ego: int, k: int = 4, max_distance: float = 60.0, horizon: float = 8.0
-    ) -> Dict[str, Any]:
+    ) -> SessionPrediction:
         """Predicts the ego (agent 0 of each pair) with its `k` most relevant partners: the
         agents observed now within `max_distance` m, ranked by their closest approach to the
         ego over `horizon` s at constant velocities (ties: nearer now, then lower id). As
@@ -154,6 +160,52 @@ class Session:
     def now(self) -> Optional[Tuple[float, int]]:
         """(time, grid step) of the latest frame, None before the first."""
     def __repr__(self) -> str: ...
+
+class PredictionDisplay:
+    """What a `jam.Prediction` draws itself from (its `_display`): each batch row's scene and
+    ranked joint modes. Made by `Predictor.predict` only."""
+
+    def render(
+        self,
+        format: str = "png",
+        path: Optional[str] = None,
+        *,
+        row: int = 0,
+        width: int = 800,
+        height: int = 800,
+        pixels_per_metre: float = 5.0,
+        fps: float = 10.0,
+        modes: Optional[List[int]] = None,
+        legend: bool = True,
+    ) -> Optional[bytes]: ...
+    def html(self) -> str:
+        """The viewer of row 0 in an iframe (captioned with the row when B > 1)."""
+    def png(self) -> bytes:
+        """The still of row 0 with its modes, 800 x 800 px."""
+    def __len__(self) -> int: ...
+
+class SessionDisplay:
+    """What a `jam.SessionPrediction` draws itself from (its `_display`): the frame predicted
+    from, the session's map and each pair's outcome. Made by `Session.predict` only."""
+
+    def render(
+        self,
+        format: str = "png",
+        path: Optional[str] = None,
+        *,
+        width: int = 800,
+        height: int = 800,
+        pixels_per_metre: float = 5.0,
+        fps: float = 10.0,
+        modes: Optional[List[int]] = None,
+        legend: bool = True,
+    ) -> Optional[bytes]: ...
+    def html(self) -> str:
+        """The viewer of the frame in an iframe (captioned with the pairs not drawn)."""
+    def png(self) -> bytes:
+        """The frame as a still, 800 x 800 px."""
+    def left_out(self) -> List[str]:
+        """The pairs that cannot be drawn (an agent not in the frame), with why."""
 
 class Track:
     """One track of a `Scenario`."""
@@ -208,6 +260,26 @@ class ScenarioIterator(Iterator[Scenario]):
 class PairIterator(Iterator[Tuple[str, Optional[Dict[str, np.ndarray]], Optional[JamError]]]):
     def __iter__(self) -> "PairIterator": ...
     def __next__(self) -> Tuple[str, Optional[Dict[str, np.ndarray]], Optional[JamError]]: ...
+
+def render(
+    source: Union["Scenario", PathLike],
+    format: str = "png",
+    path: Optional[PathLike] = None,
+    *,
+    predictor: Optional[Predictor] = None,
+    pair: int = 0,
+    test_mode: bool = True,
+    width: int = 800,
+    height: int = 800,
+    pixels_per_metre: float = 5.0,
+    fps: float = 10.0,
+    modes: Optional[Sequence[int]] = None,
+    legend: bool = True,
+) -> Optional[bytes]:
+    """Draws a `jam.womd.Scenario`'s pair (on its whole map) or a scene `.json` / reference
+    `.npz` file (on its own map), with `predictor`'s joint modes when given: `"png"`, `"svg"`
+    (the still), `"gif"` or `"html"` (the self-contained interactive viewer). Returns the
+    file's bytes, or writes them to `path` and returns None."""
 
 def scenarios(path: PathLike) -> ScenarioIterator: ...
 def pair_stream(
