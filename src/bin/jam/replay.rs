@@ -210,11 +210,15 @@ fn output_path(path: &Path, id: &str, several: bool) -> PathBuf {
     path.with_file_name(format!("{stem}_{id}.{ext}"))
 }
 
-/// The picture of one frame's predictions.
-fn shown(prediction: &FramePrediction) -> Result<Vec<ReplayPrediction>> {
+/// The picture of one frame's predictions. A pair with an agent that is not in the frame (a
+/// `no_current_state` fallback: the agent was held but not observed now) cannot be placed in
+/// it and is left out of the picture; its line in `--out` still says what happened.
+fn shown(prediction: &FramePrediction, frame: &Frame) -> Result<Vec<ReplayPrediction>> {
+    let in_frame = |id: &i64| frame.objects.iter().any(|o| o.id == *id);
     prediction
         .pairs
         .iter()
+        .filter(|p| p.track_ids.iter().all(in_frame))
         .map(|p| match &p.outcome {
             PairOutcome::Predicted(modes) => ReplayPrediction::network(p.track_ids, modes),
             PairOutcome::Fallback { reason, agents } => {
@@ -330,7 +334,7 @@ fn replay(
             }
         };
         if let Some(p) = pictures.as_mut() {
-            p.push(frame, shown(&prediction)?)?;
+            p.push(frame, shown(&prediction, frame)?)?;
         }
         let record = FrameRecord::new(&id, &prediction, observe_ms);
         tally.total.push(record.latency_ms.total);
@@ -417,4 +421,59 @@ pub fn run(args: Args) -> Result<()> {
         return Err(Error::Invalid("no frame was predicted".into()));
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use jam::session::{FallbackReason, Object, PairResult, PredictTiming};
+
+    /// A pair whose agent is held but not in the frame (`no_current_state`) has nowhere to be
+    /// drawn: the picture leaves it out, keeps the others, and the frame is still accepted
+    /// (the replay does not abort on it).
+    #[test]
+    fn a_pair_with_an_agent_outside_the_frame_is_left_out_of_the_picture() {
+        let object = |id| Object {
+            id,
+            object_type: 1,
+            length: 4.0,
+            width: 2.0,
+            height: 1.5,
+            ..Object::default()
+        };
+        let frame = Frame {
+            time: 0.0,
+            objects: vec![object(1), object(2)],
+            ..Frame::default()
+        };
+        let still = jam::TrajectoryPoint {
+            x: 0.0,
+            y: 0.0,
+            std_x: 0.0,
+            std_y: 0.0,
+            heading: 0.0,
+            speed: 0.0,
+        };
+        let fallback = |ids: [i64; 2], reason| PairResult {
+            track_ids: ids,
+            outcome: PairOutcome::Fallback {
+                reason,
+                agents: [vec![still; 80], vec![still; 80]],
+            },
+        };
+        let prediction = FramePrediction {
+            time: 0.0,
+            step: 0,
+            pairs: vec![
+                fallback([1, 3], FallbackReason::NoCurrentState { track_id: 3 }),
+                fallback([1, 2], FallbackReason::Deadline),
+            ],
+            timing: PredictTiming::default(),
+        };
+        let drawn = shown(&prediction, &frame).unwrap();
+        assert_eq!(drawn.len(), 1);
+        assert_eq!(drawn[0].track_ids, [1, 2]);
+        let mut builder = ReplayBuilder::new(HdMap::default(), None);
+        builder.push(&frame, drawn).unwrap();
+    }
 }
