@@ -18,10 +18,15 @@ fn fixtures_cfg(root: &std::path::Path) {
         Some(p) => std::path::PathBuf::from(p),
         None => root.join("../shared"),
     };
-    // Re-run when the fixtures change. Where they are absent, cargo treats the missing path as
-    // changed and re-runs the script on every build, so they are picked up once they appear.
-    println!("cargo::rerun-if-changed={}", fixtures.display());
-    if under_ci() || (fixtures.join("golden").is_dir() && fixtures.join("womd").is_dir()) {
+    let present = fixtures.join("golden").is_dir() && fixtures.join("womd").is_dir();
+    // Re-run when the fixtures change. Where they are absent nothing is watched: cargo treats a
+    // missing path as changed, which would re-run this script and rebuild the crate on every
+    // build (also for a crate that depends on this one). Fixtures added later are picked up by
+    // setting JAM_FIXTURES or touching build.rs.
+    if present {
+        println!("cargo::rerun-if-changed={}", fixtures.display());
+    }
+    if under_ci() || present {
         println!("cargo::rustc-cfg=jam_fixtures");
     }
 }
