@@ -59,8 +59,12 @@ pub fn require_tool(name: &str, why: &str) {
 /// The folder holding `libjam.a` and `libjam.so` of this test's profile, built on first use.
 ///
 /// Cargo does not build a package's `cdylib`/`staticlib` for its integration tests (they are
-/// not linkable from Rust), so the first call runs `cargo build --lib -p jam-capi` in the same
-/// target folder and profile (cargo holds no lock while tests run).
+/// not linkable from Rust), so the first call builds them in the same target folder and
+/// profile (cargo holds no lock while tests run). It selects what the workspace's
+/// `cargo test` selects (both packages, their test targets too), so the features resolve as
+/// there and everything but the C library itself is that build's, already compiled: the
+/// library built alone (`cargo build -p jam-capi`) is the same code without the core crate's
+/// `cli` and `render` modules, which the C API does not reach.
 pub fn lib_dir() -> &'static Path {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
@@ -79,7 +83,16 @@ pub fn lib_dir() -> &'static Path {
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let mut cmd = Command::new(cargo);
         cmd.current_dir(workspace_root())
-            .args(["build", "--lib", "-p", "jam-capi", "--target-dir"])
+            .args([
+                "build",
+                "--lib",
+                "--tests",
+                "-p",
+                "jam-motion",
+                "-p",
+                "jam-capi",
+            ])
+            .arg("--target-dir")
             .arg(target_dir);
         match profile {
             "debug" => {}
