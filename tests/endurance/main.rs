@@ -1,6 +1,7 @@
 //! The memory endurance tests, in a binary of their own: each measures the resident memory of
 //! the whole process, so nothing else may run beside them, and they run one at a time
-//! ([`alone`]).
+//! ([`alone`]). They are among the slow checks: ignored by the default `cargo test`, run by
+//! `.ci/run` every time (the 10^4-prediction run stays a manual one).
 
 mod predictions;
 mod session;

@@ -42,6 +42,7 @@ fn rss_growth(n: usize) -> Option<i64> {
 const RSS_SLACK_KB: i64 = 16 * 1024;
 
 #[test]
+#[ignore = "slow check (endurance, about 40 s): run by .ci/run, or cargo test --release --test endurance -- --ignored --skip memory_stays_flat_over_10000_predictions"]
 fn memory_stays_flat_over_300_predictions() {
     let _alone = crate::alone();
     let Some(growth) = rss_growth(300) else {

@@ -73,6 +73,7 @@ fn frame(n: u64) -> Frame {
 }
 
 #[test]
+#[ignore = "slow check (endurance, about 40 s): run by .ci/run, or cargo test --release --test endurance -- --ignored --skip memory_stays_flat_over_10000_predictions"]
 fn memory_stays_flat_over_100_000_frames() {
     let _alone = crate::alone();
     let predictor = Arc::new(
