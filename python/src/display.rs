@@ -9,12 +9,11 @@ use jam::modes::RawOutputs;
 use jam::render::RenderOptions;
 use jam::render::motion::{ReplayBuilder, ReplayPrediction, Timeline};
 use jam::scene::HdMap;
-use jam::session::{Frame, PairOutcome, PairResult};
+use jam::session::{Frame, PairResult};
 use jam::{JointModes, Scene};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyBytes, PyDict, PyType};
-use std::collections::HashSet;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
@@ -212,34 +211,18 @@ pub struct SessionDisplay {
 impl SessionDisplay {
     /// The pairs drawn (both agents are objects of the frame) and, for the others, why not.
     fn shown(&self) -> jam::Result<(Vec<ReplayPrediction>, Vec<String>)> {
-        let ids: HashSet<i64> = self.frame.objects.iter().map(|o| o.id).collect();
-        let mut shown = Vec::new();
-        let mut left_out = Vec::new();
-        for p in &self.pairs {
-            let [a, b] = p.track_ids;
-            if let Some(missing) = p.track_ids.iter().find(|id| !ids.contains(id)) {
+        let (shown, left_out) = ReplayPrediction::of_frame(&self.frame, &self.pairs)?;
+        let left_out = left_out
+            .into_iter()
+            .map(|(p, missing)| {
+                let [a, b] = p.track_ids;
                 let outcome = match p.fallback() {
                     Some(reason) => format!("fallback: {reason}"),
                     None => "predicted".into(),
                 };
-                left_out.push(format!(
-                    "pair ({a}, {b}) ({outcome}): track {missing} is not in this frame"
-                ));
-                continue;
-            }
-            shown.push(match &p.outcome {
-                PairOutcome::Predicted(modes) => ReplayPrediction::network(p.track_ids, modes)?,
-                PairOutcome::Fallback { reason, agents } => {
-                    let xy = |a: usize| {
-                        agents[a]
-                            .iter()
-                            .map(|q| [f64::from(q.x), f64::from(q.y)])
-                            .collect()
-                    };
-                    ReplayPrediction::fallback(p.track_ids, [xy(0), xy(1)], reason.to_string())
-                }
-            });
-        }
+                format!("pair ({a}, {b}) ({outcome}): track {missing} is not in this frame")
+            })
+            .collect();
         Ok((shown, left_out))
     }
 

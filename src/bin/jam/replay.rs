@@ -4,10 +4,7 @@
 
 use jam::render::motion::{self, AnimationOptions, ReplayBuilder, ReplayPrediction};
 use jam::scene::{HdMap, PairMode, ScenarioInput, SceneBuilder};
-use jam::session::{
-    AroundPolicy, Frame, FramePrediction, FrameRecord, PairOutcome, Session, SessionOptions,
-    scenario_frames,
-};
+use jam::session::{AroundPolicy, Frame, FrameRecord, Session, SessionOptions, scenario_frames};
 use jam::{Error, Predictor, Result};
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -210,34 +207,6 @@ fn output_path(path: &Path, id: &str, several: bool) -> PathBuf {
     path.with_file_name(format!("{stem}_{id}.{ext}"))
 }
 
-/// The picture of one frame's predictions. A pair with an agent that is not in the frame (a
-/// `no_current_state` fallback: the agent was held but not observed now) cannot be placed in
-/// it and is left out of the picture; its line in `--out` still says what happened.
-fn shown(prediction: &FramePrediction, frame: &Frame) -> Result<Vec<ReplayPrediction>> {
-    let in_frame = |id: &i64| frame.objects.iter().any(|o| o.id == *id);
-    prediction
-        .pairs
-        .iter()
-        .filter(|p| p.track_ids.iter().all(in_frame))
-        .map(|p| match &p.outcome {
-            PairOutcome::Predicted(modes) => ReplayPrediction::network(p.track_ids, modes),
-            PairOutcome::Fallback { reason, agents } => {
-                let xy = |a: usize| {
-                    agents[a]
-                        .iter()
-                        .map(|q| [f64::from(q.x), f64::from(q.y)])
-                        .collect()
-                };
-                Ok(ReplayPrediction::fallback(
-                    p.track_ids,
-                    [xy(0), xy(1)],
-                    reason.to_string(),
-                ))
-            }
-        })
-        .collect()
-}
-
 /// Replays one source, writing its lines to `out` and its pictures.
 fn replay(
     args: &Args,
@@ -334,7 +303,10 @@ fn replay(
             }
         };
         if let Some(p) = pictures.as_mut() {
-            p.push(frame, shown(&prediction, frame)?)?;
+            // A pair that cannot be placed in the frame (`no_current_state`) is left out
+            // of its picture; its line in `--out` says what happened.
+            let (shown, _) = ReplayPrediction::of_frame(frame, &prediction.pairs)?;
+            p.push(frame, shown)?;
         }
         let record = FrameRecord::new(&id, &prediction, observe_ms);
         tally.total.push(record.latency_ms.total);
@@ -426,7 +398,9 @@ pub fn run(args: Args) -> Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use jam::session::{FallbackReason, Object, PairResult, PredictTiming};
+    use jam::session::{
+        FallbackReason, FramePrediction, Object, PairOutcome, PairResult, PredictTiming,
+    };
 
     /// A pair whose agent is held but not in the frame (`no_current_state`) has nowhere to be
     /// drawn: the picture leaves it out, keeps the others, and the frame is still accepted
@@ -470,9 +444,11 @@ mod tests {
             ],
             timing: PredictTiming::default(),
         };
-        let drawn = shown(&prediction, &frame).unwrap();
+        let (drawn, left_out) = ReplayPrediction::of_frame(&frame, &prediction.pairs).unwrap();
         assert_eq!(drawn.len(), 1);
         assert_eq!(drawn[0].track_ids, [1, 2]);
+        assert_eq!(left_out.len(), 1);
+        assert_eq!((left_out[0].0.track_ids, left_out[0].1), ([1, 3], 3));
         let mut builder = ReplayBuilder::new(HdMap::default(), None);
         builder.push(&frame, drawn).unwrap();
     }

@@ -45,7 +45,7 @@ mod still;
 pub use draw::FALLBACK;
 pub use gif::render_gif;
 pub use html::render_html;
-pub use replay::{ReplayBuilder, ReplayMode, ReplayPrediction};
+pub use replay::{ReplayBuilder, ReplayMode, ReplayPrediction, Unplaced};
 pub use still::{render_frame_png, render_frame_svg};
 
 use super::input::{AgentKind, AgentRole, MapLayer, RenderMode, SignalMark};

@@ -10,12 +10,16 @@ use crate::modes::JointModes;
 use crate::render::from_scenario::{Frame as PictureFrame, map_from_scenario};
 use crate::render::input::{AgentKind, AgentRole, RenderMode, SignalMark, SignalState};
 use crate::scene::{HdMap, Pose};
-use crate::session::Frame;
+use crate::session::{Frame, PairOutcome, PairResult};
 use glam::Vec2;
 use std::collections::HashMap;
 
 /// Map features further than this (m) outside the box of everything observed are left out.
 const MAP_MARGIN: f32 = 60.0;
+
+/// A pair that [`ReplayPrediction::of_frame`] cannot place in its frame, with the id of its
+/// agent that is not an object of the frame.
+pub type Unplaced<'a> = (&'a PairResult, i64);
 
 /// One pair's prediction at one frame of a replay, in the map's frame.
 #[derive(Clone, Debug, PartialEq)]
@@ -40,6 +44,50 @@ pub struct ReplayMode {
 }
 
 impl ReplayPrediction {
+    /// What a session returned for one pair, as a replay draws it: the network's joint modes
+    /// ([`ReplayPrediction::network`]) or the fallback's constant-velocity points with its
+    /// reason ([`ReplayPrediction::fallback`]).
+    pub fn from_pair(pair: &PairResult) -> Result<ReplayPrediction> {
+        match &pair.outcome {
+            PairOutcome::Predicted(modes) => ReplayPrediction::network(pair.track_ids, modes),
+            PairOutcome::Fallback { reason, agents } => {
+                let xy = |a: usize| {
+                    agents[a]
+                        .iter()
+                        .map(|q| [f64::from(q.x), f64::from(q.y)])
+                        .collect()
+                };
+                Ok(ReplayPrediction::fallback(
+                    pair.track_ids,
+                    [xy(0), xy(1)],
+                    reason.to_string(),
+                ))
+            }
+        }
+    }
+
+    /// A session frame's `pairs` as [`ReplayBuilder::push`] takes them for `frame`, and apart
+    /// the pairs it cannot place: those with an agent that is not an object of the frame (held
+    /// but not observed now, a `no_current_state` fallback), each with that agent's id.
+    pub fn of_frame<'a>(
+        frame: &Frame,
+        pairs: &'a [PairResult],
+    ) -> Result<(Vec<ReplayPrediction>, Vec<Unplaced<'a>>)> {
+        let mut shown = Vec::new();
+        let mut left_out = Vec::new();
+        for pair in pairs {
+            let absent = pair
+                .track_ids
+                .into_iter()
+                .find(|id| frame.objects.iter().all(|o| o.id != *id));
+            match absent {
+                Some(id) => left_out.push((pair, id)),
+                None => shown.push(ReplayPrediction::from_pair(pair)?),
+            }
+        }
+        Ok((shown, left_out))
+    }
+
     /// The network's joint modes for the pair `track_ids`, from their global-frame
     /// trajectories (the scene must have had a pose, as a session's scenes do).
     pub fn network(track_ids: [i64; 2], modes: &JointModes) -> Result<ReplayPrediction> {
