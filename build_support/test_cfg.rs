@@ -10,7 +10,9 @@ fn under_ci() -> bool {
 }
 
 /// Sets `jam_fixtures` when the shared fixtures (`$JAM_FIXTURES`, else `../shared` beside the
-/// workspace root `root`) are present, or under CI.
+/// workspace root `root`) are present, or under CI. (Not every build script that includes
+/// this file uses the fixtures.)
+#[allow(dead_code)]
 fn fixtures_cfg(root: &std::path::Path) {
     println!("cargo::rustc-check-cfg=cfg(jam_fixtures)");
     println!("cargo::rerun-if-env-changed=JAM_FIXTURES");
