@@ -279,3 +279,18 @@ pub const MAX_ANIMATION_FRAMES: u64 = 10_000;
 /// Largest frame of an animation (px, width × height; 4096 × 4096): a GIF holds a few frames'
 /// buffers of this size at once while it is drawn.
 pub const MAX_ANIMATION_PIXELS: u64 = 1 << 24;
+
+// ---- ROS 2 bags (`jam-ros bag`: rosbag2 MCAP files).
+
+/// Largest record of an MCAP file read (a message, schema, channel or metadata record; inside
+/// a chunk each record counts alone, so a chunk may be larger): 256 MiB (a camera image or a
+/// point cloud is tens of MB). A record claiming more is refused before it is buffered.
+pub const BAG_MAX_RECORD_BYTES: u64 = 256 << 20;
+
+/// Most messages on a replay's input topics (tracked objects and odometry) of one bag: 2^24
+/// (over 40 hours of 10 Hz objects and 100 Hz odometry). The replay indexes each, 24 bytes.
+pub const BAG_MAX_NODE_MESSAGES: u64 = 1 << 24;
+
+/// Most bytes of input-topic messages a replay holds because the file has them after messages
+/// logged later (rosbag2 writes in arrival order, so a recorded bag has few or none): 1 GiB.
+pub const BAG_MAX_REORDER_BYTES: u64 = 1 << 30;
