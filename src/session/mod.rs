@@ -302,6 +302,12 @@ impl Session {
         self.pair_cost.map(Duration::from_secs_f64)
     }
 
+    /// Sets the estimate of one pair's cost, e.g. to the [`Session::pair_cost`] of a session
+    /// on the same predictor that this one replaces (`None`: not measured yet).
+    pub fn set_pair_cost(&mut self, cost: Option<Duration>) {
+        self.pair_cost = cost.map(|c| c.as_secs_f64());
+    }
+
     /// How many of the last 11 steps track `id` was observed at (`None`: not held).
     pub fn observed_steps(&self, id: i64) -> Option<usize> {
         let current = self.current?;

@@ -1,0 +1,345 @@
+//! The node against the session it wraps: messages built from tracks, their meaning by ROS
+//! conventions (written here), and the node's answers compared with a `Session` fed those
+//! frames.
+
+use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
+use jam::scene::map_index::MapIndex;
+use jam::session::{
+    AroundPolicy, Frame, FramePrediction, Object, PairOutcome, Session, SessionOptions,
+};
+use jam_ros::msg::*;
+use jam_ros::node::{Cycle, EGO_ID, Node, NodeOptions, PathSource, SESSION_NAME};
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::{Arc, OnceLock};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+pub fn predictor() -> Arc<jam::Predictor> {
+    static P: OnceLock<Arc<jam::Predictor>> = OnceLock::new();
+    P.get_or_init(|| {
+        let path = root().join("weights/jam_paper_f16.safetensors");
+        Arc::new(jam::Predictor::load(&path, &candle_core::Device::Cpu).expect("shipped weights"))
+    })
+    .clone()
+}
+
+/// The INTERACTION test map (origin 0, 0), indexed.
+pub fn map_index() -> Arc<MapIndex> {
+    static M: OnceLock<Arc<MapIndex>> = OnceLock::new();
+    M.get_or_init(|| {
+        let path = root().join("tests/data/lanelet2/interaction_test_map.osm");
+        let origin = GeoOrigin::parse("0,0").unwrap();
+        let l2 = Lanelet2Map::read(&path, Some(origin)).expect("test map");
+        Arc::new(Session::index_map(&l2.map, "test").expect("index"))
+    })
+    .clone()
+}
+
+/// The INTERACTION test tracks (two cars, 10 Hz, 10 s; car 2 from 3.1 s on).
+pub fn frames() -> Vec<Frame> {
+    let path = root().join("tests/data/lanelet2/interaction_test_vehicle_tracks_000.csv");
+    jam::map::interaction::read_tracks(&[path]).expect("test tracks")
+}
+
+const T0: i64 = 1_700_000_000;
+
+/// A stamp `t` seconds after T0 (t ≥ 0).
+pub fn stamp(t: f64) -> Time {
+    let ns = (t * 1e9).round() as i64;
+    Time {
+        sec: (T0 + ns.div_euclid(1_000_000_000)) as i32,
+        nanosec: ns.rem_euclid(1_000_000_000) as u32,
+    }
+}
+
+pub fn uuid_of(id: i64) -> Uuid {
+    let mut uuid = [0u8; 16];
+    uuid[..8].copy_from_slice(&id.to_le_bytes());
+    uuid[15] = 0xa5;
+    Uuid { uuid }
+}
+
+/// ROS's pose of an object: centre, yaw-only quaternion.
+fn pose_of(o: &Object) -> Pose {
+    let h = o.heading as f64;
+    Pose {
+        position: Point {
+            x: o.x,
+            y: o.y,
+            z: o.z,
+        },
+        orientation: Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: (h / 2.0).sin(),
+            w: (h / 2.0).cos(),
+        },
+    }
+}
+
+/// ROS's twist of an object: its map velocity in its own frame.
+fn twist_of(o: &Object) -> Twist {
+    let h = o.heading as f64;
+    let (vx, vy) = (o.vx as f64, o.vy as f64);
+    Twist {
+        linear: Vector3 {
+            x: h.cos() * vx + h.sin() * vy,
+            y: -h.sin() * vx + h.cos() * vy,
+            z: 0.0,
+        },
+        angular: Vector3::default(),
+    }
+}
+
+pub fn tracked_object(o: &Object, label: u8) -> TrackedObject {
+    TrackedObject {
+        object_id: uuid_of(o.id),
+        existence_probability: 0.9,
+        classification: vec![ObjectClassification {
+            label,
+            probability: 1.0,
+        }],
+        kinematics: TrackedObjectKinematics {
+            pose_with_covariance: PoseWithCovariance {
+                pose: pose_of(o),
+                covariance: std::array::from_fn(|i| i as f64 * 0.01),
+            },
+            twist_with_covariance: TwistWithCovariance {
+                twist: twist_of(o),
+                covariance: [0.0; 36],
+            },
+            orientation_availability: TrackedObjectKinematics::AVAILABLE,
+            ..TrackedObjectKinematics::default()
+        },
+        shape: Shape {
+            type_: Shape::BOUNDING_BOX,
+            footprint: Polygon::default(),
+            dimensions: Vector3 {
+                x: o.length as f64,
+                y: o.width as f64,
+                z: o.height as f64,
+            },
+        },
+    }
+}
+
+/// The messages of `frame` at stamp time `t`: every object but `ego` tracked, `ego` as
+/// odometry.
+pub fn messages(frame: &Frame, t: f64, ego: Option<i64>) -> (TrackedObjects, Option<Odometry>) {
+    let header = Header {
+        stamp: stamp(t),
+        frame_id: "map".into(),
+    };
+    let objects = frame
+        .objects
+        .iter()
+        .filter(|o| Some(o.id) != ego)
+        .map(|o| tracked_object(o, ObjectClassification::CAR))
+        .collect();
+    let odometry = ego
+        .and_then(|id| frame.objects.iter().find(|o| o.id == id))
+        .map(|o| Odometry {
+            header: header.clone(),
+            child_frame_id: "base_link".into(),
+            pose: PoseWithCovariance {
+                pose: pose_of(o),
+                ..PoseWithCovariance::default()
+            },
+            twist: TwistWithCovariance {
+                twist: twist_of(o),
+                ..TwistWithCovariance::default()
+            },
+        });
+    (TrackedObjects { header, objects }, odometry)
+}
+
+/// What the messages mean by ROS conventions, as a session frame: yaw of the quaternion,
+/// twist rotated into the map frame; `ids` gives track ids to UUIDs in order of appearance
+/// from 1 on, the ego is EGO_ID with the node's default box.
+pub fn meaning(
+    tracked: &TrackedObjects,
+    odometry: Option<&Odometry>,
+    ids: &mut HashMap<Uuid, i64>,
+) -> Frame {
+    let object = |id: i64, object_type: i32, pose: &Pose, twist: &Twist, dims: [f32; 3]| {
+        let q = pose.orientation;
+        let yaw = (2.0 * (q.w * q.z + q.x * q.y)).atan2(q.w * q.w + q.x * q.x - q.y * q.y - q.z * q.z);
+        let (lx, ly) = (twist.linear.x, twist.linear.y);
+        Object {
+            id,
+            object_type,
+            x: pose.position.x,
+            y: pose.position.y,
+            z: pose.position.z,
+            heading: yaw as f32,
+            vx: (yaw.cos() * lx - yaw.sin() * ly) as f32,
+            vy: (yaw.sin() * lx + yaw.cos() * ly) as f32,
+            length: dims[0],
+            width: dims[1],
+            height: dims[2],
+        }
+    };
+    let mut objects: Vec<Object> = tracked
+        .objects
+        .iter()
+        .map(|o| {
+            let next = ids.len() as i64 + 1;
+            let id = *ids.entry(o.object_id).or_insert(next);
+            let d = o.shape.dimensions;
+            let k = &o.kinematics;
+            object(
+                id,
+                1,
+                &k.pose_with_covariance.pose,
+                &k.twist_with_covariance.twist,
+                [d.x as f32, d.y as f32, d.z as f32],
+            )
+        })
+        .collect();
+    if let Some(odo) = odometry {
+        let dims = NodeOptions::default().ego_box;
+        objects.push(object(EGO_ID, 1, &odo.pose.pose, &odo.twist.twist, dims));
+    }
+    Frame {
+        time: tracked.header.stamp.sec as f64 + tracked.header.stamp.nanosec as f64 * 1e-9,
+        objects,
+        signals: Vec::new(),
+    }
+}
+
+fn no_deadline() -> NodeOptions {
+    NodeOptions {
+        deadline: None,
+        ..NodeOptions::default()
+    }
+}
+
+/// Checks a cycle against the session's prediction of the same frame: every object, with
+/// the modes of its first pair as paths or one constant-velocity path. Returns the number of
+/// objects predicted by the network.
+fn check_against(cycle: &Cycle, tracked: &TrackedObjects, expected: &FramePrediction) -> usize {
+    assert_eq!(cycle.output.header.stamp, tracked.header.stamp);
+    assert_eq!(cycle.output.header.frame_id, "map");
+    assert_eq!(cycle.output.objects.len(), tracked.objects.len());
+    let mut network = 0;
+    for (k, (out, inp)) in cycle.output.objects.iter().zip(&tracked.objects).enumerate() {
+        assert_eq!(out.object_id, inp.object_id);
+        let id = cycle.track_ids[k];
+        let pair = expected.pairs.iter().find(|p| p.track_ids.contains(&id));
+        let paths = &out.kinematics.predicted_paths;
+        let now = inp.kinematics.pose_with_covariance.pose;
+        for p in paths {
+            assert_eq!(p.path.len(), 81);
+            assert_eq!(p.path[0], now, "a path starts at the current pose");
+            assert_eq!((p.time_step.sec, p.time_step.nanosec), (0, 100_000_000));
+        }
+        match pair.map(|p| (&p.outcome, p.track_ids)) {
+            Some((PairOutcome::Predicted(modes), ids)) => {
+                network += 1;
+                let agent = ids.iter().position(|&i| i == id).unwrap();
+                assert!(matches!(cycle.sources[k], PathSource::Network { .. }));
+                assert_eq!(paths.len(), modes.modes.len());
+                for (p, m) in paths.iter().zip(&modes.modes) {
+                    assert_eq!(p.confidence, m.probability);
+                    let global = m.agents[agent].global.as_ref().unwrap();
+                    for (pose, q) in p.path[1..].iter().zip(global) {
+                        assert_eq!(pose.position.x, q.x as f64);
+                        assert_eq!(pose.position.y, q.y as f64);
+                        let h = q.heading as f64;
+                        assert_eq!(pose.orientation.z, (h / 2.0).sin());
+                        assert_eq!(pose.orientation.w, (h / 2.0).cos());
+                    }
+                }
+            }
+            _ => {
+                assert!(matches!(cycle.sources[k], PathSource::ConstantVelocity { .. }));
+                assert_eq!(paths.len(), 1);
+                assert_eq!(paths[0].confidence, 1.0);
+            }
+        }
+    }
+    network
+}
+
+/// Runs the node and a session over the same frames at stamps `times`, comparing each cycle.
+fn node_equals_session(times: &[f64], ego: Option<i64>, k: usize) -> usize {
+    let frames = frames();
+    let mut node = Node::new(predictor(), map_index(), NodeOptions { k, ..no_deadline() }).unwrap();
+    let mut session =
+        Session::with_index(
+        predictor(),
+        map_index(),
+        SessionOptions {
+            name: SESSION_NAME.into(),
+            ..SessionOptions::default()
+        },
+    )
+    .unwrap();
+    let mut ids = HashMap::new();
+    let mut network = 0;
+    for (frame, &t) in frames.iter().zip(times) {
+        let (tracked, odometry) = messages(frame, t, ego);
+        if let Some(o) = &odometry {
+            assert!(node.on_odometry(o).is_empty());
+        }
+        let cycle = node.on_tracked(&tracked);
+        assert!(cycle.warnings.is_empty(), "{:?}", cycle.warnings);
+        assert!(!cycle.re_anchored, "on-grid stamps never re-anchor");
+        let expected_frame = meaning(&tracked, odometry.as_ref(), &mut ids);
+        session.observe(&expected_frame).unwrap();
+        let expected = match ego {
+            Some(_) => session
+                .predict_around(EGO_ID, &AroundPolicy { k, ..AroundPolicy::default() })
+                .unwrap(),
+            None => {
+                // The node's rule without an ego: full-history nearest pairs, closest first.
+                let full: Vec<(i64, [f64; 2])> = session
+                    .agents()
+                    .into_iter()
+                    .filter(|(id, _, s)| s.valid && session.observed_steps(*id) == Some(11))
+                    .map(|(id, _, s)| (id, [s.x, s.y]))
+                    .collect();
+                let pairs = jam::map::interaction::nearest_pairs(&full);
+                session.predict(&pairs[..pairs.len().min(k)]).unwrap()
+            }
+        };
+        let prediction = cycle.prediction.as_ref().expect("the session took the frame");
+        assert!(prediction.pairs == expected.pairs, "at {t} s the node's pairs differ from the session's");
+        network += check_against(&cycle, &tracked, &expected);
+    }
+    network
+}
+
+#[test]
+fn on_grid_stamps_give_the_sessions_predictions_with_an_ego() {
+    // Car 1 is the ego (odometry), car 2 is tracked from 3.1 s on: from its second frame on
+    // the network predicts it with the ego.
+    let times: Vec<f64> = (0..100).map(|k| 0.1 * k as f64).collect();
+    let network = node_equals_session(&times, Some(1), 4);
+    assert!(network >= 60, "{network} cycles predicted by the network");
+}
+
+#[test]
+fn jittered_stamps_within_the_grid_tolerance_give_the_sessions_predictions() {
+    // Up to ±19 ms of deterministic jitter about the grid of the first stamp: still on the
+    // session's grid (±20 ms).
+    let jitter = |k: usize| match k {
+        0 => 0.0,
+        _ => 0.019 * ((k * 7 % 5) as f64 - 2.0) / 2.0,
+    };
+    let times: Vec<f64> = (0..60).map(|k| 0.1 * k as f64 + jitter(k)).collect();
+    let network = node_equals_session(&times, Some(1), 1);
+    assert!(network >= 20, "{network}");
+}
+
+#[test]
+fn without_an_ego_pairs_among_the_tracked_objects() {
+    // Both cars tracked, no odometry: once both have 11 steps (car 2 from 4.1 s), they are
+    // paired with each other and both predicted by the network.
+    let times: Vec<f64> = (0..60).map(|k| 0.1 * k as f64).collect();
+    let network = node_equals_session(&times, None, 4);
+    assert_eq!(network, 2 * (60 - 40), "both cars, from frame 41 on");
+}
