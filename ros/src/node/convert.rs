@@ -41,7 +41,9 @@ pub fn class_of(classes: &[ObjectClassification]) -> i32 {
     for c in classes {
         let better = match best {
             None => true,
-            Some(b) => c.probability > b.probability || (b.probability.is_nan() && !c.probability.is_nan()),
+            Some(b) => {
+                c.probability > b.probability || (b.probability.is_nan() && !c.probability.is_nan())
+            }
         };
         if better {
             best = Some(c);
@@ -260,7 +262,10 @@ mod tests {
             w: 0.0,
         };
         assert_eq!(yaw(&zero), None);
-        let nan = Quaternion { w: f64::NAN, ..zero };
+        let nan = Quaternion {
+            w: f64::NAN,
+            ..zero
+        };
         assert_eq!(yaw(&nan), None);
         // Round trip of quaternion_of_yaw.
         for h in [-3.0, -1.0, 0.0, 0.3, 2.9] {
@@ -324,7 +329,10 @@ mod tests {
         };
         assert_eq!(box_of(&bad), None);
         let nan = Shape {
-            dimensions: Vector3 { z: f64::NAN, ..dims },
+            dimensions: Vector3 {
+                z: f64::NAN,
+                ..dims
+            },
             ..bb
         };
         assert_eq!(box_of(&nan), None);
@@ -339,7 +347,11 @@ mod tests {
         assert_eq!(ids.id(&b, 0.0), 2);
         assert_eq!(ids.id(&a, 0.9), 1);
         ids.forget_before(1.5);
-        assert_eq!(ids.len(), 1, "b unseen for 1.5 s is forgotten, a seen at 0.9 is kept");
+        assert_eq!(
+            ids.len(),
+            1,
+            "b unseen for 1.5 s is forgotten, a seen at 0.9 is kept"
+        );
         assert_eq!(ids.id(&b, 1.5), 3, "a forgotten UUID gets a new id");
         assert_eq!(ids.id(&a, 1.5), 1);
     }

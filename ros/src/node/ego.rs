@@ -25,11 +25,7 @@ impl EgoTrack {
             self.samples.pop_back();
         }
         self.samples.push_back((time, object));
-        while self
-            .samples
-            .front()
-            .is_some_and(|(t, _)| time - *t > KEPT)
-        {
+        while self.samples.front().is_some_and(|(t, _)| time - *t > KEPT) {
             self.samples.pop_front();
         }
     }

@@ -146,7 +146,6 @@ pub struct Cycle {
     pub re_anchored: bool,
 }
 
-
 /// The prediction stage: tracked objects and ego odometry in, predicted objects out (see the
 /// [module docs](self)).
 pub struct Node {
@@ -213,6 +212,14 @@ impl Node {
     /// The options.
     pub fn options(&self) -> &NodeOptions {
         &self.options
+    }
+
+    /// Changes the deadline of the cycles from the next one on.
+    pub fn set_deadline(&mut self, deadline: Option<Duration>) {
+        self.options.deadline = deadline;
+        if let Some(session) = self.session.as_mut() {
+            session.set_deadline(deadline);
+        }
     }
 
     /// Measures the cost of one pair (a network pass on a synthetic scene) for the first
@@ -283,7 +290,9 @@ impl Node {
         let re_anchored = match self.observe(frame) {
             Ok(re_anchored) => re_anchored,
             Err(e) => {
-                warnings.push(format!("stamp {t:.3} s: the session refused the frame: {e}"));
+                warnings.push(format!(
+                    "stamp {t:.3} s: the session refused the frame: {e}"
+                ));
                 self.session = None;
                 false
             }
@@ -294,7 +303,9 @@ impl Node {
             ));
             None
         });
-        let network = prediction.as_ref().map_or(Duration::ZERO, |p| p.timing.network);
+        let network = prediction
+            .as_ref()
+            .map_or(Duration::ZERO, |p| p.timing.network);
         let out_start = Instant::now();
         let (objects, sources) = answer(&tracked.objects, &inputs, prediction.as_ref());
         let output = PredictedObjects {
@@ -399,7 +410,9 @@ impl Node {
         let t = frame.time;
         let on_grid = self.session.as_ref().is_some_and(|s| {
             let current = s.now().map(|(_, step)| step);
-            grid_step(self.origin, t).zip(current).is_some_and(|(k, c)| k > c)
+            grid_step(self.origin, t)
+                .zip(current)
+                .is_some_and(|(k, c)| k > c)
         });
         let re_anchored = !on_grid && self.session.is_some();
         if !on_grid {

@@ -166,7 +166,8 @@ pub fn meaning(
 ) -> Frame {
     let object = |id: i64, object_type: i32, pose: &Pose, twist: &Twist, dims: [f32; 3]| {
         let q = pose.orientation;
-        let yaw = (2.0 * (q.w * q.z + q.x * q.y)).atan2(q.w * q.w + q.x * q.x - q.y * q.y - q.z * q.z);
+        let yaw =
+            (2.0 * (q.w * q.z + q.x * q.y)).atan2(q.w * q.w + q.x * q.x - q.y * q.y - q.z * q.z);
         let (lx, ly) = (twist.linear.x, twist.linear.y);
         Object {
             id,
@@ -225,7 +226,13 @@ fn check_against(cycle: &Cycle, tracked: &TrackedObjects, expected: &FramePredic
     assert_eq!(cycle.output.header.frame_id, "map");
     assert_eq!(cycle.output.objects.len(), tracked.objects.len());
     let mut network = 0;
-    for (k, (out, inp)) in cycle.output.objects.iter().zip(&tracked.objects).enumerate() {
+    for (k, (out, inp)) in cycle
+        .output
+        .objects
+        .iter()
+        .zip(&tracked.objects)
+        .enumerate()
+    {
         assert_eq!(out.object_id, inp.object_id);
         let id = cycle.track_ids[k];
         let pair = expected.pairs.iter().find(|p| p.track_ids.contains(&id));
@@ -255,7 +262,10 @@ fn check_against(cycle: &Cycle, tracked: &TrackedObjects, expected: &FramePredic
                 }
             }
             _ => {
-                assert!(matches!(cycle.sources[k], PathSource::ConstantVelocity { .. }));
+                assert!(matches!(
+                    cycle.sources[k],
+                    PathSource::ConstantVelocity { .. }
+                ));
                 assert_eq!(paths.len(), 1);
                 assert_eq!(paths[0].confidence, 1.0);
             }
@@ -268,8 +278,7 @@ fn check_against(cycle: &Cycle, tracked: &TrackedObjects, expected: &FramePredic
 fn node_equals_session(times: &[f64], ego: Option<i64>, k: usize) -> usize {
     let frames = frames();
     let mut node = Node::new(predictor(), map_index(), NodeOptions { k, ..no_deadline() }).unwrap();
-    let mut session =
-        Session::with_index(
+    let mut session = Session::with_index(
         predictor(),
         map_index(),
         SessionOptions {
@@ -292,7 +301,13 @@ fn node_equals_session(times: &[f64], ego: Option<i64>, k: usize) -> usize {
         session.observe(&expected_frame).unwrap();
         let expected = match ego {
             Some(_) => session
-                .predict_around(EGO_ID, &AroundPolicy { k, ..AroundPolicy::default() })
+                .predict_around(
+                    EGO_ID,
+                    &AroundPolicy {
+                        k,
+                        ..AroundPolicy::default()
+                    },
+                )
                 .unwrap(),
             None => {
                 // The node's rule without an ego: full-history nearest pairs, closest first.
@@ -306,8 +321,14 @@ fn node_equals_session(times: &[f64], ego: Option<i64>, k: usize) -> usize {
                 session.predict(&pairs[..pairs.len().min(k)]).unwrap()
             }
         };
-        let prediction = cycle.prediction.as_ref().expect("the session took the frame");
-        assert!(prediction.pairs == expected.pairs, "at {t} s the node's pairs differ from the session's");
+        let prediction = cycle
+            .prediction
+            .as_ref()
+            .expect("the session took the frame");
+        assert!(
+            prediction.pairs == expected.pairs,
+            "at {t} s the node's pairs differ from the session's"
+        );
         network += check_against(&cycle, &tracked, &expected);
     }
     network
@@ -342,4 +363,195 @@ fn without_an_ego_pairs_among_the_tracked_objects() {
     let times: Vec<f64> = (0..60).map(|k| 0.1 * k as f64).collect();
     let network = node_equals_session(&times, None, 4);
     assert_eq!(network, 2 * (60 - 40), "both cars, from frame 41 on");
+}
+
+/// Every object of `tracked` is answered, with its UUID, in order.
+fn answers_every_object(cycle: &Cycle, tracked: &TrackedObjects) {
+    assert_eq!(cycle.output.header.stamp, tracked.header.stamp);
+    let got: Vec<Uuid> = cycle.output.objects.iter().map(|o| o.object_id).collect();
+    let want: Vec<Uuid> = tracked.objects.iter().map(|o| o.object_id).collect();
+    assert_eq!(got, want);
+    assert_eq!(cycle.sources.len(), want.len());
+}
+
+#[test]
+fn stamps_off_the_grid_never_stall_the_node() {
+    // A 130 ms period (7.7 Hz) and a 98 ms one (drifting 2 ms a frame): every cycle answers
+    // every object without a warning, off-grid stamps re-anchor the grid, and the network
+    // keeps predicting the pair.
+    for period in [0.13, 0.098] {
+        let frames = frames();
+        let mut node = Node::new(predictor(), map_index(), no_deadline()).unwrap();
+        let (mut re_anchored, mut network) = (0, 0);
+        for (k, frame) in frames.iter().enumerate().skip(30).take(40) {
+            let (tracked, odometry) = messages(frame, 5.0 + k as f64 * period, Some(1));
+            node.on_odometry(odometry.as_ref().unwrap());
+            let cycle = node.on_tracked(&tracked);
+            assert!(cycle.warnings.is_empty(), "{:?}", cycle.warnings);
+            answers_every_object(&cycle, &tracked);
+            re_anchored += cycle.re_anchored as usize;
+            network += cycle
+                .sources
+                .iter()
+                .filter(|s| matches!(s, PathSource::Network { .. }))
+                .count();
+        }
+        assert!(re_anchored > 0, "period {period}: no re-anchor");
+        assert!(
+            network >= 30,
+            "period {period}: {network} network answers of 40"
+        );
+    }
+}
+
+fn cycle_of(node: &mut Node, objects: Vec<TrackedObject>, t: f64) -> (Cycle, TrackedObjects) {
+    let tracked = TrackedObjects {
+        header: Header {
+            stamp: stamp(t),
+            frame_id: "map".into(),
+        },
+        objects,
+    };
+    (node.on_tracked(&tracked), tracked)
+}
+
+fn car(id: i64, x: f64) -> TrackedObject {
+    tracked_object(
+        &Object {
+            id,
+            object_type: 1,
+            x,
+            y: 2.5,
+            vx: 10.0,
+            length: 4.0,
+            width: 1.8,
+            height: 1.5,
+            ..Object::default()
+        },
+        ObjectClassification::CAR,
+    )
+}
+
+#[test]
+fn hostile_messages_are_warned_and_still_answered() {
+    let mut node = Node::new(predictor(), map_index(), no_deadline()).unwrap();
+    for k in 0..12 {
+        let (cycle, tracked) = cycle_of(
+            &mut node,
+            vec![car(1, k as f64), car(2, 20.0 + k as f64)],
+            k as f64 * 0.1,
+        );
+        assert!(cycle.warnings.is_empty());
+        answers_every_object(&cycle, &tracked);
+    }
+    let t = 1.2;
+    let warned = |cycle: &Cycle, what: &str| {
+        assert!(
+            cycle.warnings.iter().any(|w| w.contains(what)),
+            "no warning with `{what}`: {:?}",
+            cycle.warnings
+        );
+    };
+
+    // A duplicated UUID: both answered, the second at constant velocity.
+    let (cycle, tracked) = cycle_of(&mut node, vec![car(1, 12.0), car(2, 32.0), car(2, 40.0)], t);
+    warned(&cycle, "repeats the UUID of object 1");
+    answers_every_object(&cycle, &tracked);
+    assert!(matches!(
+        cycle.sources[2],
+        PathSource::ConstantVelocity { .. }
+    ));
+    assert_eq!(cycle.output.objects[2].kinematics.predicted_paths.len(), 1);
+
+    // A NaN position: answered with no path; a zero quaternion: standing still; a negative
+    // box: constant velocity, out of the session.
+    let mut nan = car(3, 0.0);
+    nan.kinematics.pose_with_covariance.pose.position.x = f64::NAN;
+    let mut zero_q = car(4, 5.0);
+    zero_q.kinematics.pose_with_covariance.pose.orientation = Quaternion {
+        x: 0.0,
+        y: 0.0,
+        z: 0.0,
+        w: 0.0,
+    };
+    let mut bad_box = car(5, 8.0);
+    bad_box.shape.dimensions.y = -1.0;
+    let (cycle, tracked) = cycle_of(
+        &mut node,
+        vec![car(1, 13.0), car(2, 33.0), nan, zero_q, bad_box],
+        t + 0.1,
+    );
+    warned(&cycle, "is not finite");
+    warned(&cycle, "zero or non-finite quaternion");
+    warned(&cycle, "negative or not finite");
+    answers_every_object(&cycle, &tracked);
+    let paths = |i: usize| &cycle.output.objects[i].kinematics.predicted_paths;
+    assert!(paths(2).is_empty(), "no path from a NaN position");
+    assert_eq!(paths(3).len(), 1);
+    let still = &paths(3)[0].path;
+    assert!(still.iter().all(|p| *p == still[0]), "standing still");
+    assert_eq!(paths(4).len(), 1);
+    assert!(
+        paths(0).len() > 1 || paths(1).len() > 1,
+        "the good pair is still predicted"
+    );
+
+    // A stamp going backwards: warned, the history restarts, every object answered (at
+    // constant velocity: one frame of history).
+    let (cycle, tracked) = cycle_of(&mut node, vec![car(1, 14.0), car(2, 34.0)], t - 0.5);
+    warned(&cycle, "is not after the previous");
+    answers_every_object(&cycle, &tracked);
+    assert!(
+        cycle
+            .sources
+            .iter()
+            .all(|s| matches!(s, PathSource::ConstantVelocity { .. }))
+    );
+    // ... and it predicts again from there.
+    let mut network = 0;
+    for k in 1..=11 {
+        let (cycle, _) = cycle_of(
+            &mut node,
+            vec![car(1, 14.0 + k as f64), car(2, 34.0 + k as f64)],
+            t - 0.5 + 0.1 * k as f64,
+        );
+        assert!(cycle.warnings.is_empty(), "{:?}", cycle.warnings);
+        network += cycle
+            .sources
+            .iter()
+            .filter(|s| matches!(s, PathSource::Network { .. }))
+            .count();
+    }
+    assert!(network > 0);
+
+    // More objects than the session takes: warned, every one answered.
+    let many: Vec<TrackedObject> = (0..1000).map(|i| car(100 + i, i as f64 * 0.3)).collect();
+    let (cycle, tracked) = cycle_of(&mut node, many, t + 1.0);
+    warned(&cycle, "MAX_FRAME_OBJECTS");
+    answers_every_object(&cycle, &tracked);
+
+    // Odometry with a NaN twist is refused with a warning.
+    let mut odo = Odometry::default();
+    odo.twist.twist.linear.x = f64::NAN;
+    assert!(node.on_odometry(&odo)[0].contains("twist"));
+}
+
+#[test]
+fn options_are_checked() {
+    for bad in [
+        NodeOptions {
+            k: 0,
+            ..NodeOptions::default()
+        },
+        NodeOptions {
+            max_batch: 0,
+            ..NodeOptions::default()
+        },
+        NodeOptions {
+            ego_box: [f32::NAN, 1.0, 1.0],
+            ..NodeOptions::default()
+        },
+    ] {
+        assert!(Node::new(predictor(), map_index(), bad).is_err());
+    }
 }

@@ -5,7 +5,11 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "jam-ros", version, about = "jam as a ROS 2 (Autoware) prediction stage")]
+#[command(
+    name = "jam-ros",
+    version,
+    about = "jam as a ROS 2 (Autoware) prediction stage"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
