@@ -11,8 +11,9 @@
 //! - a nested message: its fields, in place (no alignment of its own beyond its first field's).
 //!
 //! The reader never panics and allocates only what the bytes present can fill: every read is
-//! bounds-checked, and a sequence count is checked against the bytes left (each element takes at
-//! least [`Cdr::MIN_SIZE`] bytes) before its vector is allocated.
+//! bounds-checked, a sequence count is checked against the bytes left (each element takes at
+//! least [`Cdr::MIN_SIZE`] bytes) before its vector is allocated, and a vector reserves at most
+//! as many bytes of memory as the payload has left.
 
 use std::path::PathBuf;
 
@@ -317,7 +318,10 @@ impl<T: Cdr> Cdr for Vec<T> {
     fn read(r: &mut Reader<'_>) -> Result<Self> {
         let field = r.field;
         let n = r.count(T::MIN_SIZE)?;
-        let mut out = Vec::with_capacity(n);
+        // Reserve no more memory than the bytes left (a value may take more memory than wire
+        // bytes): nested sequences then hold at most a few times the payload, whatever it says.
+        let left = r.bytes.len().saturating_sub(r.pos);
+        let mut out = Vec::with_capacity(n.min(left / size_of::<T>().max(1)));
         for _ in 0..n {
             // Each element's fields name themselves; a primitive element keeps the sequence's.
             r.at(field);

@@ -1,7 +1,7 @@
 //! ROS 2 messages and their CDR bytes.
 //!
 //! Every type of `TrackedObjects`, `PredictedObjects` and `nav_msgs/Odometry`, as plain Rust
-//! structs ([`types`]), with their wire form: CDR (XCDR1, little endian) after the 4-byte
+//! structs (re-exported here), with their wire form: CDR (XCDR1, little endian) after the 4-byte
 //! encapsulation header `00 01 00 00`, alignment counted from the end of that header, exactly
 //! as ROS 2's DDS middlewares and rosbag2 write them. Every type is a [`Message`] (a nested
 //! type, `Header` or `Pose`, is a ROS 2 message of its own too), and [`ros2msg_schema`] gives
