@@ -87,7 +87,7 @@ pub(crate) struct Reader<'a> {
     little: bool,
     /// The root message's type name: the `path` of every error.
     root: &'static str,
-    /// The field being read (`pkg/msg/Type.field`), for errors.
+    /// The field being read (`pkg/msg/Type.field`; empty in the header), for errors.
     field: &'static str,
 }
 
@@ -117,7 +117,7 @@ impl<'a> Reader<'a> {
             pos: 0,
             little: true,
             root,
-            field: "encapsulation header",
+            field: "",
         };
         let header = r.take(HEADER, "encapsulation header")?;
         let id = u16::from_be_bytes([header[0], header[1]]);
@@ -163,12 +163,13 @@ impl<'a> Reader<'a> {
     fn take(&mut self, n: usize, kind: &str) -> Result<&'a [u8]> {
         let left = self.bytes.len().saturating_sub(self.pos);
         if left < n {
+            let field = match self.field {
+                "" => String::new(),
+                f => format!(" `{f}`"),
+            };
             return Err(self.error(
                 self.pos,
-                format!(
-                    "truncated: {kind} `{}` needs {n} bytes, {left} left",
-                    self.field
-                ),
+                format!("truncated: {kind}{field} needs {n} bytes, {left} left"),
             ));
         }
         let out = &self.bytes[self.pos..self.pos + n];

@@ -686,7 +686,11 @@ fn other_encapsulations_are_errors() {
     }
     // The option bytes are ignored.
     assert!(Time::from_cdr(&[0, 1, 0, 3, 0, 0, 0, 0, 0, 0, 0, 0]).is_ok());
-    assert!(error_of::<Time>(&[0, 1]).contains("encapsulation header"));
+    let msg = error_of::<Time>(&[0, 1]);
+    assert!(
+        msg.ends_with("truncated: encapsulation header needs 4 bytes, 2 left"),
+        "{msg}"
+    );
 }
 
 #[test]
