@@ -11,8 +11,9 @@
 use jam::session::{Frame, GRID_TOLERANCE, Object, STEP};
 use std::collections::VecDeque;
 
-/// How far back the resampling reaches (s): the model's 11-step window and a step more.
-pub const RAW_HISTORY: f64 = 1.1;
+/// How far back the frames are kept for resampling (s): the model's 1.0 s window and the
+/// largest gap interpolated over before it.
+pub const RAW_HISTORY: f64 = 1.0 + MAX_INTERPOLATION_GAP;
 
 /// Two frames more than this apart (s) are not interpolated between.
 pub const MAX_INTERPOLATION_GAP: f64 = 0.35;
@@ -52,10 +53,11 @@ impl RawFrames {
     }
 
     /// The frames on the grid whose last step is `now` (exclusive): the steps
-    /// `now − 10·0.1, …, now − 0.1` that lie within the kept frames, each resampled from them
+    /// `now − 10·0.1, …, now − 0.1` that lie within the kept frames (the frame at `now`
+    /// among them, so that the last steps interpolate towards it), each resampled from them
     /// (steps with no object left out).
     pub fn resampled_before(&self, now: f64) -> Vec<Frame> {
-        let steps = (RAW_HISTORY / STEP).round() as i64 - 1;
+        let steps = jam::scene::HISTORY as i64 - 1;
         (1..=steps)
             .rev()
             .map(|k| now - k as f64 * STEP)
@@ -184,6 +186,18 @@ mod tests {
     }
 
     #[test]
+    fn the_last_step_interpolates_towards_the_frame_now() {
+        // Frames at 0.26 and now = 0.39: step 0.29 lies 3/13 of the way.
+        let mut raw = RawFrames::default();
+        raw.push(frame(0.26, &[(1, 2.6, 0.0)]));
+        raw.push(frame(0.39, &[(1, 3.9, 0.0)]));
+        let f = raw.resampled_before(0.39);
+        assert_eq!(f.len(), 1);
+        assert!((f[0].time - 0.29).abs() < 1e-12);
+        assert!((f[0].objects[0].x - 2.9).abs() < 1e-9);
+    }
+
+    #[test]
     fn no_interpolation_over_a_gap() {
         let mut raw = RawFrames::default();
         raw.push(frame(0.0, &[(1, 0.0, 0.0)]));
@@ -197,6 +211,6 @@ mod tests {
         for k in 0..30 {
             raw.push(frame(k as f64 * 0.1, &[(1, k as f64, 0.0)]));
         }
-        assert_eq!(raw.frames.len(), 12);
+        assert_eq!(raw.frames.len(), 14, "1.35 s of 10 Hz frames");
     }
 }

@@ -415,6 +415,8 @@ impl Node {
                 .is_some_and(|(k, c)| k > c)
         });
         let re_anchored = !on_grid && self.session.is_some();
+        // Kept first: the steps just before it interpolate towards it.
+        self.raw.push(frame.clone());
         if !on_grid {
             let mut session = self.new_session()?;
             let history = self.raw.resampled_before(t);
@@ -424,7 +426,6 @@ impl Node {
             }
             self.session = Some(session);
         }
-        self.raw.push(frame.clone());
         if let Some(session) = self.session.as_mut() {
             session.observe(&frame)?;
         }

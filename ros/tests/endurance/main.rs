@@ -2,7 +2,8 @@
 //! whole process, so no other test may run beside it): 10^5 cycles of 100 tracked objects
 //! that keep coming and going (new UUIDs all the time), jittered stamps that re-anchor the
 //! grid now and then, each message encoded and decoded as on the wire, with the network run
-//! for the ego's partners every 10^4 cycles.
+//! for the closest pair every 10^4 cycles. Among the slow checks: ignored by the default
+//! `cargo test`, run by `.ci/run` every time.
 
 use jam::scene::HdMap;
 use jam::scene::input::{Lane, MapPoint};
@@ -96,6 +97,7 @@ fn tracked(n: u64) -> TrackedObjects {
 }
 
 #[test]
+#[ignore = "slow check (endurance, about a minute): run by .ci/run, or cargo test --release -p jam-ros --test endurance -- --ignored"]
 fn memory_stays_flat_over_100_000_cycles() {
     let weights =
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../weights/jam_paper_f16.safetensors");
@@ -123,7 +125,8 @@ fn memory_stays_flat_over_100_000_cycles() {
         network_cycles += cycle
             .sources
             .iter()
-            .any(|s| matches!(s, jam_ros::node::PathSource::Network { .. })) as u32;
+            .any(|s| matches!(s, jam_ros::node::PathSource::Network { .. }))
+            as u32;
         assert_eq!(cycle.output.objects.len(), 100);
         let out = cycle.output.to_cdr();
         assert!(PredictedObjects::from_cdr(&out).is_ok());
@@ -132,7 +135,10 @@ fn memory_stays_flat_over_100_000_cycles() {
         }
     }
     rss.push(rss_kb());
-    assert!(network_cycles >= 9, "{network_cycles} cycles with the network");
+    assert!(
+        network_cycles >= 9,
+        "{network_cycles} cycles with the network"
+    );
     eprintln!(
         "10^5 cycles in {:.1} s ({network_cycles} with the network); RSS every 10^4 cycles (kB): {rss:?}",
         start.elapsed().as_secs_f64()

@@ -4,6 +4,6 @@
 //! `JAM_ROS_PYTHON` (else `python3`) imports rosbags, mcap and cyclonedds (`build.rs`).
 
 mod cdr;
+mod node;
 mod oracle;
 mod schema;
-mod node;
