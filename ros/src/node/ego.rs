@@ -58,7 +58,7 @@ impl EgoTrack {
             None => {
                 let (t, s) = self.samples.back()?;
                 let dt = time - t;
-                (dt <= MAX_EXTRAPOLATION).then(|| Object {
+                (dt <= MAX_EXTRAPOLATION).then_some(Object {
                     x: s.x + s.vx as f64 * dt,
                     y: s.y + s.vy as f64 * dt,
                     ..*s
