@@ -20,6 +20,6 @@ pub use replay::{
 pub use scene::{
     CubePrimitive, EgoBox, FoxglovePose, FoxgloveTime, KeyValuePair, LinePrimitive, MAP_RADIUS,
     Rgba, SCENE_SCHEMA, SCENE_TOPIC, Scene, SceneEntity, SceneEntityDeletion, SceneUpdate, Xyz,
-    Xyzw, foxglove_time, scene_update_schema, uuid_hex,
+    Xyzw, foxglove_time, scene_update_schema,
 };
 pub use write::{BagWriter, CHUNK_BYTES, ROS2_PROFILE, ZSTD_LEVEL};

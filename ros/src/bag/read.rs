@@ -91,10 +91,12 @@ pub enum BagRecord {
 
 /// Reads an MCAP file (uncompressed, lz4 or zstd chunks, or no chunks) record by record,
 /// checking as it goes: the magic, every record's framing and length (at most
-/// [`jam::limits::BAG_MAX_RECORD_BYTES`]), chunk CRCs and sizes, that each channel's schema and
-/// each message's channel came first, and that records repeating an id repeat its content.
-/// Anything else is an [`Error::Format`] naming the file and how far it was read; the reader
-/// then ends.
+/// [`jam::limits::BAG_MAX_RECORD_BYTES`], a chunk included, before it is buffered), each
+/// chunk's sizes (the compressed one within the chunk, the uncompressed one what it holds) and
+/// CRC, the data section's and summary's CRCs, that each channel's schema and each message's
+/// channel came first, and that records repeating an id repeat its content. A breach is an
+/// [`Error::Format`] (or [`Error::Limit`]) naming the file and how far it was read; the
+/// reader then ends. The `mcap` crate frames the file; chunks are taken apart here.
 ///
 /// ```no_run
 /// use jam_ros::bag::{BagReader, BagRecord};
@@ -115,6 +117,8 @@ pub struct BagReader<R: Read = std::fs::File> {
     channels: BTreeMap<u16, Arc<Channel>>,
     header_seen: bool,
     done: bool,
+    /// The records of the chunk being read, and where the next one starts.
+    chunk: Option<(Vec<u8>, usize)>,
 }
 
 impl BagReader<std::fs::File> {
@@ -130,7 +134,7 @@ impl<R: Read> BagReader<R> {
     /// Reads MCAP bytes from `source`; `path` names it in errors.
     pub fn new(source: R, path: impl Into<PathBuf>) -> Self {
         let options = LinearReaderOptions::default()
-            .with_validate_chunk_crcs(true)
+            .with_emit_chunks(true)
             .with_validate_data_section_crc(true)
             .with_validate_summary_section_crc(true)
             .with_record_length_limit(BAG_MAX_RECORD_BYTES as usize);
@@ -143,6 +147,7 @@ impl<R: Read> BagReader<R> {
             channels: BTreeMap::new(),
             header_seen: false,
             done: false,
+            chunk: None,
         }
     }
 
@@ -159,6 +164,16 @@ impl<R: Read> BagReader<R> {
     /// The channels seen so far, by id.
     pub fn channels(&self) -> &BTreeMap<u16, Arc<Channel>> {
         &self.channels
+    }
+
+    fn too_large(&self, what: String, value: u64) -> Error {
+        Error::Limit {
+            name: "BAG_MAX_RECORD_BYTES",
+            what: format!("{what} (bytes; {} bytes of the file read)", self.offset),
+            input: self.path.display().to_string(),
+            value,
+            limit: BAG_MAX_RECORD_BYTES,
+        }
     }
 
     fn format(&self, message: impl std::fmt::Display) -> Error {
@@ -182,6 +197,18 @@ impl<R: Read> BagReader<R> {
 
     fn advance(&mut self) -> Result<Option<BagRecord>> {
         loop {
+            if let Some((records, at)) = &mut self.chunk {
+                match next_in_chunk(records, at) {
+                    Ok(Some(parsed)) => {
+                        if let Some(record) = self.accept(parsed)? {
+                            return Ok(Some(record));
+                        }
+                        continue;
+                    }
+                    Ok(None) => self.chunk = None,
+                    Err(e) => return Err(self.format(e)),
+                }
+            }
             let parsed = match self.reader.next_event() {
                 None => {
                     if !self.header_seen {
@@ -193,6 +220,11 @@ impl<R: Read> BagReader<R> {
                     let message = match e {
                         mcap::McapError::UnexpectedEof => {
                             "the file ends inside a record (truncated?)".to_string()
+                        }
+                        mcap::McapError::RecordTooLarge { opcode, len } => {
+                            return Err(
+                                self.too_large(format!("the length of record {opcode:#04x}"), len)
+                            );
                         }
                         e => e.to_string(),
                     };
@@ -207,6 +239,19 @@ impl<R: Read> BagReader<R> {
                     self.offset += got as u64;
                     continue;
                 }
+                Some(Ok(LinearReadEvent::Record {
+                    opcode: op::CHUNK,
+                    data,
+                })) => match unchunk(data) {
+                    Ok(records) => {
+                        self.chunk = Some((records, 0));
+                        continue;
+                    }
+                    Err(Unchunk::Format(e)) => return Err(self.format(format!("a chunk: {e}"))),
+                    Err(Unchunk::TooLarge(len)) => {
+                        return Err(self.too_large("the uncompressed size of a chunk".into(), len));
+                    }
+                },
                 Some(Ok(LinearReadEvent::Record { opcode, data })) => parse(opcode, data),
             };
             let parsed = parsed.map_err(|e| self.format(e))?;
@@ -346,11 +391,105 @@ enum Parsed {
 /// the footer).
 mod op {
     pub const HEADER: u8 = 0x01;
+    pub const CHUNK: u8 = 0x06;
     pub const SCHEMA: u8 = 0x03;
     pub const CHANNEL: u8 = 0x04;
     pub const MESSAGE: u8 = 0x05;
     pub const ATTACHMENT: u8 = 0x09;
     pub const METADATA: u8 = 0x0C;
+}
+
+/// Why a chunk could not be taken apart.
+enum Unchunk {
+    Format(String),
+    /// It claims more uncompressed bytes than a record may have.
+    TooLarge(u64),
+}
+
+/// The records of the chunk of body `data`: its compressed size checked against the chunk,
+/// its records decompressed (lz4 or zstd frames, or none) to exactly its uncompressed size
+/// (at most [`BAG_MAX_RECORD_BYTES`], never more read), their CRC checked when it is not 0.
+fn unchunk(data: &[u8]) -> std::result::Result<Vec<u8>, Unchunk> {
+    let mut f = Fields { data, at: 0 };
+    let format = Unchunk::Format;
+    let _start = f.u64("chunk start time").map_err(format)?;
+    let _end = f.u64("chunk end time").map_err(format)?;
+    let size = f.u64("chunk uncompressed size").map_err(format)?;
+    let crc = f.u32("chunk uncompressed CRC").map_err(format)?;
+    let compression = f.string("chunk compression").map_err(format)?;
+    let compressed_size = f.u64("chunk compressed size").map_err(format)?;
+    let left = (data.len() - f.at) as u64;
+    if compressed_size > left {
+        return Err(format(format!(
+            "its compressed size {compressed_size} is more than the {left} bytes it holds"
+        )));
+    }
+    if size > BAG_MAX_RECORD_BYTES {
+        return Err(Unchunk::TooLarge(size));
+    }
+    let compressed = f
+        .bytes(compressed_size as usize, "chunk records")
+        .map_err(format)?;
+    let mut records = Vec::new();
+    // One byte more than claimed is read, to tell a chunk holding more from one that does not.
+    let limit = size + 1;
+    let read = match compression.as_str() {
+        "" => {
+            records.extend_from_slice(compressed);
+            Ok(())
+        }
+        "zstd" => zstd::stream::read::Decoder::new(compressed)
+            .and_then(|d| d.take(limit).read_to_end(&mut records).map(drop)),
+        "lz4" => lz4::Decoder::new(compressed)
+            .and_then(|d| d.take(limit).read_to_end(&mut records).map(drop)),
+        other => return Err(format(format!("unknown compression `{other}`"))),
+    };
+    read.map_err(|e| format(format!("{compression} decompression: {e}")))?;
+    if records.len() as u64 != size {
+        return Err(format(format!(
+            "it holds {}{} bytes of records, its header says {size}",
+            if records.len() as u64 > size {
+                "more than "
+            } else {
+                ""
+            },
+            records.len().min(size as usize)
+        )));
+    }
+    if crc != 0 {
+        let found = crc32fast::hash(&records);
+        if found != crc {
+            return Err(format(format!(
+                "CRC {found:08x} of its records, its header says {crc:08x}"
+            )));
+        }
+    }
+    Ok(records)
+}
+
+/// The next record of a chunk's `records` from `*at` (then past it); `None` at their end.
+fn next_in_chunk(records: &[u8], at: &mut usize) -> std::result::Result<Option<Parsed>, String> {
+    if *at == records.len() {
+        return Ok(None);
+    }
+    let mut f = Fields {
+        data: records,
+        at: *at,
+    };
+    let opcode = f.array::<1>("a chunk's record opcode")?[0];
+    let len = f.u64("a chunk's record length")?;
+    let left = (records.len() - f.at) as u64;
+    if len > left {
+        return Err(format!(
+            "a record (opcode {opcode:#04x}) in a chunk claims {len} bytes, {left} left"
+        ));
+    }
+    if opcode == op::CHUNK {
+        return Err("a chunk inside a chunk".into());
+    }
+    let body = f.bytes(len as usize, "a chunk's record")?;
+    *at = f.at;
+    parse(opcode, body).map(Some)
 }
 
 /// The record `opcode` of body `data`; every length is checked against the bytes there.

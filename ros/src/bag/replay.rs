@@ -4,8 +4,8 @@
 use super::read::{BagReader, BagRecord, Channel, Schema};
 use super::scene::{EgoBox, SCENE_SCHEMA, SCENE_TOPIC, Scene, scene_update_schema};
 use super::write::{BagWriter, ROS2_PROFILE};
-use crate::msg::{Message, Odometry, PredictedObjects, Quaternion, TrackedObjects};
-use crate::node::{Cycle, Node, Stats};
+use crate::msg::{Message, Odometry, PredictedObjects, TrackedObjects};
+use crate::node::{Cycle, EGO_ID, Node, Stats, class_of, seconds, to_map_velocity, yaw};
 use jam::limits::{BAG_MAX_NODE_MESSAGES, BAG_MAX_REORDER_BYTES, MAX_ANIMATION_FRAMES};
 use jam::render::motion::{ReplayBuilder, ReplayPrediction, Timeline};
 use jam::scene::HdMap;
@@ -40,22 +40,18 @@ pub struct ReplayOptions {
     pub output_topic: String,
     /// The topic of the Foxglove scene in the scene file.
     pub scene_topic: String,
-    /// The ego's box (length, width, height, m) in the scene and the viewer: the node's
-    /// [`crate::node::NodeOptions::ego_box`].
-    pub ego_box: [f32; 3],
     /// `Some(title)`: also build jam's replay viewer ([`ReplaySummary::timeline`]).
     pub timeline: Option<String>,
 }
 
 impl Default for ReplayOptions {
-    /// Autoware's topics, the scene on [`SCENE_TOPIC`], the node's default ego box, no viewer.
+    /// Autoware's topics, the scene on [`SCENE_TOPIC`], no viewer.
     fn default() -> Self {
         ReplayOptions {
             tracked_topic: TRACKED_TOPIC.into(),
             odometry_topic: ODOMETRY_TOPIC.into(),
             output_topic: OUTPUT_TOPIC.into(),
             scene_topic: SCENE_TOPIC.into(),
-            ego_box: crate::node::NodeOptions::default().ego_box,
             timeline: None,
         }
     }
@@ -574,9 +570,10 @@ impl Run<'_> {
 
     /// Writes a cycle's outputs at `log_time` and draws it.
     fn answer(&mut self, log_time: u64, cycle: &Cycle) -> Result<()> {
+        let ego_box = self.node.options().ego_box;
         let ego = self.ego.as_ref().map(|o| EgoBox {
             pose: o.pose.pose,
-            size: self.options.ego_box,
+            size: ego_box,
         });
         self.writer.write(
             self.output_channel,
@@ -599,7 +596,7 @@ impl Run<'_> {
             self.summary.warn(w.clone());
         }
         if let Some(viewer) = self.viewer.as_mut()
-            && let Some(w) = viewer.push(cycle, self.ego.as_ref(), self.options.ego_box)
+            && let Some(w) = viewer.push(cycle, self.ego.as_ref(), ego_box)
         {
             let w = format!("{}: {w}", self.input.display());
             self.summary.warn(w);
@@ -636,7 +633,7 @@ impl Viewer {
     /// Adds a cycle's frame and predictions; a warning when it cannot.
     fn push(&mut self, cycle: &Cycle, ego: Option<&Odometry>, ego_box: [f32; 3]) -> Option<String> {
         let stamp = cycle.output.header.stamp;
-        let time = f64::from(stamp.sec) + f64::from(stamp.nanosec) * 1e-9;
+        let time = seconds(&stamp);
         if self.full {
             return None;
         }
@@ -672,31 +669,6 @@ impl Viewer {
     }
 }
 
-/// The heading (rad, from +x) of `q`: its yaw; `None` when it is not finite or is zero.
-fn yaw_of(q: &Quaternion) -> Option<f64> {
-    let n = q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w;
-    if !n.is_finite() || n < 1e-12 {
-        return None;
-    }
-    Some((2.0 * (q.w * q.z + q.x * q.y)).atan2(q.w * q.w + q.x * q.x - q.y * q.y - q.z * q.z))
-}
-
-/// The WOMD object type of the most probable Autoware class (vehicles 1, pedestrians 2,
-/// two-wheelers 3, anything else 4).
-fn object_type(classes: &[crate::msg::ObjectClassification]) -> i32 {
-    use crate::msg::ObjectClassification as C;
-    let best = classes
-        .iter()
-        .filter(|c| c.probability.is_finite())
-        .max_by(|a, b| a.probability.total_cmp(&b.probability));
-    match best.map(|c| c.label) {
-        Some(C::CAR | C::TRUCK | C::BUS | C::TRAILER) => 1,
-        Some(C::PEDESTRIAN) => 2,
-        Some(C::BICYCLE | C::MOTORCYCLE) => 3,
-        _ => 4,
-    }
-}
-
 /// An object of the viewer's frame: the pose, heading, velocity (the message's twist is in
 /// the object's own frame, turned here into the map's) and box; `None` where not finite.
 fn object(
@@ -706,9 +678,8 @@ fn object(
     twist: &crate::msg::Twist,
     size: [f64; 3],
 ) -> Option<Object> {
-    let heading = yaw_of(&pose.orientation)?;
-    let (s, c) = heading.sin_cos();
-    let (vx, vy) = (twist.linear.x, twist.linear.y);
+    let heading = yaw(&pose.orientation)?;
+    let (vx, vy) = to_map_velocity(heading, twist.linear.x, twist.linear.y);
     let o = Object {
         id,
         object_type,
@@ -716,8 +687,8 @@ fn object(
         y: pose.position.y,
         z: pose.position.z,
         heading: heading as f32,
-        vx: (c * vx - s * vy) as f32,
-        vy: (s * vx + c * vy) as f32,
+        vx: vx as f32,
+        vy: vy as f32,
         length: size[0] as f32,
         width: size[1] as f32,
         height: size[2] as f32,
@@ -730,7 +701,7 @@ fn object(
 }
 
 /// The viewer's frame of a cycle: its objects under the node's track ids, and the ego (from
-/// its latest odometry) under the id the cycle's pairs give it.
+/// its latest odometry) as [`EGO_ID`].
 fn frame_of(cycle: &Cycle, ego: Option<&Odometry>, ego_box: [f32; 3], time: f64) -> Frame {
     let mut objects: Vec<Object> = Vec::new();
     for (o, &id) in cycle.output.objects.iter().zip(&cycle.track_ids) {
@@ -745,23 +716,16 @@ fn frame_of(cycle: &Cycle, ego: Option<&Odometry>, ego_box: [f32; 3], time: f64)
         let k = &o.kinematics;
         objects.extend(object(
             id,
-            object_type(&o.classification),
+            class_of(&o.classification),
             &k.initial_pose_with_covariance.pose,
             &k.initial_twist_with_covariance.twist,
             size,
         ));
     }
-    // The ego: the one id of the cycle's pairs that is no object's.
-    let ego_id = cycle.prediction.as_ref().and_then(|p| {
-        p.pairs
-            .iter()
-            .flat_map(|pair| pair.track_ids)
-            .find(|id| !cycle.track_ids.contains(id))
-    });
-    if let (Some(id), Some(ego)) = (ego_id, ego) {
+    if let Some(ego) = ego {
         objects.extend(object(
-            id,
-            1,
+            EGO_ID,
+            jam::scene::input::object_type::VEHICLE,
             &ego.pose.pose,
             &ego.twist.twist,
             ego_box.map(f64::from),

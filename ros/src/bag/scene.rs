@@ -17,7 +17,7 @@
 //!   where its paths came from.
 
 use crate::msg::{Point, Pose, PredictedObject, Quaternion, Shape, Time};
-use crate::node::{Cycle, PathSource};
+use crate::node::{Cycle, PathSource, uuid_hex};
 use jam::render::motion::FALLBACK;
 use jam::render::{AGENT_0, AGENT_1, AGENT_OTHER, mode_colour};
 use jam::scene::HdMap;
@@ -435,11 +435,6 @@ fn cube(pose: &Pose, shape: &Shape, colour: Rgba) -> Option<CubePrimitive> {
         },
         color: colour,
     })
-}
-
-/// The UUID as 32 hex digits.
-pub fn uuid_hex(uuid: &[u8; 16]) -> String {
-    uuid.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 /// One map feature: its points and their bounding box.

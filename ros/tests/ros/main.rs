@@ -3,6 +3,7 @@
 //! Tests against the Python oracles (`tests/oracle/`, run by [`oracle`]) are ignored unless
 //! `JAM_ROS_PYTHON` (else `python3`) imports rosbags, mcap and cyclonedds (`build.rs`).
 
+mod bag;
 mod cdr;
 mod node;
 mod oracle;

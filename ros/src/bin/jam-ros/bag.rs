@@ -92,7 +92,6 @@ pub fn run(args: Args) -> Result<()> {
         deadline: None,
         ..NodeOptions::default()
     };
-    let ego_box = node_options.ego_box;
     let mut node = Node::new(predictor, Arc::new(index), node_options)?;
     let title = args
         .input
@@ -104,7 +103,6 @@ pub fn run(args: Args) -> Result<()> {
         odometry_topic: args.odometry_topic,
         output_topic: args.output_topic,
         scene_topic: args.scene_topic,
-        ego_box,
         timeline: args.html.is_some().then_some(title),
     };
     let summary = bag::replay(
