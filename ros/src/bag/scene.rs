@@ -686,3 +686,133 @@ fn paths(o: &PredictedObject, source: Option<&PathSource>) -> Vec<LinePrimitive>
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::msg::{Point32, Polygon, Vector3};
+    use crate::node::quaternion_of_yaw;
+
+    fn pose(x: f64, y: f64, heading: f64) -> Pose {
+        Pose {
+            position: Point { x, y, z: 0.5 },
+            orientation: quaternion_of_yaw(heading),
+        }
+    }
+
+    fn dims(x: f64, y: f64, z: f64) -> Vector3 {
+        Vector3 { x, y, z }
+    }
+
+    const GREY: Rgba = Rgba {
+        r: 0.5,
+        g: 0.5,
+        b: 0.5,
+        a: 1.0,
+    };
+
+    #[test]
+    fn boxes_take_their_size_from_the_shape() {
+        let bbox = Shape {
+            type_: Shape::BOUNDING_BOX,
+            dimensions: dims(4.0, 2.0, 1.5),
+            ..Shape::default()
+        };
+        let c = cube(&pose(1.0, 2.0, 0.0), &bbox, GREY).unwrap();
+        assert_eq!((c.size.x, c.size.y, c.size.z), (4.0, 2.0, 1.5));
+        assert_eq!((c.pose.position.x, c.pose.position.y), (1.0, 2.0));
+        // A cylinder's x is its diameter.
+        let cylinder = Shape {
+            type_: Shape::CYLINDER,
+            dimensions: dims(0.8, 0.0, 1.7),
+            ..Shape::default()
+        };
+        let c = cube(&pose(0.0, 0.0, 0.0), &cylinder, GREY).unwrap();
+        assert_eq!((c.size.x, c.size.y, c.size.z), (0.8, 0.8, 1.7));
+        // A polygon: the footprint's extent, its centre (1, 0 in the object's frame) turned by
+        // the heading (90°: to 0, 1 in the map's).
+        let square = |x: f32, y: f32| Point32 { x, y, z: 0.0 };
+        let polygon = Shape {
+            type_: Shape::POLYGON,
+            footprint: Polygon {
+                points: vec![square(0.0, -1.0), square(2.0, -1.0), square(2.0, 1.0)],
+            },
+            dimensions: dims(0.0, 0.0, 1.0),
+        };
+        let c = cube(
+            &pose(10.0, 20.0, std::f64::consts::FRAC_PI_2),
+            &polygon,
+            GREY,
+        )
+        .unwrap();
+        assert_eq!((c.size.x, c.size.y, c.size.z), (2.0, 2.0, 1.0));
+        assert_eq!((c.pose.position.x, c.pose.position.y), (10.0, 21.0));
+    }
+
+    #[test]
+    fn a_box_without_a_pose_or_size_is_left_out() {
+        let bbox = Shape {
+            dimensions: dims(4.0, 2.0, 1.5),
+            ..Shape::default()
+        };
+        let mut p = pose(0.0, 0.0, 0.0);
+        p.orientation = Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            w: 0.0,
+        };
+        assert!(cube(&p, &bbox, GREY).is_none(), "a zero quaternion");
+        assert!(cube(&pose(f64::NAN, 0.0, 0.0), &bbox, GREY).is_none());
+        let negative = Shape {
+            dimensions: dims(-1.0, 2.0, 1.5),
+            ..Shape::default()
+        };
+        assert!(cube(&pose(0.0, 0.0, 0.0), &negative, GREY).is_none());
+    }
+
+    #[test]
+    fn times_are_foxglove_times() {
+        let t = |sec, nanosec| foxglove_time(Time { sec, nanosec });
+        assert_eq!(t(5, 7), FoxgloveTime { sec: 5, nsec: 7 });
+        assert_eq!(t(-1, 7), FoxgloveTime::default());
+    }
+
+    #[test]
+    fn the_schema_is_json_schema_of_the_fields_used() {
+        let schema: serde_json::Value = serde_json::from_str(&scene_update_schema()).unwrap();
+        assert_eq!(schema["title"], SCENE_SCHEMA);
+        let entity = &schema["properties"]["entities"]["items"]["properties"];
+        // Every field an update writes is in the schema.
+        let update = SceneUpdate {
+            deletions: Vec::new(),
+            entities: vec![SceneEntity {
+                timestamp: FoxgloveTime::default(),
+                frame_id: FRAME.into(),
+                id: "x".into(),
+                lifetime: FoxgloveTime::default(),
+                frame_locked: false,
+                metadata: Vec::new(),
+                cubes: Vec::new(),
+                lines: Vec::new(),
+            }],
+        };
+        let written = serde_json::to_value(&update).unwrap();
+        for key in written["entities"][0].as_object().unwrap().keys() {
+            assert!(entity.get(key).is_some(), "{key}");
+        }
+        for key in [
+            "pose",
+            "thickness",
+            "scale_invariant",
+            "points",
+            "color",
+            "type",
+        ] {
+            assert!(
+                entity["lines"]["items"]["properties"].get(key).is_some(),
+                "{key}"
+            );
+        }
+    }
+}
