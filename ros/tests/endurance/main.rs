@@ -6,7 +6,6 @@
 //! `cargo test`, run by `.ci/run` every time.
 
 use jam::scene::HdMap;
-use jam::scene::input::{Lane, MapPoint};
 use jam::session::Session;
 use jam_ros::msg::*;
 use jam_ros::node::{Node, NodeOptions};
@@ -24,27 +23,14 @@ fn rss_kb() -> u64 {
     line.split_whitespace().nth(1).unwrap().parse().unwrap()
 }
 
-/// Ten parallel straight lanes 4 m apart, 400 m long.
+/// The INTERACTION test map: a straight two-lane road (origin 0, 0).
 fn map() -> HdMap {
-    let lanes = (0..10)
-        .map(|k| Lane {
-            id: k,
-            lane_type: 2,
-            speed_limit_mph: 30.0,
-            polyline: (0..800)
-                .map(|i| MapPoint {
-                    x: i as f64 * 0.5 - 200.0,
-                    y: k as f64 * 4.0,
-                    z: 0.0,
-                })
-                .collect(),
-            ..Lane::default()
-        })
-        .collect();
-    HdMap {
-        lanes,
-        ..HdMap::default()
-    }
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../tests/data/lanelet2/interaction_test_map.osm");
+    let origin = jam::map::lanelet2::GeoOrigin::parse("0,0").unwrap();
+    jam::map::lanelet2::Lanelet2Map::read(&path, Some(origin))
+        .unwrap()
+        .map
 }
 
 fn header(n: u64) -> Header {
