@@ -5,8 +5,9 @@ use serde::{Deserialize, Serialize};
 
 /// How [`crate::session::Session::predict_around`] picks the ego's partners.
 ///
-/// The rule, deterministic: every other agent observed at the current step within
-/// `max_distance` of the ego is a candidate. Each is ranked by its **closest approach** to
+/// The rule, deterministic: every other agent of a type the model predicts (vehicle,
+/// pedestrian, cyclist: a pair's agents must be one of these, as WOMD's are) observed at the
+/// current step within `max_distance` of the ego is a candidate. Each is ranked by its **closest approach** to
 /// the ego over the next `horizon` seconds if both kept their current velocities (the
 /// distance `|p + v·t*|` of relative position p and relative velocity v, at
 /// `t* = clamp(−p·v / |v|², 0, horizon)`): distance now and closing speed in one number, the
@@ -31,6 +32,13 @@ impl Default for AroundPolicy {
             horizon: 8.0,
         }
     }
+}
+
+/// Whether agents of WOMD type `object_type` can be a pair's agents: vehicles, pedestrians
+/// and cyclists (the scene of an unset or "other" agent is refused).
+pub fn predictable(object_type: i32) -> bool {
+    use crate::scene::input::object_type::{CYCLIST, VEHICLE};
+    (VEHICLE..=CYCLIST).contains(&object_type)
 }
 
 /// The closest approach (m) of two agents moving at constant velocity over `[0, horizon]`.

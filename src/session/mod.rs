@@ -73,7 +73,7 @@ mod frame;
 mod history;
 mod record;
 
-pub use around::{AroundPolicy, closest_approach};
+pub use around::{AroundPolicy, closest_approach, predictable};
 pub use fallback::{FallbackReason, constant_velocity};
 pub use frame::{Frame, Object};
 pub use history::{GRID_TOLERANCE, STEP};
@@ -647,7 +647,7 @@ impl Session {
         let others = self
             .agents
             .iter()
-            .filter(|a| a.id != ego)
+            .filter(|a| a.id != ego && around::predictable(a.object_type))
             .map(|a| (a.id, a.at(current)));
         Ok(around::rank(&ego_state, others, policy)
             .into_iter()

@@ -35,11 +35,6 @@ impl EgoTrack {
         !self.samples.is_empty()
     }
 
-    /// Forgets every sample.
-    pub fn clear(&mut self) {
-        self.samples.clear();
-    }
-
     /// The ego at `time`: a sample at `time` (within 1 µs) as it is; between two samples at
     /// most [`MAX_INTERPOLATION_GAP`] apart, interpolated; up to [`MAX_EXTRAPOLATION`] past
     /// the newest, moved on at its velocity; otherwise `None`.

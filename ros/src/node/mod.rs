@@ -24,7 +24,8 @@
 //!    relevant partners by closest approach; the ego is agent 0, each partner agent 1).
 //!    Without one (no odometry yet, or none within 0.2 s): the rule of `jam replay
 //!    --lanelet2`, every agent observed at all 11 steps with its nearest such agent, of which
-//!    the k closest pairs.
+//!    the k closest pairs. Either way only vehicles, pedestrians and cyclists are paired (the
+//!    model predicts no other type); the others get constant velocity.
 //! 5. **Answer**: every tracked object, in the input's order, with the input's stamp and
 //!    frame `map` ([`paths`]). An object the network predicted gets one path per joint mode
 //!    (up to six, most probable first, confidence = the mode's probability); every other
@@ -331,11 +332,12 @@ impl Node {
         }
     }
 
-    /// Forgets the history (tracks, ego, grid); track ids stay.
+    /// Forgets the tracks' history and the grid; track ids stay, and so does the ego's
+    /// odometry (its own stamps going backwards already replaced the newer samples, and the
+    /// sample for this stamp may have arrived just before).
     fn restart(&mut self) {
         self.session = None;
         self.raw.clear();
-        self.ego.clear();
     }
 
     fn new_session(&self) -> Result<Session> {
@@ -454,14 +456,19 @@ impl Node {
     }
 }
 
-/// Without an ego: every agent observed at all 11 steps with its nearest such agent (the rule
-/// of `jam replay --lanelet2`, [`jam::map::interaction::nearest_pairs`]), the `k` pairs whose
-/// agents are closest now (ties: the rule's order).
+/// Without an ego: every agent of a predictable type (vehicle, pedestrian, cyclist) observed
+/// at all 11 steps with its nearest such agent (the rule of `jam replay --lanelet2`,
+/// [`jam::map::interaction::nearest_pairs`]), the `k` pairs whose agents are closest now
+/// (ties: the rule's order).
 fn closest_full_history_pairs(session: &Session, k: usize) -> Vec<(i64, i64)> {
     let full: Vec<(i64, [f64; 2])> = session
         .agents()
         .into_iter()
-        .filter(|(id, _, s)| s.valid && session.observed_steps(*id) == Some(jam::scene::HISTORY))
+        .filter(|(id, object_type, s)| {
+            s.valid
+                && jam::session::predictable(*object_type)
+                && session.observed_steps(*id) == Some(jam::scene::HISTORY)
+        })
         .map(|(id, _, s)| (id, [s.x, s.y]))
         .collect();
     let at: HashMap<i64, [f64; 2]> = full.iter().copied().collect();

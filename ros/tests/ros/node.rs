@@ -314,7 +314,9 @@ fn node_equals_session(times: &[f64], ego: Option<i64>, k: usize) -> usize {
                 let full: Vec<(i64, [f64; 2])> = session
                     .agents()
                     .into_iter()
-                    .filter(|(id, _, s)| s.valid && session.observed_steps(*id) == Some(11))
+                    .filter(|(id, t, s)| {
+                        s.valid && (1..=3).contains(t) && session.observed_steps(*id) == Some(11)
+                    })
                     .map(|(id, _, s)| (id, [s.x, s.y]))
                     .collect();
                 let pairs = jam::map::interaction::nearest_pairs(&full);
@@ -554,4 +556,52 @@ fn options_are_checked() {
     ] {
         assert!(Node::new(predictor(), map_index(), bad).is_err());
     }
+}
+
+#[test]
+fn only_vehicles_pedestrians_and_cyclists_are_partners() {
+    // The ego at x = 0 with an animal beside it and a car 30 m ahead: with k = 1 the car is
+    // the partner (the model predicts no "other" agent), the animal goes at constant velocity.
+    let mut node = Node::new(
+        predictor(),
+        map_index(),
+        NodeOptions {
+            k: 1,
+            ..no_deadline()
+        },
+    )
+    .unwrap();
+    let mut last = None;
+    for k in 0..12 {
+        let t = k as f64 * 0.1;
+        let x = k as f64;
+        let mut animal = car(7, x);
+        animal.classification[0].label = ObjectClassification::ANIMAL;
+        animal.kinematics.pose_with_covariance.pose.position.y = 5.5;
+        let tracked = TrackedObjects {
+            header: Header {
+                stamp: stamp(t),
+                frame_id: "map".into(),
+            },
+            objects: vec![animal, car(8, 30.0 + x)],
+        };
+        let ego = car(0, x);
+        let odometry = Odometry {
+            header: tracked.header.clone(),
+            child_frame_id: "base_link".into(),
+            pose: ego.kinematics.pose_with_covariance,
+            twist: ego.kinematics.twist_with_covariance,
+        };
+        assert!(node.on_odometry(&odometry).is_empty());
+        last = Some(node.on_tracked(&tracked));
+    }
+    let cycle = last.unwrap();
+    assert!(cycle.warnings.is_empty(), "{:?}", cycle.warnings);
+    assert!(
+        matches!(&cycle.sources[0], PathSource::ConstantVelocity { reason } if reason == "not paired")
+    );
+    assert!(matches!(
+        cycle.sources[1],
+        PathSource::Network { agent: 1, .. }
+    ));
 }
