@@ -8,5 +8,6 @@
 //! - [`bag`]: rosbag2 MCAP files, read and replayed through the same node, written back with
 //!   the predictions and a Foxglove scene.
 
+pub mod dds;
 pub mod msg;
 pub mod node;

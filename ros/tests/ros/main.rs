@@ -4,5 +4,6 @@
 //! `JAM_ROS_PYTHON` (else `python3`) imports rosbags, mcap and cyclonedds (`build.rs`).
 
 mod cdr;
+mod dds;
 mod oracle;
 mod schema;

@@ -1,0 +1,790 @@
+//! The live node against an independent DDS implementation: `jam-ros node --localhost` and a
+//! Python Cyclone DDS peer (`tests/oracle/dds_peer.py`, loopback only) that plays the tracker
+//! and localization at 10 Hz from the shipped INTERACTION track file (car 1 the ego, car 2 and
+//! a synthetic object of every other classification tracked).
+//!
+//! Two runs, K = 1 (ended by `--max-cycles`) and K = 4 (ended by SIGTERM, with a burst at the
+//! end), both with the hostile inputs after the normal frames. Every answer is checked
+//! against the input it answers and, for the normal frames, against a `jam::session::Session`
+//! fed the same frames, built here from what the peer sent by ROS conventions: yaw from the
+//! quaternion, the twist rotated from the object's frame into the map frame.
+//!
+//! Only 127.0.0.1 is used: the node with `--localhost`, the peer configured for the loopback
+//! interface without multicast.
+
+use super::oracle;
+use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
+use jam::session::{
+    AroundPolicy, Frame, Object, PairOutcome, Session, SessionOptions, constant_velocity,
+};
+use jam_ros::node::NodeOptions;
+use serde_json::Value;
+use std::collections::{BTreeMap, HashMap};
+use std::io::{BufRead, BufReader};
+use std::path::PathBuf;
+use std::process::{Child, Command, ExitStatus, Stdio};
+use std::sync::mpsc;
+use std::sync::{Arc, Mutex, OnceLock};
+use std::time::{Duration, Instant};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn map_path() -> PathBuf {
+    root().join("tests/data/lanelet2/interaction_test_map.osm")
+}
+
+fn tracks_path() -> PathBuf {
+    root().join("tests/data/lanelet2/interaction_test_vehicle_tracks_000.csv")
+}
+
+fn weights_path() -> PathBuf {
+    root().join("weights/jam_paper_f16.safetensors")
+}
+
+/// The hostile inputs the peer sends after the normal frames (`--hostile`).
+const HOSTILE: [&str; 4] = [
+    "duplicate_uuid",
+    "nan_pose",
+    "zero_quaternion",
+    "stamp_backwards",
+];
+
+/// A child process killed when dropped (a failing test leaves nothing running).
+struct Reaped(Child);
+
+impl Drop for Reaped {
+    fn drop(&mut self) {
+        if self.0.try_wait().ok().flatten().is_none() {
+            let _ = self.0.kill();
+            let _ = self.0.wait();
+        }
+    }
+}
+
+/// Waits for `child` at most `limit`.
+fn wait_for(child: &mut Child, limit: Duration) -> Result<ExitStatus, String> {
+    let end = Instant::now() + limit;
+    loop {
+        match child.try_wait() {
+            Ok(Some(status)) => return Ok(status),
+            Ok(None) if Instant::now() < end => std::thread::sleep(Duration::from_millis(50)),
+            Ok(None) => return Err(format!("still running after {limit:?}")),
+            Err(e) => return Err(e.to_string()),
+        }
+    }
+}
+
+/// One live run: what the peer sent and received, and the node's stderr.
+struct LiveRun {
+    k: usize,
+    sent: Vec<Value>,
+    received: Vec<Value>,
+    stderr: Vec<String>,
+    exit: ExitStatus,
+    /// Interfaces other than `lo` that joined the DDS multicast group 239.255.0.1 while the
+    /// node and the peer ran (`/proc/net/igmp`; empty where that file is absent).
+    multicast_off_loopback: Vec<String>,
+}
+
+/// The interfaces other than `lo` that are in multicast group 239.255.0.1 now.
+fn dds_multicast_off_loopback() -> Vec<String> {
+    let Ok(text) = std::fs::read_to_string("/proc/net/igmp") else {
+        return Vec::new();
+    };
+    let mut device = String::new();
+    let mut out = Vec::new();
+    for line in text.lines().skip(1) {
+        if !line.starts_with(char::is_whitespace) {
+            // "<index>\t<device> : <count> <querier>"
+            device = line
+                .split_whitespace()
+                .nth(1)
+                .unwrap_or_default()
+                .to_string();
+        } else if line.split_whitespace().next() == Some("0100FFEF") && device != "lo" {
+            out.push(device.clone());
+        }
+    }
+    out
+}
+
+/// The two runs, made once for all the tests (one after the other: they share the CPUs).
+fn runs() -> &'static Result<[LiveRun; 2], String> {
+    static RUNS: OnceLock<Result<[LiveRun; 2], String>> = OnceLock::new();
+    RUNS.get_or_init(|| {
+        let k1 = live(1, false)?;
+        let k4 = live(4, true)?;
+        Ok([k1, k4])
+    })
+}
+
+fn run_of(k: usize) -> &'static LiveRun {
+    match runs() {
+        Ok(runs) => runs.iter().find(|r| r.k == k).expect("a run per K"),
+        Err(e) => panic!("the live runs failed: {e}"),
+    }
+}
+
+/// Normal frames of the track file: one per timestamp where the ego (car 1) is.
+fn normal_frame_count() -> usize {
+    let text = std::fs::read_to_string(tracks_path()).expect("the track file");
+    text.lines().skip(1).filter(|l| l.starts_with("1,")).count()
+}
+
+/// A domain id unlikely to meet another test's (10..=229).
+fn domain(k: usize) -> u16 {
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map(|d| d.subsec_nanos())
+        .unwrap_or(0);
+    (10 + (std::process::id() as usize + nanos as usize + 37 * k) % 220) as u16
+}
+
+/// Starts the node, waits for "ready", runs the peer, ends the node (`--max-cycles` or, with
+/// `signal_end`, SIGTERM and a burst before it).
+fn live(k: usize, signal_end: bool) -> Result<LiveRun, String> {
+    let domain = domain(k);
+    let cycles = normal_frame_count() + HOSTILE.len();
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_jam-ros"));
+    cmd.arg("node")
+        .arg("--lanelet2")
+        .arg(map_path())
+        .args(["--origin", "0,0", "--localhost", "--deadline-ms", "10000"])
+        .args(["--domain", &domain.to_string(), "--k", &k.to_string()])
+        .args(["--report-every", "2"])
+        .env_remove("ROS_DOMAIN_ID")
+        .stdin(Stdio::null())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped());
+    if !signal_end {
+        cmd.args(["--max-cycles", &cycles.to_string()]);
+    }
+    let mut node = Reaped(cmd.spawn().map_err(|e| format!("starting jam-ros: {e}"))?);
+    let stderr = node.0.stderr.take().ok_or("no stderr")?;
+    let lines = Arc::new(Mutex::new(Vec::<String>::new()));
+    let (ready_tx, ready_rx) = mpsc::channel();
+    let reader = {
+        let lines = lines.clone();
+        std::thread::spawn(move || {
+            for line in BufReader::new(stderr).lines().map_while(|l| l.ok()) {
+                if line == "ready" {
+                    let _ = ready_tx.send(());
+                }
+                lines.lock().expect("lines").push(line);
+            }
+        })
+    };
+    let all = |lines: &Arc<Mutex<Vec<String>>>| lines.lock().expect("lines").join("\n");
+    if ready_rx.recv_timeout(Duration::from_secs(300)).is_err() {
+        return Err(format!(
+            "K = {k}: the node never said ready:\n{}",
+            all(&lines)
+        ));
+    }
+
+    let dir = tempfile::tempdir().map_err(|e| e.to_string())?;
+    let out = dir.path().join("peer.json");
+    let mut peer = oracle::python();
+    peer.arg(oracle::script("dds_peer.py"))
+        .args(["--domain", &domain.to_string()])
+        .arg("--tracks")
+        .arg(tracks_path())
+        .arg("--out")
+        .arg(&out)
+        .arg("--hostile")
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped());
+    if signal_end {
+        peer.arg("--burst");
+    }
+    let mut peer = Reaped(
+        peer.spawn()
+            .map_err(|e| format!("starting the peer: {e}"))?,
+    );
+    // Both participants are up once the peer has had a moment.
+    std::thread::sleep(Duration::from_secs(3));
+    let mut multicast_off_loopback = dds_multicast_off_loopback();
+    let status = wait_for(&mut peer.0, Duration::from_secs(900))
+        .map_err(|e| format!("K = {k}: the peer: {e}\nnode:\n{}", all(&lines)))?;
+    multicast_off_loopback.extend(dds_multicast_off_loopback());
+    let peer_err = peer
+        .0
+        .stderr
+        .take()
+        .map(|mut s| {
+            let mut text = String::new();
+            let _ = std::io::Read::read_to_string(&mut s, &mut text);
+            text
+        })
+        .unwrap_or_default();
+    if !status.success() {
+        return Err(format!(
+            "K = {k}: the peer failed ({status}):\n{peer_err}\nnode:\n{}",
+            all(&lines)
+        ));
+    }
+    if signal_end {
+        let pid = node.0.id().to_string();
+        let kill = Command::new("kill").args(["-s", "TERM", &pid]).status();
+        if !kill.is_ok_and(|s| s.success()) {
+            return Err(format!("K = {k}: kill -s TERM {pid} failed"));
+        }
+    }
+    let exit = wait_for(&mut node.0, Duration::from_secs(60))
+        .map_err(|e| format!("K = {k}: the node did not end: {e}\n{}", all(&lines)))?;
+    let _ = reader.join();
+    let json: Value = serde_json::from_str(
+        &std::fs::read_to_string(&out).map_err(|e| format!("the peer's output: {e}"))?,
+    )
+    .map_err(|e| format!("the peer's JSON: {e}"))?;
+    let list = |key: &str| json[key].as_array().cloned().unwrap_or_default();
+    let stderr = lines.lock().expect("lines").clone();
+    Ok(LiveRun {
+        k,
+        sent: list("sent"),
+        received: list("received"),
+        stderr,
+        exit,
+        multicast_off_loopback,
+    })
+}
+
+// --- JSON access --------------------------------------------------------------------------
+
+/// A number of the peer's JSON (non-finite floats are strings there).
+fn num(v: &Value) -> f64 {
+    match v {
+        Value::Number(n) => n.as_f64().expect("a number"),
+        Value::String(s) if s == "nan" => f64::NAN,
+        Value::String(s) if s == "inf" => f64::INFINITY,
+        Value::String(s) if s == "-inf" => f64::NEG_INFINITY,
+        other => panic!("not a number: {other}"),
+    }
+}
+
+fn stamp(header: &Value) -> (i64, u64) {
+    let s = &header["stamp"];
+    (
+        s["sec"].as_i64().expect("sec"),
+        s["nanosec"].as_u64().expect("nanosec"),
+    )
+}
+
+fn seconds((sec, nanosec): (i64, u64)) -> f64 {
+    sec as f64 + nanosec as f64 * 1e-9
+}
+
+/// An object's UUID, in hex.
+fn uuid(object: &Value) -> String {
+    object["object_id"]["uuid"]
+        .as_array()
+        .expect("uuid")
+        .iter()
+        .map(|b| format!("{:02x}", b.as_u64().expect("byte")))
+        .collect()
+}
+
+fn point(v: &Value) -> [f64; 3] {
+    [num(&v["x"]), num(&v["y"]), num(&v["z"])]
+}
+
+/// Yaw of a quaternion (ROS: rotation about z of the x axis; tf2's formula).
+fn yaw(q: &Value) -> f64 {
+    let (x, y, z, w) = (num(&q["x"]), num(&q["y"]), num(&q["z"]), num(&q["w"]));
+    (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z))
+}
+
+/// A body-frame (child frame) velocity rotated into the map frame by `yaw`.
+fn to_map(v: [f64; 3], yaw: f64) -> (f32, f32) {
+    let (s, c) = yaw.sin_cos();
+    ((c * v[0] - s * v[1]) as f32, (s * v[0] + c * v[1]) as f32)
+}
+
+/// WOMD type of an Autoware classification: the most probable label.
+fn womd_type(object: &Value) -> i32 {
+    let label = object["classification"]
+        .as_array()
+        .expect("classification")
+        .iter()
+        .max_by(|a, b| num(&a["probability"]).total_cmp(&num(&b["probability"])))
+        .map(|c| c["label"].as_u64().expect("label"))
+        .unwrap_or(0);
+    match label {
+        1..=4 => 1, // car, truck, bus, trailer: vehicle
+        7 => 2,     // pedestrian
+        5 | 6 => 3, // motorcycle, bicycle: cyclist
+        _ => 4,     // unknown, animal, hazard, over / under drivable: other
+    }
+}
+
+// --- the session's own prediction of the same frames --------------------------------------
+
+/// One expected path: confidence and 80 (x, y, heading).
+type Path80 = (f32, Vec<(f32, f32, f32)>);
+
+/// Per normal stamp, per UUID: the expected paths, from a session fed the same frames.
+fn expected(run: &LiveRun) -> HashMap<(i64, u64), HashMap<String, Vec<Path80>>> {
+    let l2 =
+        Lanelet2Map::read(map_path(), Some(GeoOrigin { lat: 0.0, lon: 0.0 })).expect("the map");
+    let index = Arc::new(Session::index_map(&l2.map, "interaction_test_map").expect("index"));
+    let predictor = Arc::new(
+        jam::Predictor::load(weights_path().as_path(), &candle_core::Device::Cpu)
+            .expect("the weights"),
+    );
+    let mut session =
+        Session::with_index(predictor, index, SessionOptions::default()).expect("a session");
+    let ego_box = NodeOptions::default().ego_box;
+    let policy = AroundPolicy {
+        k: run.k,
+        ..AroundPolicy::default()
+    };
+    let mut ids: HashMap<String, i64> = HashMap::new();
+    let mut out = HashMap::new();
+    const EGO: i64 = 0;
+    for s in run.sent.iter().filter(|s| s["kind"] == "normal") {
+        let odometry = &s["odometry"];
+        let tracked = &s["tracked"];
+        let key = stamp(&tracked["header"]);
+        let pose = &odometry["pose"]["pose"];
+        let p = point(&pose["position"]);
+        let h = yaw(&pose["orientation"]);
+        let (vx, vy) = to_map(point(&odometry["twist"]["twist"]["linear"]), h);
+        let mut objects = vec![Object {
+            id: EGO,
+            object_type: 1,
+            x: p[0],
+            y: p[1],
+            z: p[2],
+            heading: h as f32,
+            vx,
+            vy,
+            length: ego_box[0],
+            width: ego_box[1],
+            height: ego_box[2],
+        }];
+        let mut uuids = Vec::new();
+        for o in tracked["objects"].as_array().expect("objects") {
+            let u = uuid(o);
+            let next = ids.len() as i64 + 1;
+            let id = *ids.entry(u.clone()).or_insert(next);
+            let kin = &o["kinematics"];
+            let pose = &kin["pose_with_covariance"]["pose"];
+            let p = point(&pose["position"]);
+            let h = yaw(&pose["orientation"]);
+            let (vx, vy) = to_map(point(&kin["twist_with_covariance"]["twist"]["linear"]), h);
+            let d = point(&o["shape"]["dimensions"]);
+            // A cylinder's dimensions are diameter, diameter, height.
+            let (length, width) = if o["shape"]["type"] == 1 {
+                (d[0], d[0])
+            } else {
+                (d[0], d[1])
+            };
+            objects.push(Object {
+                id,
+                object_type: womd_type(o),
+                x: p[0],
+                y: p[1],
+                z: p[2],
+                heading: h as f32,
+                vx,
+                vy,
+                length: length as f32,
+                width: width as f32,
+                height: d[2] as f32,
+            });
+            uuids.push((u, id));
+        }
+        let frame = Frame {
+            time: seconds(key),
+            objects: objects.clone(),
+            signals: Vec::new(),
+        };
+        session
+            .observe(&frame)
+            .expect("the session takes the frame");
+        let prediction = session
+            .predict_around(EGO, &policy)
+            .expect("the session predicts");
+        let mut per_id: HashMap<i64, Vec<Path80>> = HashMap::new();
+        for pair in &prediction.pairs {
+            let other = pair.track_ids[1];
+            let paths = match &pair.outcome {
+                PairOutcome::Predicted(modes) => modes
+                    .modes
+                    .iter()
+                    .map(|m| {
+                        let global = m.agents[1].global.as_ref().expect("map-frame modes");
+                        (
+                            m.probability,
+                            global.iter().map(|t| (t.x, t.y, t.heading)).collect(),
+                        )
+                    })
+                    .collect(),
+                PairOutcome::Fallback { agents, .. } => {
+                    vec![(
+                        1.0,
+                        agents[1].iter().map(|t| (t.x, t.y, t.heading)).collect(),
+                    )]
+                }
+            };
+            per_id.insert(other, paths);
+        }
+        let mut by_uuid = HashMap::new();
+        for (u, id) in uuids {
+            let paths = per_id.remove(&id).unwrap_or_else(|| {
+                let o = objects.iter().find(|o| o.id == id).expect("the object");
+                let cv = constant_velocity(&o.state(), 0.0, 80);
+                vec![(1.0, cv.iter().map(|t| (t.x, t.y, t.heading)).collect())]
+            });
+            by_uuid.insert(u, paths);
+        }
+        out.insert(key, by_uuid);
+    }
+    out
+}
+
+fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    d.min(std::f64::consts::TAU - d)
+}
+
+/// The received messages by stamp.
+fn answers(run: &LiveRun) -> BTreeMap<(i64, u64), Vec<&Value>> {
+    let mut by = BTreeMap::<_, Vec<&Value>>::new();
+    for r in &run.received {
+        by.entry(stamp(&r["message"]["header"]))
+            .or_default()
+            .push(&r["message"]);
+    }
+    by
+}
+
+/// The shape checks every answer passes: one per input stamp, frame `map`, every input object
+/// once with its UUID, paths of 1 + 80 poses 0.1 s apart, confidences as documented.
+fn check_answer(input: &Value, answer: &Value, what: &str) {
+    assert_eq!(answer["header"]["frame_id"], "map", "{what}: frame");
+    let inputs: Vec<String> = input["objects"]
+        .as_array()
+        .expect("objects")
+        .iter()
+        .map(uuid)
+        .collect();
+    let outputs: Vec<String> = answer["objects"]
+        .as_array()
+        .expect("objects")
+        .iter()
+        .map(uuid)
+        .collect();
+    let mut a = inputs.clone();
+    let mut b = outputs.clone();
+    a.sort();
+    b.sort();
+    assert_eq!(a, b, "{what}: the objects (by UUID)");
+    for o in answer["objects"].as_array().expect("objects") {
+        let paths = o["kinematics"]["predicted_paths"]
+            .as_array()
+            .expect("paths");
+        assert!(
+            (1..=6).contains(&paths.len()),
+            "{what}: {} paths",
+            paths.len()
+        );
+        let conf: Vec<f64> = paths.iter().map(|p| num(&p["confidence"])).collect();
+        if paths.len() == 1 {
+            assert!(
+                (conf[0] - 1.0).abs() < 1e-3,
+                "{what}: one path's confidence {}",
+                conf[0]
+            );
+        } else {
+            let sum: f64 = conf.iter().sum();
+            assert!((sum - 1.0).abs() < 1e-3, "{what}: confidences sum to {sum}");
+            assert!(
+                conf.windows(2).all(|w| w[0] >= w[1]),
+                "{what}: confidences not most probable first: {conf:?}"
+            );
+        }
+        for p in paths {
+            assert_eq!(
+                p["path"].as_array().expect("path").len(),
+                81,
+                "{what}: path length"
+            );
+            assert_eq!(p["time_step"]["sec"], 0, "{what}: time step");
+            assert_eq!(p["time_step"]["nanosec"], 100_000_000, "{what}: time step");
+        }
+    }
+}
+
+/// Every normal input answered once with its stamp, as the session predicts.
+fn check_normal(run: &LiveRun) {
+    assert!(
+        run.exit.success(),
+        "K = {}: the node exited {}",
+        run.k,
+        run.exit
+    );
+    let answers = answers(run);
+    let expected = expected(run);
+    let normal: Vec<&Value> = run.sent.iter().filter(|s| s["kind"] == "normal").collect();
+    assert_eq!(
+        normal.len(),
+        normal_frame_count(),
+        "K = {}: frames sent",
+        run.k
+    );
+    let (mut network, mut fallback) = (0, 0);
+    for s in normal {
+        let tracked = &s["tracked"];
+        let key = stamp(&tracked["header"]);
+        let what = format!("K = {}, stamp {}.{:09}", run.k, key.0, key.1);
+        let got = answers.get(&key).map(Vec::as_slice).unwrap_or_default();
+        assert_eq!(got.len(), 1, "{what}: answers");
+        let answer = got[0];
+        check_answer(tracked, answer, &what);
+        let want = &expected[&key];
+        let inputs: HashMap<String, &Value> = tracked["objects"]
+            .as_array()
+            .expect("objects")
+            .iter()
+            .map(|o| (uuid(o), o))
+            .collect();
+        for o in answer["objects"].as_array().expect("objects") {
+            let u = uuid(o);
+            let what = format!("{what}, object {u}");
+            let paths = o["kinematics"]["predicted_paths"]
+                .as_array()
+                .expect("paths");
+            let want = &want[&u];
+            assert_eq!(paths.len(), want.len(), "{what}: paths");
+            if want.len() > 1 {
+                network += 1;
+            } else {
+                fallback += 1;
+            }
+            let now = point(&inputs[&u]["kinematics"]["pose_with_covariance"]["pose"]["position"]);
+            for (i, (p, (confidence, points))) in paths.iter().zip(want).enumerate() {
+                assert!(
+                    (num(&p["confidence"]) - *confidence as f64).abs() < 1e-6,
+                    "{what}: path {i}: confidence {} != {confidence}",
+                    p["confidence"]
+                );
+                let poses = p["path"].as_array().expect("path");
+                let first = point(&poses[0]["position"]);
+                assert_eq!(
+                    (first[0] as f32, first[1] as f32),
+                    (now[0] as f32, now[1] as f32),
+                    "{what}: path {i} starts where the object is"
+                );
+                for (j, (pose, &(x, y, h))) in poses[1..].iter().zip(points).enumerate() {
+                    let at = point(&pose["position"]);
+                    assert_eq!(
+                        (at[0] as f32, at[1] as f32),
+                        (x, y),
+                        "{what}: path {i}, point {j}"
+                    );
+                    let heading = yaw(&pose["orientation"]);
+                    assert!(
+                        angle_diff(heading, h as f64) < 1e-5,
+                        "{what}: path {i}, point {j}: heading {heading} != {h}"
+                    );
+                }
+            }
+        }
+    }
+    eprintln!(
+        "K = {}: {} answers checked; {network} objects predicted by the network, {fallback} by \
+         constant velocity",
+        run.k,
+        answers.len()
+    );
+}
+
+/// p50 and p99 (ms) of peer publish → peer receipt over the normal frames.
+fn latencies(run: &LiveRun) -> (f64, f64, usize) {
+    let mut receipt = HashMap::new();
+    for r in &run.received {
+        receipt
+            .entry(stamp(&r["message"]["header"]))
+            .or_insert(num(&r["t_receive"]));
+    }
+    let mut ms: Vec<f64> = run
+        .sent
+        .iter()
+        .filter(|s| s["kind"] == "normal")
+        .filter_map(|s| {
+            let t = receipt.get(&stamp(&s["tracked"]["header"]))?;
+            Some((t - num(&s["t_publish"])) * 1e3)
+        })
+        .collect();
+    ms.sort_by(f64::total_cmp);
+    let at = |p: f64| ms[((p / 100.0) * (ms.len() - 1) as f64).round() as usize];
+    (at(50.0), at(99.0), ms.len())
+}
+
+/// A hostile input: answered once with its stamp, the shape checks, and a warning on the
+/// node's stderr prefixed by that stamp.
+fn check_hostile(kind: &str) {
+    for k in [1, 4] {
+        let run = run_of(k);
+        let sent: Vec<&Value> = run.sent.iter().filter(|s| s["kind"] == kind).collect();
+        assert_eq!(sent.len(), 1, "K = {k}: {kind} sent");
+        let tracked = &sent[0]["tracked"];
+        let key = stamp(&tracked["header"]);
+        let what = format!("K = {k}, {kind}");
+        let answers = answers(run);
+        let got = answers.get(&key).map(Vec::as_slice).unwrap_or_default();
+        // The stamp going backwards repeats an earlier stamp: that one is answered twice.
+        let expected = if kind == "stamp_backwards" { 2 } else { 1 };
+        assert_eq!(got.len(), expected, "{what}: answers");
+        if kind != "duplicate_uuid" {
+            check_answer(tracked, got[got.len() - 1], &what);
+        } else {
+            assert_eq!(got[0]["header"]["frame_id"], "map", "{what}: frame");
+        }
+        let prefix = format!("warning: stamp {}.{:09}", key.0, key.1);
+        assert!(
+            run.stderr.iter().any(|l| l.starts_with(&prefix)),
+            "{what}: no warning `{prefix}…` on the node's stderr:\n{}",
+            run.stderr.join("\n")
+        );
+    }
+}
+
+#[test]
+#[cfg_attr(
+    not(jam_ros_oracles),
+    ignore = "needs Python with rosbags, mcap and cyclonedds (JAM_ROS_PYTHON)"
+)]
+fn live_k1_answers_every_frame_as_the_session_predicts() {
+    check_normal(run_of(1));
+}
+
+#[test]
+#[cfg_attr(
+    not(jam_ros_oracles),
+    ignore = "needs Python with rosbags, mcap and cyclonedds (JAM_ROS_PYTHON)"
+)]
+fn live_k4_answers_every_frame_as_the_session_predicts() {
+    check_normal(run_of(4));
+}
+
+#[test]
+#[cfg_attr(
+    not(jam_ros_oracles),
+    ignore = "needs Python with rosbags, mcap and cyclonedds (JAM_ROS_PYTHON)"
+)]
+fn live_latency_end_to_end() {
+    for k in [1, 4] {
+        let (p50, p99, n) = latencies(run_of(k));
+        println!(
+            "jam-ros live (Cyclone DDS peer, loopback): K = {k}: end-to-end latency (peer publish \
+             -> peer receipt) p50 {p50:.2} ms, p99 {p99:.2} ms over {n} frames"
+        );
+    }
+}
+
+#[test]
+#[cfg_attr(
+    not(jam_ros_oracles),
+    ignore = "needs Python with rosbags, mcap and cyclonedds (JAM_ROS_PYTHON)"
+)]
+fn live_hostile_duplicate_uuid() {
+    check_hostile("duplicate_uuid");
+}
+
+#[test]
+#[cfg_attr(
+    not(jam_ros_oracles),
+    ignore = "needs Python with rosbags, mcap and cyclonedds (JAM_ROS_PYTHON)"
+)]
+fn live_hostile_nan_pose() {
+    check_hostile("nan_pose");
+}
+
+#[test]
+#[cfg_attr(
+    not(jam_ros_oracles),
+    ignore = "needs Python with rosbags, mcap and cyclonedds (JAM_ROS_PYTHON)"
+)]
+fn live_hostile_zero_quaternion() {
+    check_hostile("zero_quaternion");
+}
+
+#[test]
+#[cfg_attr(
+    not(jam_ros_oracles),
+    ignore = "needs Python with rosbags, mcap and cyclonedds (JAM_ROS_PYTHON)"
+)]
+fn live_hostile_stamp_backwards() {
+    check_hostile("stamp_backwards");
+}
+
+/// Neither the node (`--localhost`) nor the peer joins the DDS multicast group on any
+/// interface but `lo`.
+#[test]
+#[cfg_attr(
+    not(jam_ros_oracles),
+    ignore = "needs Python with rosbags, mcap and cyclonedds (JAM_ROS_PYTHON)"
+)]
+fn live_stays_on_loopback() {
+    for k in [1, 4] {
+        let run = run_of(k);
+        assert!(
+            run.multicast_off_loopback.is_empty(),
+            "K = {k}: 239.255.0.1 joined on {:?}",
+            run.multicast_off_loopback
+        );
+    }
+}
+
+/// A burst of five inputs while a cycle runs: the newest is answered, none twice, in order;
+/// SIGTERM then ends the node cleanly with a summary.
+#[test]
+#[cfg_attr(
+    not(jam_ros_oracles),
+    ignore = "needs Python with rosbags, mcap and cyclonedds (JAM_ROS_PYTHON)"
+)]
+fn live_burst_answers_the_newest_and_sigterm_ends_cleanly() {
+    let run = run_of(4);
+    let burst: Vec<(i64, u64)> = run
+        .sent
+        .iter()
+        .filter(|s| s["kind"] == "burst")
+        .map(|s| stamp(&s["tracked"]["header"]))
+        .collect();
+    assert_eq!(burst.len(), 5);
+    let answered: Vec<(i64, u64)> = run
+        .received
+        .iter()
+        .map(|r| stamp(&r["message"]["header"]))
+        .filter(|s| burst.contains(s))
+        .collect();
+    assert_eq!(
+        answered.last(),
+        burst.last(),
+        "the newest input is answered last"
+    );
+    assert!(
+        answered.windows(2).all(|w| w[0] < w[1]),
+        "burst answers in order, none twice: {answered:?}"
+    );
+    assert!(run.exit.success(), "SIGTERM: the node exited {}", run.exit);
+    assert!(
+        run.stderr
+            .iter()
+            .any(|l| l.starts_with("jam-ros: ") && l.contains(" cycles; latency p50")),
+        "no final summary on stderr:\n{}",
+        run.stderr.join("\n")
+    );
+    // K = 1 ended by --max-cycles after the normal and hostile frames.
+    let k1 = run_of(1);
+    assert!(
+        k1.exit.success(),
+        "--max-cycles: the node exited {}",
+        k1.exit
+    );
+}
