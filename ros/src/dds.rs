@@ -509,3 +509,80 @@ fn take_all(reader: &mut Reader, topic: &str) -> Vec<CdrBytes> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::msg::Header;
+
+    fn tracked() -> TrackedObjects {
+        TrackedObjects {
+            header: Header {
+                stamp: Time {
+                    sec: 7,
+                    nanosec: 100_000_000,
+                },
+                frame_id: "map".into(),
+            },
+            objects: vec![Default::default()],
+        }
+    }
+
+    #[test]
+    fn the_adapter_strips_and_restores_the_encapsulation_header() {
+        let message = tracked();
+        let cdr = message.to_cdr();
+        let body = CdrAdapter::to_bytes(&CdrBytes(cdr.clone())).expect("CDR_LE");
+        assert_eq!(&body[..], &cdr[4..]);
+        assert_eq!(
+            CdrAdapter::output_encoding(),
+            RepresentationIdentifier::CDR_LE
+        );
+        let back = CdrAdapter::from_bytes(&body, RepresentationIdentifier::CDR_LE).expect("bytes");
+        assert_eq!(&back.0[..4], &[0, 1, 0, 0]);
+        assert_eq!(TrackedObjects::from_cdr(&back.0).expect("decodes"), message);
+    }
+
+    #[test]
+    fn a_big_endian_payload_gets_its_header_and_decodes() {
+        // The same message written big endian: header 00 00 00 00, then the fields.
+        let mut be = vec![0, 0, 0, 0];
+        be.extend_from_slice(&7i32.to_be_bytes());
+        be.extend_from_slice(&100_000_000u32.to_be_bytes());
+        be.extend_from_slice(&4u32.to_be_bytes());
+        be.extend_from_slice(b"map\0");
+        be.extend_from_slice(&0u32.to_be_bytes());
+        let back =
+            CdrAdapter::from_bytes(&be[4..], RepresentationIdentifier::CDR_BE).expect("bytes");
+        assert_eq!(back.0, be);
+        let decoded = TrackedObjects::from_cdr(&back.0).expect("CDR_BE decodes");
+        assert_eq!(decoded.header, tracked().header);
+        assert!(decoded.objects.is_empty());
+    }
+
+    #[test]
+    fn another_encoding_is_left_to_the_codec_to_refuse() {
+        let back = CdrAdapter::from_bytes(&[0; 8], RepresentationIdentifier::CDR2_LE)
+            .expect("the adapter takes it");
+        assert_eq!(&back.0[..4], &[0, 0x11, 0, 0]);
+        let e = TrackedObjects::from_cdr(&back.0).expect_err("the codec refuses XCDR2");
+        assert!(e.to_string().contains("encapsulation"), "{e}");
+    }
+
+    #[test]
+    fn only_little_endian_cdr_is_published() {
+        let mut cdr = tracked().to_cdr();
+        cdr[1] = 0;
+        let e = CdrAdapter::to_bytes(&CdrBytes(cdr)).expect_err("not CDR_LE");
+        assert!(e.to_string().contains("00 01"), "{e}");
+        assert!(CdrAdapter::to_bytes(&CdrBytes(vec![0, 1])).is_err());
+    }
+
+    #[test]
+    fn the_qos_is_autowares() {
+        let qos = autoware_qos();
+        assert!(qos.is_reliable());
+        assert!(qos.is_volatile());
+        assert_eq!(qos.history(), Some(policy::History::KeepLast { depth: 1 }));
+    }
+}

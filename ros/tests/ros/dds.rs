@@ -291,10 +291,11 @@ fn point(v: &Value) -> [f64; 3] {
     [num(&v["x"]), num(&v["y"]), num(&v["z"])]
 }
 
-/// Yaw of a quaternion (ROS: rotation about z of the x axis; tf2's formula).
+/// Yaw of a quaternion (ROS: the rotation about z; tf2's `getYaw` away from gimbal lock,
+/// `atan2(2(xy + wz), w² + x² − y² − z²)`).
 fn yaw(q: &Value) -> f64 {
     let (x, y, z, w) = (num(&q["x"]), num(&q["y"]), num(&q["z"]), num(&q["w"]));
-    (2.0 * (w * z + x * y)).atan2(1.0 - 2.0 * (y * y + z * z))
+    (2.0 * (x * y + w * z)).atan2(w * w + x * x - y * y - z * z)
 }
 
 /// A body-frame (child frame) velocity rotated into the map frame by `yaw`.
@@ -303,20 +304,43 @@ fn to_map(v: [f64; 3], yaw: f64) -> (f32, f32) {
     ((c * v[0] - s * v[1]) as f32, (s * v[0] + c * v[1]) as f32)
 }
 
-/// WOMD type of an Autoware classification: the most probable label.
+/// WOMD type of an Autoware classification: its most probable label (the first of equals),
+/// as Waymo labels them (a motorcycle is a vehicle, a bicycle a cyclist); 0 (unset) without
+/// one.
 fn womd_type(object: &Value) -> i32 {
-    let label = object["classification"]
-        .as_array()
-        .expect("classification")
-        .iter()
-        .max_by(|a, b| num(&a["probability"]).total_cmp(&num(&b["probability"])))
-        .map(|c| c["label"].as_u64().expect("label"))
-        .unwrap_or(0);
-    match label {
-        1..=4 => 1, // car, truck, bus, trailer: vehicle
-        7 => 2,     // pedestrian
-        5 | 6 => 3, // motorcycle, bicycle: cyclist
-        _ => 4,     // unknown, animal, hazard, over / under drivable: other
+    let mut best: Option<(f64, u64)> = None;
+    for c in object["classification"].as_array().expect("classification") {
+        let (p, label) = (num(&c["probability"]), c["label"].as_u64().expect("label"));
+        if best.is_none_or(|(q, _)| p > q) {
+            best = Some((p, label));
+        }
+    }
+    match best.map(|(_, label)| label) {
+        None => 0,
+        Some(1..=5) => 1, // car, truck, bus, trailer, motorcycle: vehicle
+        Some(7) => 2,     // pedestrian
+        Some(6) => 3,     // bicycle: cyclist
+        Some(_) => 4,     // unknown, animal, hazard, over / under drivable: other
+    }
+}
+
+/// Length and width of an Autoware shape: a bounding box's dimensions x and y, a cylinder's
+/// diameter twice, a polygon's footprint extents (in the object's frame).
+fn box_of(shape: &Value) -> (f32, f32) {
+    let d = point(&shape["dimensions"]);
+    let footprint = shape["footprint"]["points"].as_array().expect("footprint");
+    match shape["type"].as_u64().expect("shape type") {
+        1 => (d[0] as f32, d[0] as f32),
+        2 if !footprint.is_empty() => {
+            let xs: Vec<f32> = footprint.iter().map(|p| num(&p["x"]) as f32).collect();
+            let ys: Vec<f32> = footprint.iter().map(|p| num(&p["y"]) as f32).collect();
+            let extent = |v: &[f32]| {
+                v.iter().copied().fold(f32::MIN, f32::max)
+                    - v.iter().copied().fold(f32::MAX, f32::min)
+            };
+            (extent(&xs), extent(&ys))
+        }
+        _ => (d[0] as f32, d[1] as f32),
     }
 }
 
@@ -352,7 +376,7 @@ fn expected(run: &LiveRun) -> HashMap<(i64, u64), HashMap<String, Vec<Path80>>> 
         let p = point(&pose["position"]);
         let h = yaw(&pose["orientation"]);
         let (vx, vy) = to_map(point(&odometry["twist"]["twist"]["linear"]), h);
-        let mut objects = vec![Object {
+        let ego = Object {
             id: EGO,
             object_type: 1,
             x: p[0],
@@ -364,7 +388,8 @@ fn expected(run: &LiveRun) -> HashMap<(i64, u64), HashMap<String, Vec<Path80>>> 
             length: ego_box[0],
             width: ego_box[1],
             height: ego_box[2],
-        }];
+        };
+        let mut objects = Vec::new();
         let mut uuids = Vec::new();
         for o in tracked["objects"].as_array().expect("objects") {
             let u = uuid(o);
@@ -375,13 +400,8 @@ fn expected(run: &LiveRun) -> HashMap<(i64, u64), HashMap<String, Vec<Path80>>> 
             let p = point(&pose["position"]);
             let h = yaw(&pose["orientation"]);
             let (vx, vy) = to_map(point(&kin["twist_with_covariance"]["twist"]["linear"]), h);
-            let d = point(&o["shape"]["dimensions"]);
-            // A cylinder's dimensions are diameter, diameter, height.
-            let (length, width) = if o["shape"]["type"] == 1 {
-                (d[0], d[0])
-            } else {
-                (d[0], d[1])
-            };
+            let height = num(&o["shape"]["dimensions"]["z"]) as f32;
+            let (length, width) = box_of(&o["shape"]);
             objects.push(Object {
                 id,
                 object_type: womd_type(o),
@@ -391,12 +411,14 @@ fn expected(run: &LiveRun) -> HashMap<(i64, u64), HashMap<String, Vec<Path80>>> 
                 heading: h as f32,
                 vx,
                 vy,
-                length: length as f32,
-                width: width as f32,
-                height: d[2] as f32,
+                length,
+                width,
+                height,
             });
             uuids.push((u, id));
         }
+        // The ego after the tracked objects (the order only breaks distance ties).
+        objects.push(ego);
         let frame = Frame {
             time: seconds(key),
             objects: objects.clone(),
@@ -462,36 +484,38 @@ fn answers(run: &LiveRun) -> BTreeMap<(i64, u64), Vec<&Value>> {
     by
 }
 
-/// The shape checks every answer passes: one per input stamp, frame `map`, every input object
-/// once with its UUID, paths of 1 + 80 poses 0.1 s apart, confidences as documented.
+/// The shape checks every answer passes: frame `map`, every input object in the input's
+/// order with its UUID, paths of 1 + 80 poses 0.1 s apart, confidences as documented (the
+/// network's modes sum to 1, most probable first; a single path has confidence 1). An object
+/// whose position is not finite has no path; every other has one to six.
 fn check_answer(input: &Value, answer: &Value, what: &str) {
     assert_eq!(answer["header"]["frame_id"], "map", "{what}: frame");
-    let inputs: Vec<String> = input["objects"]
-        .as_array()
-        .expect("objects")
-        .iter()
-        .map(uuid)
-        .collect();
-    let outputs: Vec<String> = answer["objects"]
-        .as_array()
-        .expect("objects")
-        .iter()
-        .map(uuid)
-        .collect();
-    let mut a = inputs.clone();
-    let mut b = outputs.clone();
-    a.sort();
-    b.sort();
-    assert_eq!(a, b, "{what}: the objects (by UUID)");
-    for o in answer["objects"].as_array().expect("objects") {
+    let inputs = input["objects"].as_array().expect("objects");
+    let outputs = answer["objects"].as_array().expect("objects");
+    let ids = |v: &[Value]| v.iter().map(uuid).collect::<Vec<_>>();
+    assert_eq!(
+        ids(outputs),
+        ids(inputs),
+        "{what}: the objects (by UUID, in order)"
+    );
+    for (i, (o, input)) in outputs.iter().zip(inputs).enumerate() {
+        let what = format!("{what}, object {i}");
         let paths = o["kinematics"]["predicted_paths"]
             .as_array()
             .expect("paths");
-        assert!(
-            (1..=6).contains(&paths.len()),
-            "{what}: {} paths",
-            paths.len()
-        );
+        let at = point(&input["kinematics"]["pose_with_covariance"]["pose"]["position"]);
+        if at.iter().all(|v| v.is_finite()) {
+            assert!(
+                (1..=6).contains(&paths.len()),
+                "{what}: {} paths",
+                paths.len()
+            );
+        } else {
+            assert!(
+                paths.is_empty(),
+                "{what}: paths for a position that is not finite"
+            );
+        }
         let conf: Vec<f64> = paths.iter().map(|p| num(&p["confidence"])).collect();
         if paths.len() == 1 {
             assert!(
@@ -499,7 +523,7 @@ fn check_answer(input: &Value, answer: &Value, what: &str) {
                 "{what}: one path's confidence {}",
                 conf[0]
             );
-        } else {
+        } else if paths.len() > 1 {
             let sum: f64 = conf.iter().sum();
             assert!((sum - 1.0).abs() < 1e-3, "{what}: confidences sum to {sum}");
             assert!(
@@ -640,11 +664,7 @@ fn check_hostile(kind: &str) {
         // The stamp going backwards repeats an earlier stamp: that one is answered twice.
         let expected = if kind == "stamp_backwards" { 2 } else { 1 };
         assert_eq!(got.len(), expected, "{what}: answers");
-        if kind != "duplicate_uuid" {
-            check_answer(tracked, got[got.len() - 1], &what);
-        } else {
-            assert_eq!(got[0]["header"]["frame_id"], "map", "{what}: frame");
-        }
+        check_answer(tracked, got[got.len() - 1], &what);
         let prefix = format!("warning: stamp {}.{:09}", key.0, key.1);
         assert!(
             run.stderr.iter().any(|l| l.starts_with(&prefix)),
@@ -721,6 +741,180 @@ fn live_hostile_zero_quaternion() {
 )]
 fn live_hostile_stamp_backwards() {
     check_hostile("stamp_backwards");
+}
+
+/// The library's node on DDS against a rustdds peer in this process (no Python): three
+/// frames, each answered once with its stamp and its object, odometry taken.
+#[test]
+fn dds_node_answers_a_rustdds_peer() {
+    use jam_ros::dds::{CdrAdapter, CdrBytes, DdsNode, DdsOptions, autoware_qos};
+    use jam_ros::msg::{
+        Header, Message, ObjectClassification, Odometry, Point, PredictedObjects, Quaternion, Time,
+        TrackedObject, TrackedObjects, Uuid, Vector3, dds_topic, dds_type,
+    };
+    use jam_ros::node::Node;
+    use rustdds::{
+        DataWriterStatus, DomainParticipantBuilder, ReadCondition, StatusEvented, TopicKind,
+    };
+    use std::net::{IpAddr, Ipv4Addr};
+    use std::sync::atomic::AtomicBool;
+
+    let l2 = Lanelet2Map::read(map_path(), Some(GeoOrigin { lat: 0.0, lon: 0.0 })).expect("map");
+    let index = Arc::new(Session::index_map(&l2.map, "interaction_test_map").expect("index"));
+    let predictor = Arc::new(
+        jam::Predictor::load(weights_path().as_path(), &candle_core::Device::Cpu)
+            .expect("the weights"),
+    );
+    let options = NodeOptions {
+        k: 1,
+        deadline: None,
+        ..NodeOptions::default()
+    };
+    let node = Node::new(predictor, index, options).expect("a node");
+    let domain = 230 - (std::process::id() % 8) as u16;
+    let dds = DdsNode::new(DdsOptions {
+        domain,
+        localhost: true,
+        report_every: None,
+        max_cycles: Some(3),
+        ..DdsOptions::default()
+    })
+    .expect("the node joins the domain");
+    let stop = Arc::new(AtomicBool::new(false));
+    let running = {
+        let stop = stop.clone();
+        std::thread::spawn(move || dds.run(node, stop))
+    };
+
+    let peer = DomainParticipantBuilder::new(domain)
+        .with_only_networks([IpAddr::V4(Ipv4Addr::LOCALHOST)])
+        .same_host_loopback(true)
+        .build()
+        .expect("the peer joins the domain");
+    let qos = autoware_qos();
+    let topic = |ros: &str, ty: &str| {
+        peer.create_topic(dds_topic(ros), dds_type(ty), &qos, TopicKind::NoKey)
+            .expect("topic")
+    };
+    let publisher = peer.create_publisher(&qos).expect("publisher");
+    let subscriber = peer.create_subscriber(&qos).expect("subscriber");
+    let odometry_writer = publisher
+        .create_datawriter_no_key::<CdrBytes, CdrAdapter>(
+            &topic(jam_ros::dds::ODOMETRY_TOPIC, Odometry::NAME),
+            None,
+        )
+        .expect("writer");
+    let tracked_writer = publisher
+        .create_datawriter_no_key::<CdrBytes, CdrAdapter>(
+            &topic(jam_ros::dds::TRACKED_TOPIC, TrackedObjects::NAME),
+            None,
+        )
+        .expect("writer");
+    let mut reader = subscriber
+        .create_datareader_no_key::<CdrBytes, CdrAdapter>(
+            &topic(jam_ros::dds::OUTPUT_TOPIC, PredictedObjects::NAME),
+            None,
+        )
+        .expect("reader");
+    // Discovery: both writers matched with the node's readers.
+    let matched = |status: Option<DataWriterStatus>| matches!(status, Some(DataWriterStatus::PublicationMatched { current, .. }) if current.count() > 0);
+    let (mut odometry_matched, mut tracked_matched) = (false, false);
+    let end = Instant::now() + Duration::from_secs(30);
+    while !(odometry_matched && tracked_matched) {
+        assert!(
+            Instant::now() < end,
+            "the node's readers were not discovered"
+        );
+        odometry_matched |= matched(odometry_writer.try_recv_status());
+        tracked_matched |= matched(tracked_writer.try_recv_status());
+        std::thread::sleep(Duration::from_millis(10));
+    }
+    // The node's writer meets our reader in the same exchange; give it a moment.
+    std::thread::sleep(Duration::from_secs(1));
+
+    let stamps: Vec<Time> = (1..=3)
+        .map(|i| Time {
+            sec: 20,
+            nanosec: i * 100_000_000,
+        })
+        .collect();
+    for (i, stamp) in stamps.iter().enumerate() {
+        let header = Header {
+            stamp: *stamp,
+            frame_id: "map".into(),
+        };
+        let x = 10.0 + i as f64;
+        let mut odometry = Odometry {
+            header: header.clone(),
+            child_frame_id: "base_link".into(),
+            ..Odometry::default()
+        };
+        odometry.pose.pose.position = Point { x, y: 2.5, z: 0.0 };
+        odometry.twist.twist.linear.x = 10.0;
+        let mut car = TrackedObject {
+            object_id: Uuid { uuid: [7; 16] },
+            existence_probability: 1.0,
+            classification: vec![ObjectClassification {
+                label: ObjectClassification::CAR,
+                probability: 1.0,
+            }],
+            ..TrackedObject::default()
+        };
+        car.kinematics.pose_with_covariance.pose.position = Point {
+            x: 60.0 - x,
+            y: 5.5,
+            z: 0.0,
+        };
+        car.kinematics.pose_with_covariance.pose.orientation = Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: 1.0,
+            w: 0.0,
+        };
+        car.kinematics.twist_with_covariance.twist.linear.x = 10.0;
+        car.shape.dimensions = Vector3 {
+            x: 4.0,
+            y: 1.8,
+            z: 1.6,
+        };
+        let tracked = TrackedObjects {
+            header,
+            objects: vec![car],
+        };
+        odometry_writer
+            .write(CdrBytes(odometry.to_cdr()), None)
+            .expect("odometry written");
+        tracked_writer
+            .write(CdrBytes(tracked.to_cdr()), None)
+            .expect("tracked written");
+        // Answered before the next frame.
+        let end = Instant::now() + Duration::from_secs(30);
+        loop {
+            let got: Vec<PredictedObjects> = reader
+                .take(16, ReadCondition::any())
+                .expect("take")
+                .into_iter()
+                .map(|s| PredictedObjects::from_cdr(&s.into_value().0).expect("decodes"))
+                .collect();
+            if let Some(answer) = got.iter().find(|a| a.header.stamp == *stamp) {
+                assert_eq!(got.len(), 1, "one answer per input");
+                assert_eq!(answer.header.frame_id, "map");
+                assert_eq!(answer.objects.len(), 1, "the car is answered");
+                assert_eq!(answer.objects[0].object_id, Uuid { uuid: [7; 16] });
+                break;
+            }
+            assert!(got.is_empty(), "an answer for another stamp: {got:?}");
+            assert!(Instant::now() < end, "no answer for stamp {stamp:?}");
+            std::thread::sleep(Duration::from_millis(5));
+        }
+    }
+    let report = running
+        .join()
+        .expect("the node thread")
+        .expect("the node ran");
+    assert_eq!(report.stats.cycles(), 3);
+    assert_eq!(report.odometry, 3);
+    assert_eq!(report.superseded, 0);
 }
 
 /// Neither the node (`--localhost`) nor the peer joins the DDS multicast group on any
