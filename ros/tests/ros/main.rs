@@ -5,5 +5,6 @@
 
 mod cdr;
 mod dds;
+mod node;
 mod oracle;
 mod schema;
