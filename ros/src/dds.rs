@@ -62,7 +62,7 @@ use rustdds::{
 use std::net::{IpAddr, Ipv4Addr};
 use std::path::PathBuf;
 use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
@@ -303,15 +303,28 @@ impl DdsNode {
         } = self;
         let (sender, inbox) = mpsc::channel();
         let reader_stop = Arc::new(AtomicBool::new(false));
+        let undecodable = Arc::new(AtomicU64::new(0));
         let reader = {
             let reader_stop = reader_stop.clone();
+            let undecodable = undecodable.clone();
             let topics = [
                 options.odometry_topic.clone(),
                 options.tracked_topic.clone(),
             ];
             std::thread::Builder::new()
                 .name("jam-ros-dds-reader".into())
-                .spawn(move || read_loop(odometry, tracked, topics, sender, reader_stop))
+                .spawn(move || {
+                    read_loop(
+                        Readers {
+                            odometry,
+                            tracked,
+                            topics,
+                        },
+                        sender,
+                        reader_stop,
+                        undecodable,
+                    )
+                })
                 .map_err(|e| Error::Internal(format!("DDS: starting the reader thread: {e}")))?
         };
 
@@ -395,12 +408,14 @@ impl DdsNode {
         if reader.join().is_err() {
             eprintln!("warning: the DDS reader thread panicked");
         }
+        report.undecodable = undecodable.load(Ordering::Relaxed);
         eprintln!(
             "jam-ros: {}; {} odometry messages, {} tracked-objects messages superseded by a \
-             newer one before their cycle",
+             newer one before their cycle, {} undecodable messages",
             report.stats.summary(),
             report.odometry,
-            report.superseded
+            report.superseded,
+            report.undecodable
         );
         result.map(|()| report)
     }
@@ -415,6 +430,8 @@ pub struct RunReport {
     pub odometry: u64,
     /// Tracked-objects messages not answered because a newer one arrived before their cycle.
     pub superseded: u64,
+    /// Messages that did not decode (each a warning on stderr naming its topic).
+    pub undecodable: u64,
 }
 
 /// What the reader thread hands to the node thread.
@@ -431,16 +448,31 @@ fn stamp(t: &Time) -> String {
 const ODOMETRY: Token = Token(0);
 const TRACKED: Token = Token(1);
 
-/// The reader thread: waits on both readers, hands over odometry first, then tracked objects
-/// (see the [module docs](self)), until `stop` is set or the node thread is gone.
-fn read_loop(
-    mut odometry: Reader,
-    mut tracked: Reader,
+/// The readers of the reader thread, and their topics (odometry's, tracked objects').
+struct Readers {
+    odometry: Reader,
+    tracked: Reader,
     topics: [String; 2],
+}
+
+/// The reader thread: waits on both readers, hands over odometry first, then tracked objects
+/// (see the [module docs](self)), until `stop` is set or the node thread is gone; counts the
+/// messages that do not decode in `undecodable`.
+fn read_loop(
+    readers: Readers,
     sender: mpsc::Sender<Input>,
     stop: Arc<AtomicBool>,
+    undecodable: Arc<AtomicU64>,
 ) {
-    let [odometry_topic, tracked_topic] = topics;
+    let Readers {
+        mut odometry,
+        mut tracked,
+        topics: [odometry_topic, tracked_topic],
+    } = readers;
+    let bad = |topic: &str, e: &dyn std::fmt::Display| {
+        undecodable.fetch_add(1, Ordering::Relaxed);
+        eprintln!("warning: undecodable message on {topic}: {e}");
+    };
     let poll = Poll::new().and_then(|poll| {
         poll.registry()
             .register(&mut odometry, ODOMETRY, Interest::READABLE)?;
@@ -469,17 +501,17 @@ fn read_loop(
             }
             None => std::thread::sleep(Duration::from_millis(2)),
         }
-        for bytes in take_all(&mut odometry, &odometry_topic) {
+        for bytes in take_all(&mut odometry, &odometry_topic, &bad) {
             match Odometry::from_cdr(&bytes.0) {
                 Ok(o) => {
                     if sender.send(Input::Odometry(Box::new(o))).is_err() {
                         return;
                     }
                 }
-                Err(e) => eprintln!("warning: undecodable message on {odometry_topic}: {e}"),
+                Err(e) => bad(&odometry_topic, &e),
             }
         }
-        for (bytes, received) in take_all(&mut tracked, &tracked_topic)
+        for (bytes, received) in take_all(&mut tracked, &tracked_topic, &bad)
             .into_iter()
             .map(|b| (b, Instant::now()))
         {
@@ -489,14 +521,18 @@ fn read_loop(
                         return;
                     }
                 }
-                Err(e) => eprintln!("warning: undecodable message on {tracked_topic}: {e}"),
+                Err(e) => bad(&tracked_topic, &e),
             }
         }
     }
 }
 
-/// Every sample the reader holds now, oldest first; read errors are warnings naming `topic`.
-fn take_all(reader: &mut Reader, topic: &str) -> Vec<CdrBytes> {
+/// Every sample the reader holds now, oldest first; read errors go to `bad` with `topic`.
+fn take_all(
+    reader: &mut Reader,
+    topic: &str,
+    bad: &dyn Fn(&str, &dyn std::fmt::Display),
+) -> Vec<CdrBytes> {
     let mut out = Vec::new();
     // A read error consumes the sample it concerns; a bounded number of retries drains the
     // rest.
@@ -504,7 +540,7 @@ fn take_all(reader: &mut Reader, topic: &str) -> Vec<CdrBytes> {
         match reader.take(usize::MAX, ReadCondition::not_read()) {
             Ok(samples) if samples.is_empty() => break,
             Ok(samples) => out.extend(samples.into_iter().map(|s| s.into_value())),
-            Err(e) => eprintln!("warning: undecodable message on {topic}: {e}"),
+            Err(e) => bad(topic, &e),
         }
     }
     out

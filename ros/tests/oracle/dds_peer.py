@@ -416,6 +416,9 @@ def plain(value):
     """A message as JSON values (non-finite floats as strings)."""
     if dataclasses.is_dataclass(value):
         return {f.name: plain(getattr(value, f.name)) for f in dataclasses.fields(value)}
+    if isinstance(value, (bytes, bytearray)):
+        # A uint8 array comes back from the wire as bytes.
+        return list(value)
     if isinstance(value, (list, tuple)):
         return [plain(v) for v in value]
     if isinstance(value, float) and not math.isfinite(value):
@@ -472,17 +475,19 @@ def main():
     bursts = burst_frames(tracks) if args.burst else []
 
     sent, received = [], []
-    answered = set()
+    # Answers per stamp (a stamp going backwards repeats one).
+    answered = {}
 
-    def take_outputs(until, want):
-        """Takes outputs until `want` (a (sec, nanosec)) is answered or `until` passes."""
+    def take_outputs(until, want, before=0):
+        """Takes outputs until `want` (a (sec, nanosec)) has more than `before` answers or
+        `until` passes."""
         while True:
             for m in out_r.take(N=64):
                 t = time.perf_counter()
                 key = (m.header.stamp.sec, m.header.stamp.nanosec)
-                answered.add(key)
+                answered[key] = answered.get(key, 0) + 1
                 received.append({"t_receive": t, "message": plain(m)})
-            if want in answered:
+            if answered.get(want, 0) > before:
                 return True
             left = until - time.monotonic()
             if left <= 0:
@@ -495,12 +500,13 @@ def main():
         delay = start + i * args.period - time.monotonic()
         if delay > 0:
             time.sleep(delay)
+        key = (tracked.header.stamp.sec, tracked.header.stamp.nanosec)
+        before = answered.get(key, 0)
         odo_w.write(odom)
         t_publish = time.perf_counter()
         trk_w.write(tracked)
-        key = (tracked.header.stamp.sec, tracked.header.stamp.nanosec)
         sent.append({"kind": kind, "t_publish": t_publish, "odometry": plain(odom), "tracked": plain(tracked)})
-        if not take_outputs(time.monotonic() + args.reply_timeout, key):
+        if not take_outputs(time.monotonic() + args.reply_timeout, key, before):
             print(f"dds_peer: no answer for stamp {key} within {args.reply_timeout} s", file=sys.stderr)
             break
     if bursts:

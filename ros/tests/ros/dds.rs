@@ -349,8 +349,12 @@ fn box_of(shape: &Value) -> (f32, f32) {
 /// One expected path: confidence and 80 (x, y, heading).
 type Path80 = (f32, Vec<(f32, f32, f32)>);
 
-/// Per normal stamp, per UUID: the expected paths, from a session fed the same frames.
-fn expected(run: &LiveRun) -> HashMap<(i64, u64), HashMap<String, Vec<Path80>>> {
+/// Per normal stamp, per UUID: the expected paths.
+type Expected = HashMap<(i64, u64), HashMap<String, Vec<Path80>>>;
+
+/// The expected paths, from a session fed the same frames, and the session's pair fallbacks
+/// counted by reason.
+fn expected(run: &LiveRun) -> (Expected, BTreeMap<String, usize>) {
     let l2 =
         Lanelet2Map::read(map_path(), Some(GeoOrigin { lat: 0.0, lon: 0.0 })).expect("the map");
     let index = Arc::new(Session::index_map(&l2.map, "interaction_test_map").expect("index"));
@@ -367,6 +371,7 @@ fn expected(run: &LiveRun) -> HashMap<(i64, u64), HashMap<String, Vec<Path80>>> 
     };
     let mut ids: HashMap<String, i64> = HashMap::new();
     let mut out = HashMap::new();
+    let mut fallbacks = BTreeMap::<String, usize>::new();
     const EGO: i64 = 0;
     for s in run.sent.iter().filter(|s| s["kind"] == "normal") {
         let odometry = &s["odometry"];
@@ -432,6 +437,16 @@ fn expected(run: &LiveRun) -> HashMap<(i64, u64), HashMap<String, Vec<Path80>>> 
             .expect("the session predicts");
         let mut per_id: HashMap<i64, Vec<Path80>> = HashMap::new();
         for pair in &prediction.pairs {
+            if let Some(reason) = pair.fallback() {
+                let reason = reason.to_string();
+                // Counted by reason, the scene's name left out.
+                let kind = reason
+                    .split(": ")
+                    .filter(|part| !part.starts_with("session_"))
+                    .collect::<Vec<_>>()
+                    .join(": ");
+                *fallbacks.entry(kind).or_default() += 1;
+            }
             let other = pair.track_ids[1];
             let paths = match &pair.outcome {
                 PairOutcome::Predicted(modes) => modes
@@ -465,7 +480,7 @@ fn expected(run: &LiveRun) -> HashMap<(i64, u64), HashMap<String, Vec<Path80>>> 
         }
         out.insert(key, by_uuid);
     }
-    out
+    (out, fallbacks)
 }
 
 fn angle_diff(a: f64, b: f64) -> f64 {
@@ -473,7 +488,15 @@ fn angle_diff(a: f64, b: f64) -> f64 {
     d.min(std::f64::consts::TAU - d)
 }
 
-/// The received messages by stamp.
+/// How many inputs the peer sent with stamp `key`.
+fn sent_with(run: &LiveRun, key: (i64, u64)) -> usize {
+    run.sent
+        .iter()
+        .filter(|s| stamp(&s["tracked"]["header"]) == key)
+        .count()
+}
+
+/// The received messages by stamp, in the order received.
 fn answers(run: &LiveRun) -> BTreeMap<(i64, u64), Vec<&Value>> {
     let mut by = BTreeMap::<_, Vec<&Value>>::new();
     for r in &run.received {
@@ -552,7 +575,7 @@ fn check_normal(run: &LiveRun) {
         run.exit
     );
     let answers = answers(run);
-    let expected = expected(run);
+    let (expected, fallbacks) = expected(run);
     let normal: Vec<&Value> = run.sent.iter().filter(|s| s["kind"] == "normal").collect();
     assert_eq!(
         normal.len(),
@@ -566,7 +589,8 @@ fn check_normal(run: &LiveRun) {
         let key = stamp(&tracked["header"]);
         let what = format!("K = {}, stamp {}.{:09}", run.k, key.0, key.1);
         let got = answers.get(&key).map(Vec::as_slice).unwrap_or_default();
-        assert_eq!(got.len(), 1, "{what}: answers");
+        // The stamp going backwards repeats a normal stamp; that answer comes later.
+        assert_eq!(got.len(), sent_with(run, key), "{what}: answers");
         let answer = got[0];
         check_answer(tracked, answer, &what);
         let want = &expected[&key];
@@ -621,7 +645,7 @@ fn check_normal(run: &LiveRun) {
     }
     eprintln!(
         "K = {}: {} answers checked; {network} objects predicted by the network, {fallback} by \
-         constant velocity",
+         constant velocity; the session's pair fallbacks: {fallbacks:?}",
         run.k,
         answers.len()
     );
@@ -661,9 +685,8 @@ fn check_hostile(kind: &str) {
         let what = format!("K = {k}, {kind}");
         let answers = answers(run);
         let got = answers.get(&key).map(Vec::as_slice).unwrap_or_default();
-        // The stamp going backwards repeats an earlier stamp: that one is answered twice.
-        let expected = if kind == "stamp_backwards" { 2 } else { 1 };
-        assert_eq!(got.len(), expected, "{what}: answers");
+        // The stamp going backwards repeats an earlier stamp: answered once more, last.
+        assert_eq!(got.len(), sent_with(run, key), "{what}: answers");
         check_answer(tracked, got[got.len() - 1], &what);
         let prefix = format!("warning: stamp {}.{:09}", key.0, key.1);
         assert!(
@@ -743,8 +766,9 @@ fn live_hostile_stamp_backwards() {
     check_hostile("stamp_backwards");
 }
 
-/// The library's node on DDS against a rustdds peer in this process (no Python): three
-/// frames, each answered once with its stamp and its object, odometry taken.
+/// The library's node on DDS against a rustdds peer in this process (no Python): a message
+/// that does not decode on each topic (counted, skipped), then three frames, each answered
+/// once with its stamp and its object, every odometry message taken.
 #[test]
 fn dds_node_answers_a_rustdds_peer() {
     use jam_ros::dds::{CdrAdapter, CdrBytes, DdsNode, DdsOptions, autoware_qos};
@@ -832,6 +856,16 @@ fn dds_node_answers_a_rustdds_peer() {
     // The node's writer meets our reader in the same exchange; give it a moment.
     std::thread::sleep(Duration::from_secs(1));
 
+    // Bytes that are no message, on both topics: warnings, then the node goes on.
+    let garbage = CdrBytes(vec![0, 1, 0, 0, 1, 2, 3]);
+    odometry_writer
+        .write(garbage.clone(), None)
+        .expect("garbage written");
+    tracked_writer
+        .write(garbage, None)
+        .expect("garbage written");
+    std::thread::sleep(Duration::from_millis(300));
+
     let stamps: Vec<Time> = (1..=3)
         .map(|i| Time {
             sec: 20,
@@ -915,6 +949,7 @@ fn dds_node_answers_a_rustdds_peer() {
     assert_eq!(report.stats.cycles(), 3);
     assert_eq!(report.odometry, 3);
     assert_eq!(report.superseded, 0);
+    assert_eq!(report.undecodable, 2);
 }
 
 /// Neither the node (`--localhost`) nor the peer joins the DDS multicast group on any
