@@ -1,7 +1,7 @@
 //! `jam-ros node`: the prediction stage live on DDS.
 
 use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
-use jam::session::{Session, SessionOptions};
+use jam::session::Session;
 use jam::{Error, Result};
 use jam_ros::dds::{self, DdsNode, DdsOptions};
 use jam_ros::node::{Node, NodeOptions};
@@ -137,12 +137,11 @@ pub fn run(args: Args) -> Result<()> {
         deadline: Some(Duration::from_millis(args.deadline_ms)),
         ..NodeOptions::default()
     };
-    // Warm up: one synthetic pair through the network before the first cycle (the first
-    // forward pass pays for allocations and caches).
-    let took = Session::with_index(predictor.clone(), map.clone(), SessionOptions::default())?
-        .warm_up()?;
+    let mut node = Node::new(predictor, map, node_options)?;
+    // One synthetic pair through the network: the first cycle's deadline has a cost estimate,
+    // and the first forward pass's allocations are paid before any input.
+    let took = node.warm_up()?;
     eprintln!("jam-ros: warm-up pair {:.1} ms", took.as_secs_f64() * 1e3);
-    let node = Node::new(predictor, map, node_options)?;
 
     let dds = DdsNode::new(options)?;
     let o = dds.options();
