@@ -4,6 +4,7 @@
 //! `JAM_ROS_PYTHON` (else `python3`) imports rosbags, mcap and cyclonedds (`build.rs`).
 
 mod cdr;
+mod dds;
 mod node;
 mod oracle;
 mod schema;
