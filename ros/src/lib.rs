@@ -6,8 +6,9 @@
 //!   ego odometry in, predicted objects out, through a [`jam::session::Session`];
 //! - [`dds`]: the live node on DDS (RTPS), Autoware's topics and QoS;
 //! - [`bag`]: rosbag2 MCAP files, read and replayed through the same node, written back with
-//!   the predictions and a Foxglove scene.
+//!   the predictions; the Foxglove scene in an MCAP file beside.
 
 pub mod bag;
+pub mod dds;
 pub mod msg;
 pub mod node;

@@ -5,6 +5,7 @@
 
 mod bag;
 mod cdr;
+mod dds;
 mod node;
 mod oracle;
 mod schema;

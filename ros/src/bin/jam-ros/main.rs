@@ -2,6 +2,7 @@
 //! (`jam-ros bag`).
 
 mod bag;
+mod node;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -20,14 +21,18 @@ struct Cli {
 #[derive(Subcommand)]
 enum Command {
     /// A rosbag2 MCAP file replayed through the prediction stage, written back with its
-    /// predictions and a Foxglove scene.
+    /// predictions (and the Foxglove scene, jam's HTML viewer on request).
     Bag(bag::Args),
+    /// The prediction stage live on DDS: tracked objects and ego odometry in, predicted
+    /// objects out.
+    Node(node::Args),
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result: jam::Result<()> = match cli.command {
         Command::Bag(args) => bag::run(args),
+        Command::Node(args) => node::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
