@@ -271,6 +271,57 @@ pub const LANELET2_MAX_LANE_POINTS: u64 = 1 << 26;
 /// hundred million. Past it the conversion still finishes (simpler centre lines, a warning).
 pub const LANELET2_MAX_GEOMETRY_WORK: u64 = 1 << 32;
 
+// ---- SUMO networks, floating-car data, traffic-light states and vehicle types (`jam::map::sumo`).
+//
+// A city-scale SUMO network (`.net.xml`) is a few hundred MB with about a million lanes; an
+// hour of floating-car data at 0.1 s for a city is some GB. Counts are checked as the
+// streaming reader meets each element, before it is stored.
+
+/// Largest SUMO file read (network, FCD, TLS states, route or additional file): 4 GiB.
+pub const SUMO_MAX_FILE_BYTES: u64 = 4 << 30;
+
+/// Deepest XML nesting in a SUMO file: 16 (`net` › `edge` › `lane` › `param` is 4).
+pub const SUMO_MAX_DEPTH: u64 = 16;
+
+/// Most edges (normal, internal, crossings, walking areas) in a SUMO network: 2^23.
+pub const SUMO_MAX_EDGES: u64 = 1 << 23;
+
+/// Most lanes in a SUMO network, all edges together: 2^24.
+pub const SUMO_MAX_LANES: u64 = 1 << 24;
+
+/// Most `<connection>`s in a SUMO network: 2^25.
+pub const SUMO_MAX_CONNECTIONS: u64 = 1 << 25;
+
+/// Most points of one lane `shape`: 100 000 (netconvert writes a few to a few hundred).
+pub const SUMO_MAX_SHAPE_POINTS: u64 = 100_000;
+
+/// Most lane centre-line points the SUMO conversion generates (every 0.5 m), over all lanes:
+/// 2^26, as [`LANELET2_MAX_LANE_POINTS`].
+pub const SUMO_MAX_LANE_POINTS: u64 = 1 << 26;
+
+/// Most links of one traffic light (`linkIndex` + 1, the length of a state string): 10 000
+/// (a large junction has a few hundred).
+pub const SUMO_MAX_TLS_LINKS: u64 = 10_000;
+
+/// Most `<phase>`s of one traffic-light program: 10 000.
+pub const SUMO_MAX_TLS_PHASES: u64 = 10_000;
+
+/// Most `<timestep>`s of an FCD file: 2^24 (466 hours at 0.1 s).
+pub const SUMO_MAX_TIMESTEPS: u64 = 1 << 24;
+
+/// Most vehicles and persons of one FCD timestep: 100 000.
+pub const SUMO_MAX_TIMESTEP_OBJECTS: u64 = 100_000;
+
+/// Most vehicle and person rows of an FCD file, all timesteps together: 2^26 (about 4 GB of
+/// objects in memory).
+pub const SUMO_MAX_FCD_ROWS: u64 = 1 << 26;
+
+/// Most `<tlsState>` entries of a TLS-states file: 2^24.
+pub const SUMO_MAX_TLS_STATES: u64 = 1 << 24;
+
+/// Most `<vType>`s read from route and additional files: 2^20.
+pub const SUMO_MAX_VTYPES: u64 = 1 << 20;
+
 // ---- Animations (`jam::render::motion`).
 
 /// Most frames of an animation's timeline (about 17 minutes at 10 Hz).

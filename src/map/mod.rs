@@ -3,3 +3,4 @@
 
 pub mod interaction;
 pub mod lanelet2;
+pub mod sumo;

@@ -58,7 +58,7 @@
 //!   observes into the `TrafficSignal`s of a step.
 
 mod convert;
-mod geometry;
+pub(crate) mod geometry;
 mod osm;
 mod projection;
 mod tags;

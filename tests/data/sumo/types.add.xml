@@ -1,0 +1,3 @@
+<additional>
+    <vType id="car" vClass="passenger" length="4.5" width="1.8" height="1.5"/>
+</additional>
