@@ -36,7 +36,8 @@ enum Command {
     EvalMerge(eval_merge::Args),
     /// Convert a reference checkpoint (.pth) to safetensors.
     ExportWeights(export::Args),
-    /// Convert a Lanelet2 map (.osm) to ScenarioInput JSON and print what it became.
+    /// Convert a Lanelet2 map (.osm) or a SUMO network (.net.xml) to ScenarioInput JSON and
+    /// print what it became.
     Map(map::Args),
     /// Waymo's interaction metrics (minADE, minFDE, miss rate, overlap rate, mAP, soft mAP)
     /// of the predictions in a JSON case file.
@@ -48,7 +49,8 @@ enum Command {
     Render(render::Args),
     /// Build the reference preprocessing's per-pair `.npz` files from a WOMD scenario TFRecord.
     Preprocess(preprocess::Args),
-    /// Feed WOMD scenarios (or a Lanelet2 map with INTERACTION tracks) through a `Session`
+    /// Feed WOMD scenarios (or a Lanelet2 map with INTERACTION tracks, or a SUMO network with
+    /// its floating-car data) through a `Session`
     /// frame by frame, as a stack would, predicting at every step from the 11th on; print the
     /// latency per frame.
     #[cfg(feature = "render")]

@@ -1,7 +1,9 @@
-//! `jam map`: a Lanelet2 map → `ScenarioInput` JSON, with a summary of what it became.
-//! Also the helpers the other commands use to read a Lanelet2 map and INTERACTION tracks.
+//! `jam map`: a Lanelet2 map or a SUMO network → `ScenarioInput` JSON, with a summary of what
+//! it became. Also the helpers the other commands use to read a Lanelet2 map and INTERACTION
+//! tracks, or a SUMO network with its floating-car data.
 
 use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
+use jam::map::sumo::SumoMap;
 use jam::scene::input::{lane_type, road_line_type};
 use jam::{Error, Result};
 use std::collections::BTreeMap;
@@ -10,7 +12,7 @@ use std::path::{Path, PathBuf};
 /// Arguments of `jam map`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// The Lanelet2 map (.osm).
+    /// The Lanelet2 map (.osm), or a SUMO network (.net.xml).
     pub map: PathBuf,
     /// Origin LAT,LON (degrees) for nodes without local_x/local_y tags (Lanelet2's
     /// `UtmProjector(Origin(lat, lon))`).
@@ -34,6 +36,80 @@ pub fn load(path: &Path, origin: Option<GeoOrigin>) -> Result<Lanelet2Map> {
         eprintln!("warning: {w}");
     }
     Ok(map)
+}
+
+/// Reads a SUMO network, printing its warnings on stderr.
+pub fn load_sumo(path: &Path) -> Result<SumoMap> {
+    let map = SumoMap::read(path)?;
+    for w in &map.warnings {
+        eprintln!("warning: {w}");
+    }
+    Ok(map)
+}
+
+/// The frames of the SUMO FCD file `fcd` (vehicle types from `types`), with the signals of
+/// the TLS state file `tls` when given, printing the warnings on stderr.
+pub fn sumo_frames(
+    net: &SumoMap,
+    fcd: &Path,
+    tls: Option<&Path>,
+    types: &[PathBuf],
+) -> Result<Vec<jam::session::Frame>> {
+    use jam::map::sumo::{TlsStates, VehicleTypes, read_fcd};
+    let types = VehicleTypes::read(types)?;
+    let mut tracks = read_fcd(fcd, &types)?;
+    for w in types.warnings.iter().chain(&tracks.warnings) {
+        eprintln!("warning: {w}");
+    }
+    if let Some(tls) = tls {
+        net.add_signals(&mut tracks.frames, &TlsStates::read(tls)?);
+    }
+    Ok(tracks.frames)
+}
+
+/// The scenario of the SUMO network `net` with the FCD `fcd` at `at_ms` (named
+/// `<network stem>_<t>ms`) and its pairs, as [`lanelet2_scenario_at`] does.
+pub fn sumo_scenario_at(
+    net: &Path,
+    fcd: &Path,
+    tls: Option<&Path>,
+    types: &[PathBuf],
+    at_ms: i64,
+) -> Result<(jam::scene::ScenarioInput, Vec<[usize; 2]>)> {
+    use jam::map::interaction;
+    let sumo = load_sumo(net)?;
+    let frames = sumo_frames(&sumo, fcd, tls, types)?;
+    let id = format!("{}_{at_ms}ms", sumo_stem(net));
+    let scenario = interaction::scenario_at(&sumo.map, &frames, at_ms as f64 / 1000.0, &id)?;
+    let pairs = interaction::full_history_pairs(&scenario);
+    if pairs.is_empty() {
+        return Err(jam::Error::Invalid(format!(
+            "at {at_ms} ms no two agents have 11 steps of history (100 ms apart) in the FCD"
+        )));
+    }
+    Ok((scenario, pairs))
+}
+
+/// A SUMO network's name: its file name without `.net.xml` (or its extension).
+pub fn sumo_stem(path: &Path) -> String {
+    let name = path
+        .file_name()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "net".into());
+    match name.strip_suffix(".net.xml") {
+        Some(stem) => stem.to_string(),
+        None => path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or(name),
+    }
+}
+
+/// Whether `path` names a SUMO network (`*.net.xml`).
+pub fn is_sumo_net(path: &Path) -> bool {
+    path.file_name()
+        .and_then(|n| n.to_str())
+        .is_some_and(|n| n.ends_with(".net.xml"))
 }
 
 /// The scenario of the Lanelet2 map `path` with the INTERACTION `tracks` at `at_ms` (named
@@ -87,6 +163,52 @@ fn line_type_name(t: i32) -> &'static str {
     }
 }
 
+fn count(items: &mut dyn Iterator<Item = &'static str>) -> String {
+    let mut c: BTreeMap<&str, usize> = BTreeMap::new();
+    for i in items {
+        *c.entry(i).or_default() += 1;
+    }
+    c.iter()
+        .map(|(k, v)| format!("{v} {k}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The summary `jam map` prints for a SUMO network.
+pub fn sumo_summary(m: &SumoMap) -> String {
+    let map = &m.map;
+    let mut out = format!(
+        "lanes: {} ({}; {} of them through junctions)\n",
+        map.lanes.len(),
+        count(&mut map.lanes.iter().map(|l| lane_type_name(l.lane_type))),
+        map.lanes.iter().filter(|l| l.interpolating).count()
+    );
+    out += &format!(
+        "road lines: {} ({})\n",
+        map.road_lines.len(),
+        count(&mut map.road_lines.iter().map(|l| line_type_name(l.line_type)))
+    );
+    out += &format!("road edges: {}\n", map.road_edges.len());
+    out += &format!("crosswalks: {}\n", map.crosswalks.len());
+    out += &format!("stop signs: {}\n", map.stop_signs.len());
+    out += &format!(
+        "traffic lights: {} (controlling {} lanes)\n",
+        m.traffic_lights.len(),
+        m.traffic_lights
+            .iter()
+            .map(|t| t.links.len())
+            .sum::<usize>()
+    );
+    out += &format!("warnings: {}\n", m.warnings.len());
+    if !m.skipped.is_empty() {
+        out += "skipped:\n";
+        for (reason, n) in &m.skipped {
+            out += &format!("  {n} {reason}\n");
+        }
+    }
+    out
+}
+
 /// The summary `jam map` prints: counts by kind and type, and what was skipped and why.
 pub fn summary(m: &Lanelet2Map) -> String {
     let mut out = String::new();
@@ -137,14 +259,21 @@ pub fn summary(m: &Lanelet2Map) -> String {
 
 /// Runs `jam map`.
 pub fn run(args: Args) -> Result<()> {
-    let m = load(&args.map, args.origin)?;
-    let summary = summary(&m);
-    let id = args
-        .map
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "map".into());
-    let json = serde_json::to_string(&m.map.into_scenario(id))?;
+    let (map, summary, id) = if is_sumo_net(&args.map) {
+        let m = load_sumo(&args.map)?;
+        let summary = sumo_summary(&m);
+        (m.map, summary, sumo_stem(&args.map))
+    } else {
+        let m = load(&args.map, args.origin)?;
+        let summary = summary(&m);
+        let id = args
+            .map
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "map".into());
+        (m.map, summary, id)
+    };
+    let json = serde_json::to_string(&map.into_scenario(id))?;
     match &args.out {
         Some(out) => {
             std::fs::write(out, json).map_err(|e| Error::io(out, e))?;

@@ -43,9 +43,25 @@ pub struct Args {
     /// With --lanelet2: INTERACTION track files (vehicle and/or pedestrian format).
     #[arg(long, num_args = 1.., requires = "lanelet2")]
     tracks: Vec<PathBuf>,
-    /// With --lanelet2: the current time (the tracks' timestamp_ms).
-    #[arg(long, requires = "lanelet2", allow_negative_numbers = true)]
+    /// With --lanelet2 or --sumo-net: the current time (the tracks' timestamp_ms; SUMO's
+    /// time × 1000).
+    #[arg(long, allow_negative_numbers = true)]
     at_ms: Option<i64>,
+    /// A SUMO network (.net.xml): one picture per pair `jam predict --lanelet2` would
+    /// predict, with the converted network, on the floating-car data `--fcd` at `--at-ms`.
+    #[arg(long, group = "input", requires_all = ["fcd", "at_ms"])]
+    sumo_net: Option<PathBuf>,
+    /// With --sumo-net: SUMO's floating-car data (`sumo --fcd-output`, 0.1 s steps).
+    #[arg(long, requires = "sumo_net")]
+    fcd: Option<PathBuf>,
+    /// With --sumo-net: SUMO's traffic-light states (`SaveTLSStates` or
+    /// `SaveTLSSwitchStates` output).
+    #[arg(long, requires = "sumo_net")]
+    tls: Option<PathBuf>,
+    /// With --sumo-net: route or additional files whose vTypes give the FCD types' classes and
+    /// sizes.
+    #[arg(long, num_args = 1.., requires = "sumo_net")]
+    sumo_types: Vec<PathBuf>,
     /// Model weights (`.safetensors`, or a reference `.pth` checkpoint) to predict with;
     /// default: the shipped untrained test weights.
     #[arg(long, default_value = DEFAULT_WEIGHTS, conflicts_with = "no_predict")]
@@ -216,8 +232,21 @@ impl Painter {
         tracks: &[PathBuf],
         at_ms: i64,
     ) {
-        use jam::scene::AgentPair;
         let result = crate::map::lanelet2_scenario_at(path, origin, tracks, at_ms);
+        self.pairs_at(path, result);
+    }
+
+    /// One picture per pair of the SUMO network `net` with the FCD at `at_ms`.
+    fn sumo(&mut self, args: &Args, net: &Path, fcd: &Path) {
+        let at_ms = args.at_ms.unwrap_or_default();
+        let result =
+            crate::map::sumo_scenario_at(net, fcd, args.tls.as_deref(), &args.sumo_types, at_ms);
+        self.pairs_at(net, result);
+    }
+
+    /// One picture per pair of a scenario made from a map and tracks at a time.
+    fn pairs_at(&mut self, path: &Path, result: Result<(ScenarioInput, Vec<[usize; 2]>)>) {
+        use jam::scene::AgentPair;
         let (scenario, pairs) = match result {
             Ok(r) => r,
             Err(e) => return self.fail(Some(&path.display().to_string()), &e),
@@ -307,6 +336,9 @@ pub fn run(args: Args) -> Result<()> {
             &args.tracks,
             args.at_ms.unwrap_or_default(),
         );
+    }
+    if let (Some(net), Some(fcd)) = (&args.sumo_net, &args.fcd) {
+        painter.sumo(&args, net, fcd);
     }
     for path in &args.scene {
         painter.scene_file(path, Source::Json);

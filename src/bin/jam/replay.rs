@@ -1,6 +1,6 @@
 //! `jam replay`: recorded scenarios fed through a `Session` one frame at a time, as a stack
-//! would, predicting at every step from the 11th on: WOMD scenarios, or a Lanelet2 map with
-//! INTERACTION track files.
+//! would, predicting at every step from the 11th on: WOMD scenarios, a Lanelet2 map with
+//! INTERACTION track files, or a SUMO network with its floating-car data.
 
 use jam::render::motion::{self, AnimationOptions, ReplayBuilder, ReplayPrediction};
 use jam::scene::{HdMap, PairMode, ScenarioInput, SceneBuilder};
@@ -15,7 +15,7 @@ use std::time::{Duration, Instant};
 #[derive(clap::Args, Debug)]
 pub struct Args {
     /// WOMD Scenario TFRecord files.
-    #[arg(required_unless_present = "lanelet2", conflicts_with = "lanelet2")]
+    #[arg(required_unless_present_any = ["lanelet2", "sumo_net"], conflicts_with_all = ["lanelet2", "sumo_net"])]
     pub scenarios: Vec<PathBuf>,
     /// A Lanelet2 map (OSM XML) to replay the --tracks on, instead of WOMD scenarios.
     #[arg(long, requires = "tracks")]
@@ -26,18 +26,32 @@ pub struct Args {
     /// With --lanelet2: INTERACTION track files (vehicle and/or pedestrian format).
     #[arg(long, num_args = 1.., requires = "lanelet2")]
     pub tracks: Vec<PathBuf>,
+    /// A SUMO network (.net.xml) to replay the --fcd on, instead of WOMD scenarios.
+    #[arg(long, requires = "fcd", conflicts_with = "lanelet2")]
+    pub sumo_net: Option<PathBuf>,
+    /// With --sumo-net: SUMO's floating-car data (`sumo --fcd-output`, 0.1 s steps).
+    #[arg(long, requires = "sumo_net")]
+    pub fcd: Option<PathBuf>,
+    /// With --sumo-net: SUMO's traffic-light states (the `SaveTLSStates` or
+    /// `SaveTLSSwitchStates` output) for the frames' signals.
+    #[arg(long, requires = "sumo_net")]
+    pub tls: Option<PathBuf>,
+    /// With --sumo-net: route or additional files whose vTypes give the FCD types' classes and
+    /// sizes (SUMO's built-in types need none).
+    #[arg(long, num_args = 1.., requires = "sumo_net")]
+    pub sumo_types: Vec<PathBuf>,
     /// Weights (safetensors or reference .pth); default: the shipped test weights.
     #[arg(long, default_value = super::predict::DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
     /// Predict the scenario's test-style pair (as `jam predict --test-mode`) instead of its
     /// training-style pairs.
-    #[arg(long, conflicts_with_all = ["around", "lanelet2"])]
+    #[arg(long, conflicts_with_all = ["around", "lanelet2", "sumo_net"])]
     pub test_mode: bool,
     /// Predict the ego (--ego) with its K most relevant agents, picked by the session.
     #[arg(long, value_name = "K")]
     pub around: Option<usize>,
     /// The ego's track id for --around; default: the scenario's first track to predict (with
-    /// --lanelet2: the first track of the first frame).
+    /// --lanelet2 or --sumo-net: the first track of the first frame).
     #[arg(long, requires = "around")]
     pub ego: Option<i64>,
     /// Time budget per frame (ms) for the predictions; pairs that would not fit fall back.
@@ -142,10 +156,20 @@ fn full_history_pairs(session: &Session) -> Vec<(i64, i64)> {
     jam::map::interaction::nearest_pairs(&full)
 }
 
-/// The sources of the run: every scenario of the WOMD files, or the Lanelet2 map with its
-/// tracks.
+/// The sources of the run: every scenario of the WOMD files, the Lanelet2 map with its
+/// tracks, or the SUMO network with its FCD.
 fn sources(args: &Args) -> Result<Vec<Result<Source>>> {
     let around = args.around.map(|k| PairRule::Around { ego: args.ego, k });
+    if let (Some(net), Some(fcd)) = (&args.sumo_net, &args.fcd) {
+        let sumo = crate::map::load_sumo(net)?;
+        let frames = crate::map::sumo_frames(&sumo, fcd, args.tls.as_deref(), &args.sumo_types)?;
+        return Ok(vec![Ok(Source {
+            id: crate::map::sumo_stem(net),
+            map: sumo.map,
+            frames,
+            rule: around.unwrap_or(PairRule::FullHistory),
+        })]);
+    }
     if let Some(path) = &args.lanelet2 {
         let l2 = crate::map::load(path, args.origin)?;
         let frames = jam::map::interaction::read_tracks(&args.tracks)?;
