@@ -12,4 +12,5 @@ mod metrics_cli;
 mod pipeline_golden;
 mod session;
 mod submit_cli;
+mod sumo_cli;
 mod womd_cli;

@@ -27,6 +27,7 @@ mod predictor;
 mod scenario_input_synthetic;
 mod submit_bytes;
 mod submit_rules;
+mod sumo;
 mod womd_bad_input;
 mod womd_decode;
 mod womd_golden;

@@ -217,8 +217,9 @@ pub fn read_fcd(path: impl AsRef<Path>, types: &VehicleTypes) -> Result<SumoTrac
 ///   left out. Boxes are the types' (SUMO's defaults for the class when unset).
 ///
 /// A timestep whose time is not after the previous one is an error, and so are a missing or
-/// non-finite `x`, `y`, `angle` or `speed` and an object twice in one timestep; timesteps not
-/// 0.1 s apart are kept, with a warning (run SUMO with `--step-length 0.1`).
+/// non-finite `x`, `y`, `angle` or `speed` and an object twice in one timestep; timesteps off
+/// a 0.1 s grid, or never 0.1 s apart, are kept, with a warning (run SUMO with
+/// `--step-length 0.1`).
 pub fn read_fcd_from(input: impl BufRead, types: &VehicleTypes, name: &str) -> Result<SumoTracks> {
     let mut out = SumoTracks::default();
     let mut ids: HashMap<SumoObject, i64> = HashMap::new();
@@ -226,6 +227,7 @@ pub fn read_fcd_from(input: impl BufRead, types: &VehicleTypes, name: &str) -> R
     let mut rows = 0u64;
     let mut in_step: HashSet<i64> = HashSet::new();
     let mut warned_step = false;
+    let mut min_step = f64::INFINITY;
     xml::walk(input, name, &["fcd-export"], "a SUMO FCD file", |step| {
         let (e, depth) = match step {
             Step::Start(e, depth) => (e, depth),
@@ -252,6 +254,7 @@ pub fn read_fcd_from(input: impl BufRead, types: &VehicleTypes, name: &str) -> R
                             ),
                         ));
                     }
+                    min_step = min_step.min(time - last.time);
                     let steps = (time - last.time) / STEP;
                     if !warned_step && (steps - steps.round()).abs() > 0.01 {
                         warned_step = true;
@@ -328,6 +331,12 @@ pub fn read_fcd_from(input: impl BufRead, types: &VehicleTypes, name: &str) -> R
         }
         Ok(())
     })?;
+    if !warned_step && min_step > STEP + 1e-3 && min_step.is_finite() {
+        out.warnings.push(format!(
+            "timesteps are at least {min_step:.3} s apart: jam's sessions run at 10 Hz (run \
+             SUMO with --step-length 0.1 or --device.fcd.period 0.1)"
+        ));
+    }
     Ok(out)
 }
 
