@@ -722,3 +722,42 @@ fn a_prediction_on_the_sumo_scene() {
         builder.scene(pair, jam::scene::PairMode::Test).unwrap();
     }
 }
+
+#[test]
+fn the_static_program_gives_the_states_sumo_recorded() {
+    // The network's fixed-time program of light C against SUMO's own record of the switches
+    // in `tls.xml`, at every FCD frame.
+    let m = net();
+    let tls = TlsStates::read(data("tls.xml")).unwrap();
+    let program = &m.programs[0];
+    assert_eq!(
+        (program.id.as_str(), program.kind.as_str()),
+        ("C", "static")
+    );
+    for k in 0..150 {
+        let t = k as f64 / 10.0;
+        assert_eq!(program.state_at(t), tls.state_at("C", t), "{t} s");
+    }
+    let types = VehicleTypes::default();
+    let mut a = read_fcd(data("fcd.xml"), &types).unwrap().frames;
+    let mut b = a.clone();
+    m.add_signals(&mut a, &tls);
+    m.add_program_signals(&mut b);
+    assert_eq!(a, b);
+    // With offset 3 s, SUMO 1.29 started phase 0 at 3 s (the last phase, all red, before it),
+    // phase 1 at 11 s and phase 0 again at 39 s (a 36 s cycle), as it recorded running this
+    // network with offset="3".
+    let mut shifted = program.clone();
+    shifted.offset = 3.0;
+    let phase = |t: f64| {
+        let s = shifted.state_at(t).unwrap();
+        shifted.phases.iter().position(|p| p.state == s).unwrap()
+    };
+    assert_eq!(
+        [0.0, 2.9, 3.0, 10.9, 11.0, 16.0, 34.0, 38.9, 39.0].map(phase),
+        [5, 5, 0, 0, 1, 2, 5, 5, 0]
+    );
+    let mut actuated = program.clone();
+    actuated.kind = "actuated".into();
+    assert_eq!(actuated.state_at(1.0), None);
+}

@@ -48,7 +48,8 @@ pub fn load_sumo(path: &Path) -> Result<SumoMap> {
 }
 
 /// The frames of the SUMO FCD file `fcd` (vehicle types from `types`), with the signals of
-/// the TLS state file `tls` when given, printing the warnings on stderr.
+/// the TLS state file `tls` when given (else those of the network's static programs),
+/// printing the warnings on stderr.
 pub fn sumo_frames(
     net: &SumoMap,
     fcd: &Path,
@@ -61,8 +62,9 @@ pub fn sumo_frames(
     for w in types.warnings.iter().chain(&tracks.warnings) {
         eprintln!("warning: {w}");
     }
-    if let Some(tls) = tls {
-        net.add_signals(&mut tracks.frames, &TlsStates::read(tls)?);
+    match tls {
+        Some(tls) => net.add_signals(&mut tracks.frames, &TlsStates::read(tls)?),
+        None => net.add_program_signals(&mut tracks.frames),
     }
     Ok(tracks.frames)
 }

@@ -55,7 +55,7 @@ pub struct Args {
     #[arg(long, requires = "sumo_net")]
     fcd: Option<PathBuf>,
     /// With --sumo-net: SUMO's traffic-light states (`SaveTLSStates` or
-    /// `SaveTLSSwitchStates` output).
+    /// `SaveTLSSwitchStates` output); default: the network's fixed-time programs.
     #[arg(long, requires = "sumo_net")]
     tls: Option<PathBuf>,
     /// With --sumo-net: route or additional files whose vTypes give the FCD types' classes and

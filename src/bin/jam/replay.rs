@@ -33,7 +33,8 @@ pub struct Args {
     #[arg(long, requires = "sumo_net")]
     pub fcd: Option<PathBuf>,
     /// With --sumo-net: SUMO's traffic-light states (the `SaveTLSStates` or
-    /// `SaveTLSSwitchStates` output) for the frames' signals.
+    /// `SaveTLSSwitchStates` output) for the frames' signals; default: the network's
+    /// fixed-time programs.
     #[arg(long, requires = "sumo_net")]
     pub tls: Option<PathBuf>,
     /// With --sumo-net: route or additional files whose vTypes give the FCD types' classes and

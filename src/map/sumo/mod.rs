@@ -56,8 +56,9 @@
 //!   incoming lane without one), stopping where that lane starts; links of pedestrian
 //!   crossings are not lanes and are left out. A state string (one character per link index)
 //!   becomes signals by [`signal_state_of`] ([`SumoMap::signals`]); the states over time
-//!   come from SUMO's TLS state output ([`TlsStates`]). The `tlLogic` programs are kept in
-//!   [`SumoMap::programs`].
+//!   come from SUMO's TLS state output ([`TlsStates`], [`SumoMap::add_signals`]) or, for
+//!   fixed-time lights, from the network's `tlLogic` programs ([`SumoMap::programs`],
+//!   [`SumoMap::add_program_signals`]).
 //!
 //! # Floating-car data
 //!
@@ -197,6 +198,20 @@ impl SumoMap {
     pub fn add_signals(&self, frames: &mut [Frame], tls: &TlsStates) {
         for f in frames {
             f.signals = self.signals(|id| tls.state_at(id, f.time));
+        }
+    }
+
+    /// Sets every frame's signals to the states of the network's own `static` programs at its
+    /// time ([`TlsProgram::state_at`]; a light with several programs follows the first one in
+    /// the file, actuated lights give none): what SUMO shows when nothing switches programs.
+    pub fn add_program_signals(&self, frames: &mut [Frame]) {
+        for f in frames {
+            f.signals = self.signals(|id| {
+                self.programs
+                    .iter()
+                    .find(|p| p.id == id)
+                    .and_then(|p| p.state_at(f.time))
+            });
         }
     }
 }

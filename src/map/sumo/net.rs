@@ -103,6 +103,33 @@ pub struct TlsProgram {
     pub phases: Vec<Phase>,
 }
 
+impl TlsProgram {
+    /// The state string of a `static` program at simulation time `time` (s): the phase at
+    /// `(time − offset)` modulo the cycle (SUMO starts phase 0 at `offset`: with offset 3 the
+    /// light is in its last phase from 0 to 3 s). `None` for other program types (their
+    /// phases depend on the traffic), a program without phases or a cycle of zero length, and
+    /// a non-finite time.
+    pub fn state_at(&self, time: f64) -> Option<&str> {
+        if self.kind != "static" || !time.is_finite() {
+            return None;
+        }
+        let cycle: f64 = self.phases.iter().map(|p| p.duration).sum();
+        if !(cycle > 0.0 && cycle.is_finite()) {
+            return None;
+        }
+        // A millisecond of slack: a frame at a switch's time sees the new phase.
+        let pos = (time - self.offset).rem_euclid(cycle) + 1e-3;
+        let mut end = 0.0;
+        for p in &self.phases {
+            end += p.duration;
+            if pos < end {
+                return Some(&p.state);
+            }
+        }
+        self.phases.first().map(|p| p.state.as_str())
+    }
+}
+
 /// Everything read from the network.
 #[derive(Debug, Default)]
 pub(crate) struct RawNet {
