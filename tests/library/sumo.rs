@@ -603,6 +603,12 @@ fn hostile_networks_are_errors_that_name_the_problem() {
     );
     let e = net_error(&NET[..NET.len() / 2]);
     assert!(e.contains("truncated") || e.contains("XML error"), "{e}");
+    // A lane a billion kilometres long (or longer than a float holds) is refused before its
+    // points are made.
+    for far in ["0,0 1e12,0", "-1e308,0 1e308,0"] {
+        let e = net_error(&NET.replace("shape=\"0,0 100,0\"", &format!("shape=\"{far}\"")));
+        assert!(e.contains("SUMO_MAX_LANE_POINTS"), "{e}");
+    }
     let e = net_error(&"<net>".repeat(40));
     assert!(e.contains("SUMO_MAX_DEPTH"), "{e}");
     let e = net_error(&NET.replace(
@@ -760,4 +766,31 @@ fn the_static_program_gives_the_states_sumo_recorded() {
     let mut actuated = program.clone();
     actuated.kind = "actuated".into();
     assert_eq!(actuated.state_at(1.0), None);
+}
+
+#[test]
+fn mutated_files_never_panic() {
+    // Single-byte mutations of the hand-written network and FCD, at positions from a fixed
+    // linear congruential sequence: Ok or Err, never a panic.
+    let mut seed: u64 = 0x5eed;
+    let mut next = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 33) as usize
+    };
+    let swaps = b"\"<>/=9-., e:";
+    let types = VehicleTypes::from_bytes(TYPES.as_bytes(), "types").unwrap();
+    for _ in 0..400 {
+        let mut net = NET.as_bytes().to_vec();
+        let i = next() % net.len();
+        net[i] = swaps[next() % swaps.len()];
+        if let Ok(m) = SumoMap::from_bytes(&net, "mutant") {
+            let _ = jam::scene::SceneBuilder::new(&m.map.into_scenario("mutant"));
+        }
+        let mut fcd = FCD.as_bytes().to_vec();
+        let i = next() % fcd.len();
+        fcd[i] = swaps[next() % swaps.len()];
+        let _ = read_fcd_from(&fcd[..], &types, "mutant");
+    }
 }

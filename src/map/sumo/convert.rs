@@ -6,7 +6,7 @@ use super::vclass::{self, Kind};
 use super::{SumoMap, SumoTrafficLight, TlsLink};
 use crate::error::Result;
 use crate::limits::{MAX_LANE_LINKS, SUMO_MAX_LANE_POINTS, check};
-use crate::map::lanelet2::geometry::{P3, resample};
+use crate::map::lanelet2::geometry::{P3, length, resample};
 use crate::scene::HdMap;
 use crate::scene::input::{
     Boundary, Crosswalk, Lane, LaneNeighbor, MPH_PER_MPS, MapPoint, RoadEdge, RoadLine, StopSign,
@@ -80,6 +80,23 @@ pub(crate) fn offset(line: &[P3], d: f64) -> Vec<P3> {
             [pts[i][0] + m[0] * d, pts[i][1] + m[1] * d, pts[i][2]]
         })
         .collect()
+}
+
+/// `line` resampled every [`SPACING`] metres at most, its points counted in `made` against
+/// [`SUMO_MAX_LANE_POINTS`] before they are made (a hostile shape kilometres long, or with
+/// coordinates near the float limits, is refused here, not allocated).
+fn resample_counted(line: &[P3], made: &mut u64, name: &str) -> Result<Vec<P3>> {
+    let n = (length(line) / SPACING).ceil() + 1.0;
+    let n = if n.is_finite() { n as u64 } else { u64::MAX };
+    *made = made.saturating_add(n);
+    check(
+        "SUMO_MAX_LANE_POINTS",
+        SUMO_MAX_LANE_POINTS,
+        "generated lane and boundary points",
+        name,
+        *made,
+    )?;
+    Ok(resample(line, SPACING))
 }
 
 /// One lane of the map being built.
@@ -228,15 +245,7 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
                 ));
                 continue;
             }
-            let center = resample(&l.shape, SPACING);
-            points += center.len() as u64;
-            check(
-                "SUMO_MAX_LANE_POINTS",
-                SUMO_MAX_LANE_POINTS,
-                "generated lane points",
-                name,
-                points,
-            )?;
+            let center = resample_counted(&l.shape, &mut points, name)?;
             kept_by_name.insert(&l.id, kept.len());
             kept.push(Kept {
                 raw: l,
@@ -302,12 +311,13 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
             boundary_feature_id: id,
             boundary_type: t,
         };
-        let side = |k: usize, sign: f64| -> Vec<MapPoint> {
+        let mut side = |k: usize, sign: f64| -> Result<Vec<MapPoint>> {
             let raw = kept[k].raw;
-            resample(&offset(&raw.shape, sign * raw.width / 2.0), SPACING)
+            let line = offset(&raw.shape, sign * raw.width / 2.0);
+            Ok(resample_counted(&line, &mut points, name)?
                 .into_iter()
                 .map(to_point)
-                .collect()
+                .collect())
         };
         // The outer right side: a road edge.
         let first = group[0];
@@ -315,7 +325,7 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
         map.road_edges.push(RoadEdge {
             id,
             edge_type: road_edge_type::BOUNDARY,
-            polyline: side(first, -1.0),
+            polyline: side(first, -1.0)?,
         });
         lanes[first].right_boundaries.push(boundary(first, id, 0));
         // Between lanes: one road line, the boundary of both.
@@ -326,7 +336,7 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
             map.road_lines.push(RoadLine {
                 id,
                 line_type: t,
-                polyline: side(r, 1.0),
+                polyline: side(r, 1.0)?,
             });
             lanes[r].left_boundaries.push(boundary(r, id, t));
             lanes[l].right_boundaries.push(boundary(l, id, t));
@@ -352,7 +362,7 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
                     map.road_lines.push(RoadLine {
                         id,
                         line_type: kind,
-                        polyline: side(last, 1.0),
+                        polyline: side(last, 1.0)?,
                     });
                     centre_lines.insert(key, id);
                     id
@@ -364,7 +374,7 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
             map.road_edges.push(RoadEdge {
                 id,
                 edge_type: road_edge_type::BOUNDARY,
-                polyline: side(last, 1.0),
+                polyline: side(last, 1.0)?,
             });
             lanes[last].left_boundaries.push(boundary(last, id, 0));
         }
