@@ -614,6 +614,11 @@ fn a_huge_sequence_count_is_an_error_before_allocating() {
     let msg = error_of::<TrackedObjects>(&objects_with_count(u32::MAX));
     assert!(msg.contains("TrackedObjects.objects"), "{msg}");
     assert!(msg.contains("count 4294967295"), "{msg}");
+    // 10^6 objects claimed in 1 MB: too few bytes for as many minimal objects.
+    let mut bytes = objects_with_count(1_000_000);
+    bytes.extend(vec![0u8; 1 << 20]);
+    let msg = error_of::<TrackedObjects>(&bytes);
+    assert!(msg.contains("count 1000000"), "{msg}");
     // A count within the bytes left by element count, but not by element size.
     let mut bytes = objects_with_count(100);
     bytes.extend(vec![0u8; 1000]);
