@@ -1,9 +1,10 @@
-//! The CDR form ([`Cdr`]) and [`Message`] of every type of [`super::types`]: each message's
-//! fields in their `.msg` order.
+//! The CDR form ([`Cdr`]) and [`Message`] of every type of [`super::types`] and
+//! [`super::foxglove`]: each message's fields in their `.msg` order.
 
 use jam::Result;
 
 use super::cdr::{Cdr, Reader, Writer};
+use super::foxglove::*;
 use super::types::*;
 use super::{MAX_CDR_BYTES, Message};
 
@@ -134,4 +135,90 @@ message!(PredictedObject = "autoware_perception_msgs/msg/PredictedObject" {
 message!(PredictedObjects = "autoware_perception_msgs/msg/PredictedObjects" {
     header: Header,
     objects: Vec<PredictedObject>,
+});
+message!(SceneUpdate = "foxglove_msgs/msg/SceneUpdate" {
+    deletions: Vec<SceneEntityDeletion>,
+    entities: Vec<SceneEntity>,
+});
+message!(SceneEntityDeletion = "foxglove_msgs/msg/SceneEntityDeletion" {
+    timestamp: Time,
+    type_ as "type": u8,
+    id: String,
+});
+message!(SceneEntity = "foxglove_msgs/msg/SceneEntity" {
+    timestamp: Time,
+    frame_id: String,
+    id: String,
+    lifetime: Duration,
+    frame_locked: bool,
+    metadata: Vec<KeyValuePair>,
+    arrows: Vec<ArrowPrimitive>,
+    cubes: Vec<CubePrimitive>,
+    spheres: Vec<SpherePrimitive>,
+    cylinders: Vec<CylinderPrimitive>,
+    lines: Vec<LinePrimitive>,
+    triangles: Vec<TriangleListPrimitive>,
+    texts: Vec<TextPrimitive>,
+    models: Vec<ModelPrimitive>,
+});
+message!(KeyValuePair = "foxglove_msgs/msg/KeyValuePair" { key: String, value: String });
+message!(Color = "foxglove_msgs/msg/Color" { r: f64, g: f64, b: f64, a: f64 });
+message!(ArrowPrimitive = "foxglove_msgs/msg/ArrowPrimitive" {
+    pose: Pose,
+    shaft_length: f64,
+    shaft_diameter: f64,
+    head_length: f64,
+    head_diameter: f64,
+    color: Color,
+});
+message!(CubePrimitive = "foxglove_msgs/msg/CubePrimitive" {
+    pose: Pose,
+    size: Vector3,
+    color: Color,
+});
+message!(SpherePrimitive = "foxglove_msgs/msg/SpherePrimitive" {
+    pose: Pose,
+    size: Vector3,
+    color: Color,
+});
+message!(CylinderPrimitive = "foxglove_msgs/msg/CylinderPrimitive" {
+    pose: Pose,
+    size: Vector3,
+    bottom_scale: f64,
+    top_scale: f64,
+    color: Color,
+});
+message!(LinePrimitive = "foxglove_msgs/msg/LinePrimitive" {
+    type_ as "type": u8,
+    pose: Pose,
+    thickness: f64,
+    scale_invariant: bool,
+    points: Vec<Point>,
+    color: Color,
+    colors: Vec<Color>,
+    indices: Vec<u32>,
+});
+message!(TriangleListPrimitive = "foxglove_msgs/msg/TriangleListPrimitive" {
+    pose: Pose,
+    points: Vec<Point>,
+    color: Color,
+    colors: Vec<Color>,
+    indices: Vec<u32>,
+});
+message!(TextPrimitive = "foxglove_msgs/msg/TextPrimitive" {
+    pose: Pose,
+    billboard: bool,
+    font_size: f64,
+    scale_invariant: bool,
+    color: Color,
+    text: String,
+});
+message!(ModelPrimitive = "foxglove_msgs/msg/ModelPrimitive" {
+    pose: Pose,
+    scale: Vector3,
+    color: Color,
+    override_color: bool,
+    url: String,
+    media_type: String,
+    data: Vec<u8>,
 });

@@ -5,17 +5,20 @@
 //! encapsulation header `00 01 00 00`, alignment counted from the end of that header, exactly
 //! as ROS 2's DDS middlewares and rosbag2 write them. Every type is a [`Message`] (a nested
 //! type, `Header` or `Pose`, is a ROS 2 message of its own too), and [`ros2msg_schema`] gives
-//! the rosbag2 MCAP schema text of each.
+//! the rosbag2 MCAP schema text of each. Beside them, the `foxglove_msgs` types of a 3D scene
+//! (`SceneUpdate` and what it holds), which Foxglove shows as they are.
 //!
 //! Decoding reads CDR_LE and CDR_BE payloads, never panics on hostile bytes, and allocates at
 //! most a small multiple of the payload's size: payloads over [`MAX_CDR_BYTES`] are refused,
 //! and a sequence count is checked against the bytes left before anything is allocated.
 
 mod cdr;
+mod foxglove;
 mod impls;
 mod schema;
 mod types;
 
+pub use foxglove::*;
 pub use schema::{ros2msg_schema, ros2msg_types};
 pub use types::*;
 

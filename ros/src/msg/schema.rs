@@ -1,5 +1,7 @@
 //! The rosbag2 MCAP schema text (`ros2msg`) of a message type, from the `.msg` files under
-//! `ros/msg/`, embedded.
+//! `ros/msg/`, embedded, and the `foxglove_msgs` definitions of [`super::foxglove`].
+
+use super::foxglove::FOXGLOVE_DEFINITIONS;
 
 /// The embedded `.msg` text of `pkg/msg/Name`.
 macro_rules! msg_files {
@@ -59,14 +61,19 @@ const INTEGERS: &[&str] = &[
 ];
 
 /// Every type name ([`crate::msg::Message::NAME`] form, `pkg/msg/Name`) that
-/// [`ros2msg_schema`] knows: the types of `ros/msg/`.
+/// [`ros2msg_schema`] knows: the types of `ros/msg/`, then the `foxglove_msgs` ones.
 pub fn ros2msg_types() -> impl Iterator<Item = &'static str> {
-    MSG_FILES.iter().map(|(name, _)| *name)
+    MSG_FILES
+        .iter()
+        .chain(FOXGLOVE_DEFINITIONS)
+        .map(|(name, _)| *name)
 }
 
 /// The rosbag2 MCAP schema (encoding `ros2msg`) of message type `name` (`pkg/msg/Name`, as
 /// [`crate::msg::Message::NAME`]); `None` for a type whose `.msg` file (or one of its
-/// dependencies') is not among the embedded ones ([`ros2msg_types`]).
+/// dependencies') is not among the embedded ones ([`ros2msg_types`]). The `foxglove_msgs`
+/// types' definitions are written here already in the canonical form, field for field as
+/// foxglove_msgs' `.msg` files (MIT).
 ///
 /// The text is the root type's definition, then for each type it uses, directly or not, a
 /// line of 80 `=`, a line `MSG: pkg/Name` and that type's definition. Each definition is the
@@ -93,7 +100,11 @@ pub fn ros2msg_schema(name: &str) -> Option<String> {
 
 /// The embedded `.msg` text of `name` (`pkg/msg/Name`).
 fn msg_file(name: &str) -> Option<&'static str> {
-    MSG_FILES.iter().find(|(n, _)| *n == name).map(|(_, t)| *t)
+    MSG_FILES
+        .iter()
+        .chain(FOXGLOVE_DEFINITIONS)
+        .find(|(n, _)| *n == name)
+        .map(|(_, t)| *t)
 }
 
 /// The canonical definition of `name` (`pkg/msg/Name`), adding each message type it uses and

@@ -1,7 +1,8 @@
 """The tests' rosbags typestore: ROS 2 Humble's types plus every `.msg` file under `ros/msg/`.
 
-Shared by the oracle scripts beside it (`import rosmsgs`): `typestore()` registers the
-embedded message definitions (the Autoware ones are not in rosbags' stores), and
+Shared by the oracle scripts beside it (`import rosmsgs`): `typestore(msgdefs)` registers the
+embedded message definitions (the Autoware ones are not in rosbags' stores) and any further
+rosbag2 schema texts given (the foxglove_msgs ones, which jam-ros holds as text), and
 `build(ts, typename, value)` turns a JSON value (field names as in the `.msg` files) into a
 rosbags message, primitive arrays as numpy arrays.
 """
@@ -33,13 +34,17 @@ DTYPES = {
 }
 
 
-def typestore():
-    """ROS 2 Humble's typestore with every `ros/msg/<pkg>/msg/<Name>.msg` registered."""
+def typestore(msgdefs=None):
+    """ROS 2 Humble's typestore with every `ros/msg/<pkg>/msg/<Name>.msg` registered, and each
+    `name -> text` of `msgdefs` (a rosbag2 `ros2msg` schema: a definition and its
+    dependencies) parsed by rosbags and registered."""
     ts = get_typestore(Stores.ROS2_HUMBLE)
     types = {}
     for path in sorted(MSG_DIR.glob('*/msg/*.msg')):
         types.update(get_types_from_msg(path.read_text(), f'{path.parts[-3]}/msg/{path.stem}'))
     ts.register(types)
+    for name, text in sorted((msgdefs or {}).items()):
+        ts.register(get_types_from_msg(text, name))
     return ts
 
 

@@ -1,5 +1,6 @@
 //! The messages' CDR bytes: byte for byte against rosbags' serializer (both byte orders),
-//! hand-derived bytes, hostile payloads, and random round trips.
+//! hand-derived bytes, hostile payloads, and random round trips. The `foxglove_msgs` types are
+//! registered with rosbags from our own schema text (`ros2msg_schema`), which rosbags parses.
 
 use std::fmt::Debug;
 
@@ -109,6 +110,43 @@ json_struct!(
     },
     PredictedObject { object_id, existence_probability, classification, kinematics, shape },
     PredictedObjects { header, objects },
+    SceneUpdate { deletions, entities },
+    SceneEntityDeletion { timestamp, type_ as "type", id },
+    SceneEntity {
+        timestamp,
+        frame_id,
+        id,
+        lifetime,
+        frame_locked,
+        metadata,
+        arrows,
+        cubes,
+        spheres,
+        cylinders,
+        lines,
+        triangles,
+        texts,
+        models
+    },
+    KeyValuePair { key, value },
+    Color { r, g, b, a },
+    ArrowPrimitive { pose, shaft_length, shaft_diameter, head_length, head_diameter, color },
+    CubePrimitive { pose, size, color },
+    SpherePrimitive { pose, size, color },
+    CylinderPrimitive { pose, size, bottom_scale, top_scale, color },
+    LinePrimitive {
+        type_ as "type",
+        pose,
+        thickness,
+        scale_invariant,
+        points,
+        color,
+        colors,
+        indices
+    },
+    TriangleListPrimitive { pose, points, color, colors, indices },
+    TextPrimitive { pose, billboard, font_size, scale_invariant, color, text },
+    ModelPrimitive { pose, scale, color, override_color, url, media_type, data },
 );
 
 /// Frame ids of every length 0..8 (every string padding) and non-ASCII ones.
@@ -284,6 +322,145 @@ impl Values {
             shape: self.shape((i + 2) % 5),
         }
     }
+    fn color(&mut self) -> Color {
+        Color {
+            r: f64::from(self.unit()),
+            g: f64::from(self.unit()),
+            b: f64::from(self.unit()),
+            a: f64::from(self.unit()),
+        }
+    }
+    fn points(&mut self, n: usize) -> Vec<Point> {
+        (0..n).map(|_| self.point()).collect()
+    }
+    fn colors(&mut self, n: usize) -> Vec<Color> {
+        (0..n).map(|_| self.color()).collect()
+    }
+    fn indices(&mut self, n: usize) -> Vec<u32> {
+        (0..n).map(|_| self.below(1 << 20) as u32).collect()
+    }
+    fn arrow(&mut self) -> ArrowPrimitive {
+        ArrowPrimitive {
+            pose: self.pose(),
+            shaft_length: self.f64(),
+            shaft_diameter: self.f64(),
+            head_length: self.f64(),
+            head_diameter: self.f64(),
+            color: self.color(),
+        }
+    }
+    fn cube(&mut self) -> CubePrimitive {
+        CubePrimitive {
+            pose: self.pose(),
+            size: self.vector(),
+            color: self.color(),
+        }
+    }
+    fn sphere(&mut self) -> SpherePrimitive {
+        SpherePrimitive {
+            pose: self.pose(),
+            size: self.vector(),
+            color: self.color(),
+        }
+    }
+    fn cylinder(&mut self) -> CylinderPrimitive {
+        CylinderPrimitive {
+            pose: self.pose(),
+            size: self.vector(),
+            bottom_scale: self.f64(),
+            top_scale: self.f64(),
+            color: self.color(),
+        }
+    }
+    /// `n` points, and as many colours and indices when `n` is odd.
+    fn line(&mut self, n: usize) -> LinePrimitive {
+        let per_point = n % 2;
+        LinePrimitive {
+            type_: (n % 3) as u8,
+            pose: self.pose(),
+            thickness: self.f64(),
+            scale_invariant: n.is_multiple_of(2),
+            points: self.points(n),
+            color: self.color(),
+            colors: self.colors(n * per_point),
+            indices: self.indices(n * per_point),
+        }
+    }
+    fn triangles(&mut self, n: usize) -> TriangleListPrimitive {
+        TriangleListPrimitive {
+            pose: self.pose(),
+            points: self.points(3 * n),
+            color: self.color(),
+            colors: self.colors(3 * n),
+            indices: self.indices(n),
+        }
+    }
+    fn text(&mut self, text: &str) -> TextPrimitive {
+        TextPrimitive {
+            pose: self.pose(),
+            billboard: text.len() % 2 == 1,
+            font_size: self.f64(),
+            scale_invariant: text.len() % 3 == 1,
+            color: self.color(),
+            text: text.into(),
+        }
+    }
+    /// A model of `n` bytes of data.
+    fn model(&mut self, n: usize) -> ModelPrimitive {
+        ModelPrimitive {
+            pose: self.pose(),
+            scale: self.vector(),
+            color: self.color(),
+            override_color: n % 2 == 1,
+            url: if n == 0 {
+                "package://a/b.glb".into()
+            } else {
+                String::new()
+            },
+            media_type: "model/gltf-binary".into(),
+            data: (0..n).map(|_| self.below(256) as u8).collect(),
+        }
+    }
+    fn key_value(&mut self, key: &str) -> KeyValuePair {
+        KeyValuePair {
+            key: key.into(),
+            value: format!("{}", self.below(1000)),
+        }
+    }
+    /// An entity with `n` primitives of the kind `kind` (0 arrows … 7 models; 8: one of each).
+    fn entity(&mut self, kind: usize, n: usize) -> SceneEntity {
+        let mut e = SceneEntity {
+            timestamp: self.time(),
+            frame_id: FRAMES[kind % FRAMES.len()].into(),
+            id: format!("entity/{kind}/{n}"),
+            lifetime: Duration {
+                sec: self.below(10) as i32,
+                nanosec: self.below(1_000_000_000) as u32,
+            },
+            frame_locked: kind % 2 == 1,
+            metadata: (0..n % 3).map(|i| self.key_value(FRAMES[i])).collect(),
+            ..SceneEntity::default()
+        };
+        for k in 0..8 {
+            if kind != k && kind != 8 {
+                continue;
+            }
+            let m = if kind == 8 { 1 } else { n };
+            for i in 0..m {
+                match k {
+                    0 => e.arrows.push(self.arrow()),
+                    1 => e.cubes.push(self.cube()),
+                    2 => e.spheres.push(self.sphere()),
+                    3 => e.cylinders.push(self.cylinder()),
+                    4 => e.lines.push(self.line(i + 1)),
+                    5 => e.triangles.push(self.triangles(i + 1)),
+                    6 => e.texts.push(self.text(FRAMES[(i + 3) % FRAMES.len()])),
+                    _ => e.models.push(self.model(i * 3)),
+                }
+            }
+        }
+        e
+    }
     fn odometry(&mut self, frame: &str, child: &str) -> Odometry {
         Odometry {
             header: self.header(frame),
@@ -302,6 +479,8 @@ type Decodes = Box<dyn Fn(&[u8]) -> Result<(), String>>;
 struct Case {
     name: &'static str,
     json: Value,
+    /// The schema text rosbags registers the type from (`foxglove_msgs`, not in `ros/msg/`).
+    msgdef: Option<String>,
     ours: Vec<u8>,
     decodes: Decodes,
 }
@@ -310,6 +489,9 @@ fn case<T: Message + Json + PartialEq + Debug + 'static>(value: T) -> Case {
     Case {
         name: T::NAME,
         json: value.json(),
+        msgdef: T::NAME
+            .starts_with("foxglove_msgs/")
+            .then(|| ros2msg_schema(T::NAME).expect("a schema")),
         ours: value.to_cdr(),
         decodes: Box::new(move |bytes| match T::from_cdr(bytes) {
             Ok(v) if v == value => Ok(()),
@@ -395,6 +577,52 @@ fn cases() -> Vec<Case> {
         }));
         out.push(case(v.odometry(frame, FRAMES[(i + 3) % FRAMES.len()])));
     }
+    // The foxglove_msgs types: each alone, entities of each primitive kind, updates of them.
+    out.extend([
+        case(SceneUpdate::default()),
+        case(SceneEntity::default()),
+        case(SceneEntityDeletion::default()),
+        case(SceneEntityDeletion {
+            timestamp: v.time(),
+            type_: SceneEntityDeletion::ALL,
+            id: "地図".into(),
+        }),
+        case(v.key_value("track_id")),
+        case(v.color()),
+        case(v.arrow()),
+        case(v.cube()),
+        case(v.sphere()),
+        case(v.cylinder()),
+        case(LinePrimitive::default()),
+        case(TriangleListPrimitive::default()),
+        case(TextPrimitive::default()),
+        case(ModelPrimitive::default()),
+    ]);
+    for n in 0..4 {
+        out.push(case(v.line(n)));
+        out.push(case(v.triangles(n)));
+        out.push(case(v.text(FRAMES[n + 4])));
+        out.push(case(v.model(n * 5)));
+    }
+    for kind in 0..9 {
+        for n in [1, 2] {
+            out.push(case(v.entity(kind, n)));
+        }
+    }
+    for n in 0..4 {
+        let deletions = (0..n)
+            .map(|i| SceneEntityDeletion {
+                timestamp: v.time(),
+                type_: (i % 2) as u8,
+                id: FRAMES[i + n].into(),
+            })
+            .collect();
+        let entities = (0..9).skip(n).step_by(n + 1).map(|k| v.entity(k, n + 1));
+        out.push(case(SceneUpdate {
+            deletions,
+            entities: entities.collect(),
+        }));
+    }
     out
 }
 
@@ -402,7 +630,13 @@ fn cases() -> Vec<Case> {
 fn rosbags_bytes(cases: &[Case], little_endian: bool) -> Vec<Vec<u8>> {
     let input: Vec<Value> = cases
         .iter()
-        .map(|c| json!({"type": c.name, "value": c.json, "little_endian": little_endian}))
+        .map(|c| {
+            let mut case = json!({"type": c.name, "value": c.json, "little_endian": little_endian});
+            if let Some(text) = &c.msgdef {
+                case["msgdef"] = json!(text);
+            }
+            case
+        })
         .collect();
     let stdin = serde_json::to_vec(&input).expect("JSON");
     let out = oracle::run_text("cdr.py", &[], &stdin);
@@ -461,8 +695,8 @@ fn bytes_are_rosbags_and_rosbags_bytes_decode() {
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    // Every type of `types.rs` was compared.
-    assert_eq!(types.len(), 25, "{types:?}");
+    // Every type of `types.rs` and `foxglove.rs` was compared.
+    assert_eq!(types.len(), 25 + 13, "{types:?}");
     // Multi-byte values differ between the orders: the big-endian path was exercised.
     let swapped = cases.iter().zip(&be).filter(|(c, b)| c.ours[4..] != b[4..]);
     assert!(swapped.count() > cases.len() / 2);
@@ -598,6 +832,10 @@ fn every_truncation_is_an_error() {
     });
     every_truncation_fails(&v.odometry("map", "base_link"));
     every_truncation_fails(&TrackedObjects::default());
+    every_truncation_fails(&SceneUpdate {
+        deletions: vec![SceneEntityDeletion::default()],
+        entities: (0..9).map(|k| v.entity(k, 2)).collect(),
+    });
 }
 
 /// A TrackedObjects payload whose `objects` count is `count`, with nothing after it.
@@ -730,6 +968,8 @@ fn names() {
     );
     assert_eq!(Odometry::NAME, "nav_msgs/msg/Odometry");
     assert_eq!(Uuid::NAME, "unique_identifier_msgs/msg/UUID");
+    assert_eq!(SceneUpdate::NAME, "foxglove_msgs/msg/SceneUpdate");
+    assert_eq!(LinePrimitive::NAME, "foxglove_msgs/msg/LinePrimitive");
 }
 
 // ---- Random values.
