@@ -6,7 +6,7 @@
 //!   ego odometry in, predicted objects out, through a [`jam::session::Session`];
 //! - [`dds`]: the live node on DDS (RTPS), Autoware's topics and QoS;
 //! - [`bag`]: rosbag2 MCAP files, read and replayed through the same node, written back with
-//!   the predictions; the Foxglove scene in an MCAP file beside.
+//!   the predictions and a Foxglove scene (`foxglove_msgs/msg/SceneUpdate`).
 
 pub mod bag;
 pub mod dds;

@@ -1,5 +1,8 @@
 //! rosbag2 MCAP files: read ([`BagReader`]), written ([`BagWriter`]), and replayed through the
-//! prediction stage ([`replay`]), with a Foxglove scene ([`Scene`]) in a file of its own.
+//! prediction stage ([`replay`]) into one output bag: the input's messages, the predicted
+//! objects, and a Foxglove scene ([`Scene`]) as `foxglove_msgs/msg/SceneUpdate` on
+//! [`SCENE_TOPIC`] (lanes near the agents, the objects' boxes, each mode's path in jam's
+//! colours), which Foxglove's 3D panel shows as it is and rosbags reads like any other topic.
 //!
 //! A rosbag2 MCAP file has profile `ros2`; each topic is a channel with message encoding
 //! `cdr` and a schema named `pkg/msg/Name` of encoding `ros2msg` (the `.msg` text and its
@@ -17,9 +20,5 @@ pub use replay::{
     MAX_KEPT_WARNINGS, ODOMETRY_TOPIC, OUTPUT_TOPIC, ReplayOptions, ReplaySummary, TRACKED_TOPIC,
     replay,
 };
-pub use scene::{
-    CubePrimitive, EgoBox, FoxglovePose, FoxgloveTime, KeyValuePair, LinePrimitive, MAP_RADIUS,
-    Rgba, SCENE_SCHEMA, SCENE_TOPIC, Scene, SceneEntity, SceneEntityDeletion, SceneUpdate, Xyz,
-    Xyzw, foxglove_time, scene_update_schema,
-};
+pub use scene::{EgoBox, MAP_RADIUS, SCENE_TOPIC, Scene};
 pub use write::{BagWriter, CHUNK_BYTES, ROS2_PROFILE, ZSTD_LEVEL};

@@ -1,10 +1,10 @@
 //! The replay: a bag's messages through a [`Node`] in log-time order, written back with the
-//! node's answers, and the Foxglove scene beside ([`replay`]).
+//! node's answers and the Foxglove scene ([`replay`]).
 
 use super::read::{BagReader, BagRecord, Channel, Schema};
-use super::scene::{EgoBox, SCENE_SCHEMA, SCENE_TOPIC, Scene, scene_update_schema};
+use super::scene::{EgoBox, SCENE_TOPIC, Scene};
 use super::write::{BagWriter, ROS2_PROFILE};
-use crate::msg::{Message, Odometry, PredictedObjects, TrackedObjects};
+use crate::msg::{Message, Odometry, PredictedObjects, SceneUpdate, TrackedObjects};
 use crate::node::{Cycle, EGO_ID, Node, Stats, class_of, seconds, to_map_velocity, yaw};
 use jam::limits::{BAG_MAX_NODE_MESSAGES, BAG_MAX_REORDER_BYTES, MAX_ANIMATION_FRAMES};
 use jam::render::motion::{ReplayBuilder, ReplayPrediction, Timeline};
@@ -38,7 +38,7 @@ pub struct ReplayOptions {
     pub odometry_topic: String,
     /// The topic of the predictions written (`autoware_perception_msgs/msg/PredictedObjects`).
     pub output_topic: String,
-    /// The topic of the Foxglove scene in the scene file.
+    /// The topic of the Foxglove scene (`foxglove_msgs/msg/SceneUpdate`) written.
     pub scene_topic: String,
     /// `Some(title)`: also build jam's replay viewer ([`ReplaySummary::timeline`]).
     pub timeline: Option<String>,
@@ -64,13 +64,14 @@ pub struct ReplaySummary {
     pub messages: u64,
     /// Input messages written to the output unchanged.
     pub copied: u64,
-    /// Input messages left out: those on the output topic, which the replay's own replace.
+    /// Input messages left out: those on the output and scene topics, which the replay's own
+    /// replace.
     pub replaced: u64,
     /// Input metadata records left out (rosbag2's, whose topic list and counts the output
     /// would contradict) and attachments (not copied).
     pub records_left_out: u64,
-    /// Tracked-objects messages answered (each a cycle, a prediction message and, with a
-    /// scene file, a scene update).
+    /// Tracked-objects messages answered (each a cycle, a prediction message and a scene
+    /// update).
     pub cycles: u64,
     /// Odometry messages given to the node.
     pub odometry: u64,
@@ -158,7 +159,7 @@ fn role(
         (Kind::Tracked, TrackedObjects::NAME)
     } else if channel.topic == options.odometry_topic {
         (Kind::Odometry, Odometry::NAME)
-    } else if channel.topic == options.output_topic {
+    } else if channel.topic == options.output_topic || channel.topic == options.scene_topic {
         return Ok(Some(Role::Replaced));
     } else {
         return Ok(None);
@@ -287,23 +288,22 @@ fn plan(input: &Path, options: &ReplayOptions) -> Result<Plan> {
 /// input messages on the output topic left out, as the replay's own replace them; no
 /// attachments, nor rosbag2's own metadata record), plus per tracked-objects message the
 /// node's `PredictedObjects` on [`ReplayOptions::output_topic`] (CDR, schema `ros2msg`, the
-/// tracked channel's metadata), logged and published at the input's log time. With `scene`,
-/// also the MCAP file `scene`: per tracked-objects message a `foxglove.SceneUpdate` on
-/// [`ReplayOptions::scene_topic`] at the same log time (JSON, schema `jsonschema`; see
-/// [`Scene`]). Foxglove opens both files together; the scene has a file of its own because a
-/// `jsonschema` schema in a bag stops rosbags (0.11) from opening it at all.
+/// tracked channel's metadata), and its `foxglove_msgs/msg/SceneUpdate` on
+/// [`ReplayOptions::scene_topic`] (CDR, schema `ros2msg`, the same metadata; see [`Scene`]), both
+/// logged and published at the input's log time. Input messages on the scene topic are left
+/// out too. The one file is a rosbag2 bag that ROS 2 tools and rosbags read whole and that
+/// Foxglove shows as it is, the scene in its 3D panel.
 ///
 /// The node sees the odometry and tracked objects in log-time order (odometry first at equal
 /// times, then file order), whatever the file's order. Two passes: the first checks the whole
 /// file and indexes those messages (keeping the bytes of those the file has out of order), the
 /// second copies and answers. A message that does not decode is a warning naming it (and is
 /// still copied); a broken file, a channel of another type on an input topic, or a bag without
-/// the tracked-objects topic is an error, and then no output is left behind. Both outputs are
+/// the tracked-objects topic is an error, and then no output is left behind. The output is
 /// [`BagWriter`]'s: the same input gives the same bytes.
 pub fn replay(
     input: &Path,
     output: &Path,
-    scene: Option<&Path>,
     node: &mut Node,
     map: &HdMap,
     options: &ReplayOptions,
@@ -312,12 +312,13 @@ pub fn replay(
         &options.tracked_topic,
         &options.odometry_topic,
         &options.output_topic,
+        &options.scene_topic,
     ];
     for (i, a) in topics.iter().enumerate() {
         if topics[..i].contains(a) {
             return Err(Error::Invalid(format!(
-                "bag replay: topic `{a}` is given for two roles (tracked objects, odometry and \
-                 output must differ)"
+                "bag replay: topic `{a}` is given for two roles (tracked objects, odometry, \
+                 output and scene must differ)"
             )));
         }
     }
@@ -327,26 +328,16 @@ pub fn replay(
             (Ok(a), Ok(b)) if a == b
         )
     };
-    for out in std::iter::once(output).chain(scene) {
-        if same(input, out) {
-            return Err(Error::Invalid(format!(
-                "bag replay: the output {} is the input",
-                out.display()
-            )));
-        }
-    }
-    if scene.is_some_and(|s| s == output || same(s, output)) {
+    if same(input, output) {
         return Err(Error::Invalid(format!(
-            "bag replay: the scene file is the output {}",
+            "bag replay: the output {} is the input",
             output.display()
         )));
     }
     let plan = plan(input, options)?;
-    let result = write(input, output, scene, node, map, options, &plan);
+    let result = write(input, output, node, map, options, &plan);
     if result.is_err() {
-        for out in std::iter::once(output).chain(scene) {
-            let _ = std::fs::remove_file(out);
-        }
+        let _ = std::fs::remove_file(output);
     }
     result
 }
@@ -355,7 +346,6 @@ pub fn replay(
 fn write(
     input: &Path,
     output: &Path,
-    scene: Option<&Path>,
     node: &mut Node,
     map: &HdMap,
     options: &ReplayOptions,
@@ -370,36 +360,14 @@ fn write(
             writer.add_channel(c)?;
         }
     }
-    let schema = writer.new_schema(
-        PredictedObjects::NAME,
-        "ros2msg",
-        crate::msg::ros2msg_schema(PredictedObjects::NAME)
-            .ok_or_else(|| {
-                Error::Internal(format!(
-                    "no ros2msg schema text for {}",
-                    PredictedObjects::NAME
-                ))
-            })?
-            .as_bytes(),
-    )?;
-    let output_channel =
-        writer.new_channel(schema, &options.output_topic, "cdr", &plan.tracked_metadata)?;
-    let scene = match scene {
-        Some(path) => {
-            // A Foxglove file, not a ROS one: no profile.
-            let mut writer = BagWriter::create(path, "")?;
-            let schema =
-                writer.new_schema(SCENE_SCHEMA, "jsonschema", scene_update_schema().as_bytes())?;
-            let channel =
-                writer.new_channel(schema, &options.scene_topic, "json", &BTreeMap::new())?;
-            Some(SceneOutput {
-                writer,
-                channel,
-                scene: Scene::new(map),
-            })
-        }
-        None => None,
+    let mut channel = |name: &str, topic: &str| -> Result<u16> {
+        let text = crate::msg::ros2msg_schema(name)
+            .ok_or_else(|| Error::Internal(format!("no ros2msg schema text for {name}")))?;
+        let schema = writer.new_schema(name, "ros2msg", text.as_bytes())?;
+        writer.new_channel(schema, topic, "cdr", &plan.tracked_metadata)
     };
+    let output_channel = channel(PredictedObjects::NAME, &options.output_topic)?;
+    let scene_channel = channel(SceneUpdate::NAME, &options.scene_topic)?;
 
     let mut run = Run {
         input,
@@ -408,7 +376,8 @@ fn write(
         plan,
         writer,
         output_channel,
-        scene,
+        scene_channel,
+        scene: Scene::new(map),
         sequence: 0,
         next: 0,
         ego: None,
@@ -469,15 +438,11 @@ fn write(
     run.advance(plan.order.len(), None)?;
     let Run {
         writer,
-        scene,
         viewer,
         mut summary,
         ..
     } = run;
     writer.finish()?;
-    if let Some(s) = scene {
-        s.writer.finish()?;
-    }
     if let Some(v) = viewer {
         summary.timeline = Some(v.builder.finish()?);
     }
@@ -492,7 +457,8 @@ struct Run<'a> {
     plan: &'a Plan,
     writer: BagWriter<std::io::BufWriter<std::fs::File>>,
     output_channel: u16,
-    scene: Option<SceneOutput>,
+    scene_channel: u16,
+    scene: Scene,
     /// The sequence number of the next output message (and scene update).
     sequence: u32,
     /// The next place in log-time order to give the node.
@@ -582,12 +548,14 @@ impl Run<'_> {
             log_time,
             &cycle.output.to_cdr(),
         )?;
-        if let Some(s) = self.scene.as_mut() {
-            let update = s.scene.update(cycle, ego.as_ref());
-            let json = serde_json::to_vec(&update)?;
-            s.writer
-                .write(s.channel, self.sequence, log_time, log_time, &json)?;
-        }
+        let update = self.scene.update(cycle, ego.as_ref());
+        self.writer.write(
+            self.scene_channel,
+            self.sequence,
+            log_time,
+            log_time,
+            &update.to_cdr(),
+        )?;
         self.sequence = self.sequence.wrapping_add(1);
         self.summary.cycles += 1;
         let latency = cycle.timing.node + cycle.timing.network + cycle.timing.output;
@@ -603,13 +571,6 @@ impl Run<'_> {
         }
         Ok(())
     }
-}
-
-/// The scene file being written.
-struct SceneOutput {
-    writer: BagWriter<std::io::BufWriter<std::fs::File>>,
-    channel: u16,
-    scene: Scene,
 }
 
 /// jam's replay viewer, fed cycle by cycle.

@@ -1,4 +1,5 @@
-//! The Foxglove scene of a replay: one `foxglove.SceneUpdate` per cycle, as JSON.
+//! The Foxglove scene of a replay: one `foxglove_msgs/msg/SceneUpdate` per cycle (ROS 2 CDR,
+//! the [`crate::msg`] types), which Foxglove's 3D panel shows as it is.
 //!
 //! Every update is whole: it holds every entity of its cycle, and an entity keeps its id from
 //! cycle to cycle, so each update *replaces* the last one's entities (`lifetime` zero: none
@@ -16,20 +17,19 @@
 //!   a constant-velocity path in jam's fallback grey. Its metadata names its track id and
 //!   where its paths came from.
 
-use crate::msg::{Point, Pose, PredictedObject, Quaternion, Shape, Time};
+use crate::msg::{
+    Color, CubePrimitive, Duration, KeyValuePair, LinePrimitive, Point, Pose, PredictedObject,
+    Quaternion, SceneEntity, SceneEntityDeletion, SceneUpdate, Shape,
+};
 use crate::node::{Cycle, PathSource, uuid_hex};
 use jam::render::motion::FALLBACK;
 use jam::render::{AGENT_0, AGENT_1, AGENT_OTHER, mode_colour};
 use jam::scene::HdMap;
 use jam::scene::input::MapPoint;
-use serde::Serialize;
 use std::collections::BTreeSet;
 
 /// The scene's topic in a replay's output bag.
 pub const SCENE_TOPIC: &str = "/jam/scene";
-
-/// The schema name of the scene's channel: Foxglove's scene update.
-pub const SCENE_SCHEMA: &str = "foxglove.SceneUpdate";
 
 /// Map features with a point this close (m) to an object or the ego are drawn.
 pub const MAP_RADIUS: f64 = 60.0;
@@ -50,304 +50,13 @@ const ROAD_EDGE_COLOUR: (u8, u8, u8) = (70, 70, 70);
 /// Box opacity.
 const BOX_ALPHA: f64 = 0.6;
 
-/// The JSON Schema of [`SCENE_SCHEMA`], restricted to the fields the scene uses (as Foxglove's
-/// own schema names and types them).
-pub fn scene_update_schema() -> String {
-    use serde_json::json;
-    let number = json!({ "type": "number" });
-    let time = json!({
-        "type": "object",
-        "title": "time",
-        "properties": {
-            "sec": { "type": "integer", "minimum": 0 },
-            "nsec": { "type": "integer", "minimum": 0, "maximum": 999_999_999 }
-        }
-    });
-    let duration = json!({
-        "type": "object",
-        "title": "duration",
-        "properties": {
-            "sec": { "type": "integer" },
-            "nsec": { "type": "integer", "minimum": 0, "maximum": 999_999_999 }
-        }
-    });
-    let vector3 = |title: &str| {
-        json!({
-            "title": title,
-            "type": "object",
-            "properties": { "x": number, "y": number, "z": number }
-        })
-    };
-    let quaternion = json!({
-        "title": "foxglove.Quaternion",
-        "type": "object",
-        "properties": { "x": number, "y": number, "z": number, "w": number }
-    });
-    let pose = json!({
-        "title": "foxglove.Pose",
-        "type": "object",
-        "properties": { "position": vector3("foxglove.Vector3"), "orientation": quaternion }
-    });
-    let color = json!({
-        "title": "foxglove.Color",
-        "type": "object",
-        "properties": { "r": number, "g": number, "b": number, "a": number }
-    });
-    let schema = json!({
-        "title": SCENE_SCHEMA,
-        "description": "An update to the entities displayed in a 3D scene",
-        "type": "object",
-        "properties": {
-            "deletions": {
-                "type": "array",
-                "items": {
-                    "title": "foxglove.SceneEntityDeletion",
-                    "type": "object",
-                    "properties": {
-                        "timestamp": time,
-                        "type": {
-                            "title": "foxglove.SceneEntityDeletionType",
-                            "oneOf": [
-                                { "title": "MATCHING_ID", "const": 0 },
-                                { "title": "ALL", "const": 1 }
-                            ]
-                        },
-                        "id": { "type": "string" }
-                    }
-                }
-            },
-            "entities": {
-                "type": "array",
-                "items": {
-                    "title": "foxglove.SceneEntity",
-                    "type": "object",
-                    "properties": {
-                        "timestamp": time,
-                        "frame_id": { "type": "string" },
-                        "id": { "type": "string" },
-                        "lifetime": duration,
-                        "frame_locked": { "type": "boolean" },
-                        "metadata": {
-                            "type": "array",
-                            "items": {
-                                "title": "foxglove.KeyValuePair",
-                                "type": "object",
-                                "properties": {
-                                    "key": { "type": "string" },
-                                    "value": { "type": "string" }
-                                }
-                            }
-                        },
-                        "cubes": {
-                            "type": "array",
-                            "items": {
-                                "title": "foxglove.CubePrimitive",
-                                "type": "object",
-                                "properties": {
-                                    "pose": pose,
-                                    "size": vector3("foxglove.Vector3"),
-                                    "color": color
-                                }
-                            }
-                        },
-                        "lines": {
-                            "type": "array",
-                            "items": {
-                                "title": "foxglove.LinePrimitive",
-                                "type": "object",
-                                "properties": {
-                                    "type": {
-                                        "title": "foxglove.LineType",
-                                        "oneOf": [
-                                            { "title": "LINE_STRIP", "const": 0 },
-                                            { "title": "LINE_LOOP", "const": 1 },
-                                            { "title": "LINE_LIST", "const": 2 }
-                                        ]
-                                    },
-                                    "pose": pose,
-                                    "thickness": number,
-                                    "scale_invariant": { "type": "boolean" },
-                                    "points": {
-                                        "type": "array",
-                                        "items": vector3("foxglove.Point3")
-                                    },
-                                    "color": color
-                                }
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    });
-    schema.to_string()
-}
-
-/// A `foxglove.SceneUpdate`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct SceneUpdate {
-    /// Entities removed (by id).
-    pub deletions: Vec<SceneEntityDeletion>,
-    /// Entities added or replaced.
-    pub entities: Vec<SceneEntity>,
-}
-
-/// A `foxglove.SceneEntityDeletion` of type `MATCHING_ID`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct SceneEntityDeletion {
-    /// Entities older than this are deleted.
-    pub timestamp: FoxgloveTime,
-    /// 0: `MATCHING_ID`.
-    #[serde(rename = "type")]
-    pub kind: u8,
-    /// The entity's id.
-    pub id: String,
-}
-
-/// A `foxglove.SceneEntity`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct SceneEntity {
-    /// The cycle's stamp.
-    pub timestamp: FoxgloveTime,
-    /// Always `map`.
-    pub frame_id: String,
-    /// Stable across cycles (`map`, `ego`, `object/<uuid>`).
-    pub id: String,
-    /// Zero: until replaced or deleted.
-    pub lifetime: FoxgloveTime,
-    /// False.
-    pub frame_locked: bool,
-    /// What the entity is.
-    pub metadata: Vec<KeyValuePair>,
-    /// Boxes.
-    pub cubes: Vec<CubePrimitive>,
-    /// Line strips.
-    pub lines: Vec<LinePrimitive>,
-}
-
-/// A time or duration (`sec`, `nsec`).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
-pub struct FoxgloveTime {
-    /// Seconds.
-    pub sec: u32,
-    /// Nanoseconds (below 10⁹).
-    pub nsec: u32,
-}
-
-/// A `foxglove.KeyValuePair`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct KeyValuePair {
-    /// Key.
-    pub key: String,
-    /// Value.
-    pub value: String,
-}
-
-/// A `foxglove.CubePrimitive`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct CubePrimitive {
-    /// The box centre and orientation.
-    pub pose: FoxglovePose,
-    /// Its size along its axes (m).
-    pub size: Xyz,
-    /// Its colour.
-    pub color: Rgba,
-}
-
-/// A `foxglove.LinePrimitive` of type `LINE_STRIP`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct LinePrimitive {
-    /// 0: `LINE_STRIP`.
-    #[serde(rename = "type")]
-    pub kind: u8,
-    /// The identity: points are in the entity's frame.
-    pub pose: FoxglovePose,
-    /// Width (m).
-    pub thickness: f64,
-    /// False: the width is in metres.
-    pub scale_invariant: bool,
-    /// The points.
-    pub points: Vec<Xyz>,
-    /// The colour.
-    pub color: Rgba,
-}
-
-/// A `foxglove.Pose`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct FoxglovePose {
-    /// Position (m).
-    pub position: Xyz,
-    /// Orientation.
-    pub orientation: Xyzw,
-}
-
-/// A `foxglove.Vector3` or `foxglove.Point3`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Xyz {
-    /// x.
-    pub x: f64,
-    /// y.
-    pub y: f64,
-    /// z.
-    pub z: f64,
-}
-
-/// A `foxglove.Quaternion`.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Xyzw {
-    /// x.
-    pub x: f64,
-    /// y.
-    pub y: f64,
-    /// z.
-    pub z: f64,
-    /// w.
-    pub w: f64,
-}
-
-/// A `foxglove.Color` (each part in 0..=1).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
-pub struct Rgba {
-    /// Red.
-    pub r: f64,
-    /// Green.
-    pub g: f64,
-    /// Blue.
-    pub b: f64,
-    /// Opacity.
-    pub a: f64,
-}
-
-const IDENTITY: FoxglovePose = FoxglovePose {
-    position: Xyz {
-        x: 0.0,
-        y: 0.0,
-        z: 0.0,
-    },
-    orientation: Xyzw {
-        x: 0.0,
-        y: 0.0,
-        z: 0.0,
-        w: 1.0,
-    },
-};
-
-/// `v` to the millimetre (JSON stays short; a viewer needs no more).
-fn mm(v: f64) -> f64 {
-    (v * 1000.0).round() / 1000.0
-}
-
-/// `v` to 10⁻⁶ (quaternions, colours).
-fn fine(v: f64) -> f64 {
-    (v * 1e6).round() / 1e6
-}
-
-fn rgba((r, g, b): (u8, u8, u8), a: f64) -> Rgba {
-    Rgba {
-        r: fine(f64::from(r) / 255.0),
-        g: fine(f64::from(g) / 255.0),
-        b: fine(f64::from(b) / 255.0),
-        a: fine(a),
+/// A colour of 8-bit parts, with opacity `a`.
+fn rgba((r, g, b): (u8, u8, u8), a: f64) -> Color {
+    Color {
+        r: f64::from(r) / 255.0,
+        g: f64::from(g) / 255.0,
+        b: f64::from(b) / 255.0,
+        a,
     }
 }
 
@@ -359,48 +68,33 @@ macro_rules! rgb {
     }};
 }
 
-/// A ROS time as Foxglove's (a negative one as 0).
-pub fn foxglove_time(t: Time) -> FoxgloveTime {
-    if t.sec < 0 {
-        return FoxgloveTime::default();
-    }
-    FoxgloveTime {
-        sec: t.sec as u32,
-        nsec: t.nanosec.min(999_999_999),
-    }
-}
-
 /// `p` when all its parts are finite.
-fn xyz(p: &Point) -> Option<Xyz> {
-    [p.x, p.y, p.z].iter().all(|v| v.is_finite()).then(|| Xyz {
-        x: mm(p.x),
-        y: mm(p.y),
-        z: mm(p.z),
-    })
+fn finite(p: &Point) -> Option<Point> {
+    [p.x, p.y, p.z].iter().all(|v| v.is_finite()).then_some(*p)
 }
 
 /// `q` normalised, when it is finite and not zero.
-fn unit(q: &Quaternion) -> Option<Xyzw> {
+fn unit(q: &Quaternion) -> Option<Quaternion> {
     let n = (q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w).sqrt();
-    (n.is_finite() && n > 1e-9).then(|| Xyzw {
-        x: fine(q.x / n),
-        y: fine(q.y / n),
-        z: fine(q.z / n),
-        w: fine(q.w / n),
+    (n.is_finite() && n > 1e-9).then(|| Quaternion {
+        x: q.x / n,
+        y: q.y / n,
+        z: q.z / n,
+        w: q.w / n,
     })
 }
 
 /// The pose of a box: `pose` when finite.
-fn box_pose(pose: &Pose) -> Option<FoxglovePose> {
-    Some(FoxglovePose {
-        position: xyz(&pose.position)?,
+fn box_pose(pose: &Pose) -> Option<Pose> {
+    Some(Pose {
+        position: finite(&pose.position)?,
         orientation: unit(&pose.orientation)?,
     })
 }
 
 /// The box of `shape` at `pose`: its dimensions (a cylinder's `x` is its diameter), or for a
 /// polygon the footprint's extent (its centre moved into the box's frame).
-fn cube(pose: &Pose, shape: &Shape, colour: Rgba) -> Option<CubePrimitive> {
+fn cube(pose: &Pose, shape: &Shape, colour: Color) -> Option<CubePrimitive> {
     let mut at = box_pose(pose)?;
     let d = &shape.dimensions;
     let size = match shape.type_ {
@@ -417,8 +111,8 @@ fn cube(pose: &Pose, shape: &Shape, colour: Rgba) -> Option<CubePrimitive> {
             let (cx, cy) = ((lo[0] + hi[0]) / 2.0, (lo[1] + hi[1]) / 2.0);
             let q = at.orientation;
             let yaw = (2.0 * (q.w * q.z + q.x * q.y)).atan2(1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-            at.position.x = mm(at.position.x + cx * yaw.cos() - cy * yaw.sin());
-            at.position.y = mm(at.position.y + cx * yaw.sin() + cy * yaw.cos());
+            at.position.x += cx * yaw.cos() - cy * yaw.sin();
+            at.position.y += cx * yaw.sin() + cy * yaw.cos();
             [hi[0] - lo[0], hi[1] - lo[1], d.z]
         }
         _ => [d.x, d.y, d.z],
@@ -428,10 +122,10 @@ fn cube(pose: &Pose, shape: &Shape, colour: Rgba) -> Option<CubePrimitive> {
     }
     Some(CubePrimitive {
         pose: at,
-        size: Xyz {
-            x: mm(size[0]),
-            y: mm(size[1]),
-            z: mm(size[2]),
+        size: crate::msg::Vector3 {
+            x: size[0],
+            y: size[1],
+            z: size[2],
         },
         color: colour,
     })
@@ -439,10 +133,10 @@ fn cube(pose: &Pose, shape: &Shape, colour: Rgba) -> Option<CubePrimitive> {
 
 /// One map feature: its points and their bounding box.
 struct Feature {
-    points: Vec<Xyz>,
+    points: Vec<Point>,
     lo: [f64; 2],
     hi: [f64; 2],
-    colour: Rgba,
+    colour: Color,
 }
 
 impl Feature {
@@ -462,10 +156,10 @@ impl Feature {
         Some(Feature {
             points: points
                 .iter()
-                .map(|p| Xyz {
-                    x: mm(p.x),
-                    y: mm(p.y),
-                    z: mm(p.z),
+                .map(|p| Point {
+                    x: p.x,
+                    y: p.y,
+                    z: p.z,
                 })
                 .collect(),
             lo,
@@ -530,16 +224,15 @@ impl Scene {
     /// The update of `cycle` (its output message and where each path came from), with the ego
     /// at `ego`.
     pub fn update(&mut self, cycle: &Cycle, ego: Option<&EgoBox>) -> SceneUpdate {
-        let stamp = foxglove_time(cycle.output.header.stamp);
+        let stamp = cycle.output.header.stamp;
         let entity = |id: String, metadata: Vec<KeyValuePair>| SceneEntity {
             timestamp: stamp,
             frame_id: FRAME.into(),
             id,
-            lifetime: FoxgloveTime::default(),
+            lifetime: Duration::default(),
             frame_locked: false,
             metadata,
-            cubes: Vec::new(),
-            lines: Vec::new(),
+            ..SceneEntity::default()
         };
         let kv = |key: &str, value: String| KeyValuePair {
             key: key.into(),
@@ -562,12 +255,13 @@ impl Scene {
         for f in &self.features {
             if at.iter().any(|&(x, y)| f.touches(x, y, MAP_RADIUS)) {
                 map.lines.push(LinePrimitive {
-                    kind: 0,
-                    pose: IDENTITY,
+                    type_: LinePrimitive::LINE_STRIP,
+                    pose: Pose::default(),
                     thickness: MAP_LINE,
                     scale_invariant: false,
                     points: f.points.clone(),
                     color: f.colour,
+                    ..LinePrimitive::default()
                 });
             }
         }
@@ -629,7 +323,7 @@ impl Scene {
             .difference(&shown)
             .map(|id| SceneEntityDeletion {
                 timestamp: stamp,
-                kind: 0,
+                type_: SceneEntityDeletion::MATCHING_ID,
                 id: id.clone(),
             })
             .collect();
@@ -656,7 +350,7 @@ fn paths(o: &PredictedObject, source: Option<&PathSource>) -> Vec<LinePrimitive>
         .iter()
         .enumerate()
         .filter_map(|(k, p)| {
-            let points: Vec<Xyz> = p.path.iter().filter_map(|q| xyz(&q.position)).collect();
+            let points: Vec<Point> = p.path.iter().filter_map(|q| finite(&q.position)).collect();
             if points.len() < 2 {
                 return None;
             }
@@ -676,12 +370,13 @@ fn paths(o: &PredictedObject, source: Option<&PathSource>) -> Vec<LinePrimitive>
                 _ => (rgb!(FALLBACK), 1.0, FALLBACK_LINE),
             };
             Some(LinePrimitive {
-                kind: 0,
-                pose: IDENTITY,
+                type_: LinePrimitive::LINE_STRIP,
+                pose: Pose::default(),
                 thickness,
                 scale_invariant: false,
                 points,
                 color: rgba(colour, alpha),
+                ..LinePrimitive::default()
             })
         })
         .collect()
@@ -704,7 +399,7 @@ mod tests {
         Vector3 { x, y, z }
     }
 
-    const GREY: Rgba = Rgba {
+    const GREY: Color = Color {
         r: 0.5,
         g: 0.5,
         b: 0.5,
@@ -769,50 +464,5 @@ mod tests {
             ..Shape::default()
         };
         assert!(cube(&pose(0.0, 0.0, 0.0), &negative, GREY).is_none());
-    }
-
-    #[test]
-    fn times_are_foxglove_times() {
-        let t = |sec, nanosec| foxglove_time(Time { sec, nanosec });
-        assert_eq!(t(5, 7), FoxgloveTime { sec: 5, nsec: 7 });
-        assert_eq!(t(-1, 7), FoxgloveTime::default());
-    }
-
-    #[test]
-    fn the_schema_is_json_schema_of_the_fields_used() {
-        let schema: serde_json::Value = serde_json::from_str(&scene_update_schema()).unwrap();
-        assert_eq!(schema["title"], SCENE_SCHEMA);
-        let entity = &schema["properties"]["entities"]["items"]["properties"];
-        // Every field an update writes is in the schema.
-        let update = SceneUpdate {
-            deletions: Vec::new(),
-            entities: vec![SceneEntity {
-                timestamp: FoxgloveTime::default(),
-                frame_id: FRAME.into(),
-                id: "x".into(),
-                lifetime: FoxgloveTime::default(),
-                frame_locked: false,
-                metadata: Vec::new(),
-                cubes: Vec::new(),
-                lines: Vec::new(),
-            }],
-        };
-        let written = serde_json::to_value(&update).unwrap();
-        for key in written["entities"][0].as_object().unwrap().keys() {
-            assert!(entity.get(key).is_some(), "{key}");
-        }
-        for key in [
-            "pose",
-            "thickness",
-            "scale_invariant",
-            "points",
-            "color",
-            "type",
-        ] {
-            assert!(
-                entity["lines"]["items"]["properties"].get(key).is_some(),
-                "{key}"
-            );
-        }
     }
 }

@@ -5,15 +5,15 @@ usage: read_bag.py FILE.mcap [--mcap-only]
 stdout: JSON
 - "mcap": by the `mcap` package's reader: "profile"; "channels", by id, each with its topic,
   message encoding, metadata, schema (name, encoding, data as hex) and messages in file order
-  ([log_time, publish_time, sequence, sha256 of the data]); for a channel with message
-  encoding `json`: "json_schema_title" (the schema parsed) and "json" (each message parsed:
-  its entities' ids, frame ids, lifetimes, metadata, counts of cubes and lines, the lines'
-  points and colours, and the deletions' ids);
+  ([log_time, publish_time, sequence, sha256 of the data]);
 - "rosbags" (unless --mcap-only: rosbags opens only `ros2` files): by rosbags' MCAP storage
   reader, in log-time order, every `cdr` message
   deserialized with types built from the file's own `ros2msg` schemas: per topic the count,
   and for `autoware_perception_msgs/msg/PredictedObjects` each message's log time, stamp,
-  frame, and per object its UUID (hex) and paths (poses, time step, confidence).
+  frame, and per object its UUID (hex) and paths (poses, time step, confidence); for
+  `foxglove_msgs/msg/SceneUpdate` ("scene") each message's log time, its entities' ids,
+  frame ids, timestamps, lifetimes, metadata, counts of each primitive, the lines' types,
+  points and colours, and its deletions' types and ids.
 """
 
 import hashlib
@@ -26,6 +26,8 @@ from rosbags.rosbag2.storage_mcap import McapReader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 PREDICTED = 'autoware_perception_msgs/msg/PredictedObjects'
+SCENE = 'foxglove_msgs/msg/SceneUpdate'
+PRIMITIVES = ['arrows', 'cubes', 'spheres', 'cylinders', 'lines', 'triangles', 'texts', 'models']
 
 
 def by_mcap(path):
@@ -44,26 +46,6 @@ def by_mcap(path):
             })
             c['messages'].append([message.log_time, message.publish_time, message.sequence,
                                   hashlib.sha256(message.data).hexdigest()])
-            if channel.message_encoding == 'json':
-                if 'json_schema_title' not in c:
-                    c['json_schema_title'] = json.loads(schema.data)['title']
-                    c['json'] = []
-                update = json.loads(message.data)
-                c['json'].append({
-                    'entities': [{
-                        'id': e['id'],
-                        'frame_id': e['frame_id'],
-                        'timestamp': e['timestamp'],
-                        'lifetime': e['lifetime'],
-                        'cubes': len(e.get('cubes', [])),
-                        'lines': len(e.get('lines', [])),
-                        'line_points': [len(line['points']) for line in e.get('lines', [])],
-                        'line_colors': [[line['color'][k] for k in 'rgba']
-                                        for line in e.get('lines', [])],
-                        'metadata': {kv['key']: kv['value'] for kv in e.get('metadata', [])},
-                    } for e in update['entities']],
-                    'deletions': [d['id'] for d in update['deletions']],
-                })
     return out
 
 
@@ -78,10 +60,12 @@ def by_rosbags(path):
                 types.update(get_types_from_msg(conn.msgdef.data, conn.msgtype))
         ts.register(types)
         cdr = [c for c in reader.connections if c.ext.serialization_format == 'cdr']
-        out = {'counts': {}, 'predicted': []}
+        out = {'counts': {}, 'predicted': [], 'scene': []}
         for conn, log_time, data in reader.messages(cdr):
             msg = ts.deserialize_cdr(data, conn.msgtype)
             out['counts'][conn.topic] = out['counts'].get(conn.topic, 0) + 1
+            if conn.msgtype == SCENE:
+                out['scene'].append(scene_update(conn.topic, log_time, msg))
             if conn.msgtype != PREDICTED:
                 continue
             out['predicted'].append({
@@ -101,6 +85,30 @@ def by_rosbags(path):
         return out
     finally:
         reader.close()
+
+
+def scene_update(topic, log_time, msg):
+    def time(t):
+        return [t.sec, t.nanosec]
+
+    return {
+        'topic': topic,
+        'log_time': log_time,
+        'entities': [{
+            'id': e.id,
+            'frame_id': e.frame_id,
+            'timestamp': time(e.timestamp),
+            'lifetime': time(e.lifetime),
+            'frame_locked': bool(e.frame_locked),
+            'metadata': {kv.key: kv.value for kv in e.metadata},
+            'counts': {k: len(getattr(e, k)) for k in PRIMITIVES},
+            'line_types': [int(line.type) for line in e.lines],
+            'line_points': [len(line.points) for line in e.lines],
+            'line_colors': [[float(line.color.r), float(line.color.g), float(line.color.b),
+                             float(line.color.a)] for line in e.lines],
+        } for e in msg.entities],
+        'deletions': [[int(d.type), d.id, time(d.timestamp)] for d in msg.deletions],
+    }
 
 
 def main():

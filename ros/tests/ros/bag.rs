@@ -10,7 +10,9 @@ use super::node::{frames, messages};
 use super::oracle;
 use jam::ErrorKind;
 use jam_ros::bag::{BagReader, BagRecord, BagWriter, ROS2_PROFILE};
-use jam_ros::msg::{Message, Odometry, PredictedObjects, TrackedObjects, ros2msg_schema};
+use jam_ros::msg::{
+    Message, Odometry, PredictedObjects, SceneUpdate, TrackedObjects, ros2msg_schema,
+};
 use serde_json::Value;
 use std::collections::{BTreeMap, BTreeSet};
 use std::io::Cursor;
@@ -81,12 +83,11 @@ fn u64_of(v: &Value) -> u64 {
     v.as_u64().expect("an integer")
 }
 
-/// The output of replaying the bag of `report` (files `out`, `scene`), checked against the
-/// input as the mcap package reads it and against what the writer wrote.
-fn check_replay(report: &Value, out: &Path, scene: &Path) {
+/// The output bag `out` of replaying the bag of `report`, checked against the input as the
+/// mcap package reads it, against what the writer wrote, and as rosbags reads it.
+fn check_replay(report: &Value, out: &Path) {
     let input = read_bag(Path::new(report["mcap"].as_str().unwrap()), true);
     let output = read_bag(out, false);
-    let scene = read_bag(scene, true);
     let tracked = report["tracked"].as_array().unwrap();
     let log_times: Vec<u64> = tracked.iter().map(|t| u64_of(&t["log_time"])).collect();
     let odometry_times: Vec<u64> = report["odometry_log_times"]
@@ -103,13 +104,13 @@ fn check_replay(report: &Value, out: &Path, scene: &Path) {
     for (id, c) in in_channels {
         assert_eq!(out_channels.get(id), Some(c), "input channel {id}");
     }
-    // And one more: the predictions.
+    // And two more: the predictions, then the scene.
     let added: Vec<&Value> = out_channels
         .iter()
         .filter(|(id, _)| !in_channels.contains_key(*id))
         .map(|(_, c)| c)
         .collect();
-    assert_eq!(added.len(), 1, "one channel added");
+    assert_eq!(added.len(), 2, "two channels added");
     let predicted = added[0];
     assert_eq!(predicted["topic"], OUTPUT);
     assert_eq!(predicted["message_encoding"], "cdr");
@@ -172,35 +173,32 @@ fn check_replay(report: &Value, out: &Path, scene: &Path) {
     }
     assert!(network > 0, "the network predicted some object");
 
-    // The scene: one update per input, at its log time, whole and in frame `map`.
-    assert_eq!(scene["mcap"]["channels"].as_object().unwrap().len(), 1);
-    let (_, channel) = scene["mcap"]["channels"]
-        .as_object()
-        .unwrap()
-        .iter()
-        .next()
-        .unwrap();
-    assert_eq!(channel["topic"], SCENE);
-    assert_eq!(channel["message_encoding"], "json");
-    assert_eq!(channel["schema"]["name"], "foxglove.SceneUpdate");
-    assert_eq!(channel["schema"]["encoding"], "jsonschema");
-    assert_eq!(channel["json_schema_title"], "foxglove.SceneUpdate");
-    let scene_times: Vec<u64> = channel["messages"]
+    // The scene: one update per input, at its log time, whole and in frame `map`; rosbags
+    // deserializes every one with the types of the bag's own schema.
+    let scene = added[1];
+    assert_eq!(scene["topic"], SCENE);
+    assert_eq!(scene["message_encoding"], "cdr");
+    assert_eq!(scene["schema"]["name"], "foxglove_msgs/msg/SceneUpdate");
+    assert_eq!(scene["schema"]["encoding"], "ros2msg");
+    let mut scene_times: Vec<(u64, u64)> = scene["messages"]
         .as_array()
         .unwrap()
         .iter()
-        .map(|m| u64_of(&m[0]))
+        .map(|m| (u64_of(&m[0]), u64_of(&m[1])))
         .collect();
-    assert_eq!(scene_times, log_times);
+    scene_times.sort();
+    assert_eq!(
+        scene_times, expected,
+        "one scene update per input, at its log time"
+    );
+    assert_eq!(u64_of(&counts[SCENE]), tracked.len() as u64);
+    let updates = output["rosbags"]["scene"].as_array().unwrap();
+    assert_eq!(updates.len(), tracked.len(), "every update deserializes");
     let mut previous: BTreeSet<String> = BTreeSet::new();
-    for ((update, t), a) in channel["json"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .zip(tracked)
-        .zip(answers)
-    {
+    for ((update, t), a) in updates.iter().zip(tracked).zip(answers) {
         let log_time = u64_of(&t["log_time"]);
+        assert_eq!(update["log_time"], t["log_time"]);
+        assert_eq!(update["topic"], SCENE);
         let objects: BTreeSet<String> = t["uuids"]
             .as_array()
             .unwrap()
@@ -220,19 +218,37 @@ fn check_replay(report: &Value, out: &Path, scene: &Path) {
             .collect();
         assert_eq!(ids, expected, "entities at {log_time}");
         assert_eq!(ids.len(), entities.len(), "each entity once");
-        let stamp = serde_json::json!({"sec": t["stamp"][0], "nsec": t["stamp"][1]});
         for e in entities {
             assert_eq!(e["frame_id"], "map");
-            assert_eq!(e["lifetime"], serde_json::json!({"sec": 0, "nsec": 0}));
-            assert_eq!(e["timestamp"], stamp);
+            assert_eq!(e["lifetime"], serde_json::json!([0, 0]));
+            assert_eq!(e["timestamp"], t["stamp"]);
+            assert_eq!(e["frame_locked"], false);
             let id = e["id"].as_str().unwrap();
+            let counts = &e["counts"];
+            for kind in [
+                "arrows",
+                "spheres",
+                "cylinders",
+                "triangles",
+                "texts",
+                "models",
+            ] {
+                assert_eq!(counts[kind], 0, "{id}: no {kind}");
+            }
+            for line_type in e["line_types"].as_array().unwrap() {
+                assert_eq!(line_type, 0, "{id}: line strips");
+            }
             if id == "map" {
+                assert_eq!(counts["cubes"], 0);
                 assert!(
-                    u64_of(&e["lines"]) > 0,
+                    u64_of(&counts["lines"]) > 0,
                     "lanes near the agents at {log_time}"
                 );
             } else {
-                assert_eq!(e["cubes"], 1, "{id}'s box");
+                assert_eq!(counts["cubes"], 1, "{id}'s box");
+            }
+            if id == "ego" {
+                assert_eq!(counts["lines"], 0);
             }
             if let Some(uuid) = id.strip_prefix("object/") {
                 let o = a["objects"]
@@ -242,7 +258,7 @@ fn check_replay(report: &Value, out: &Path, scene: &Path) {
                     .find(|o| o["uuid"] == uuid)
                     .unwrap();
                 assert_eq!(
-                    e["lines"],
+                    counts["lines"],
                     o["paths"].as_array().unwrap().len(),
                     "{id}: a line per path"
                 );
@@ -252,7 +268,22 @@ fn check_replay(report: &Value, out: &Path, scene: &Path) {
                 // Mode k in jam's colour of mode k (for the object's agent of its pair), a
                 // constant-velocity path in jam's fallback grey.
                 let source = e["metadata"]["paths"].as_str().unwrap();
+                let confidences: Vec<f64> = o["paths"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|p| p["confidence"].as_f64().unwrap())
+                    .collect();
+                let best = confidences.iter().copied().fold(0.0, f64::max);
                 for (k, colour) in e["line_colors"].as_array().unwrap().iter().enumerate() {
+                    // Opacity by confidence against the most confident, 0.25 to 1 (a
+                    // constant-velocity path's confidence is 1: opaque).
+                    let alpha = 0.25 + 0.75 * confidences[k] / best;
+                    let found = colour[3].as_f64().unwrap();
+                    assert!(
+                        (found - alpha).abs() < 1e-6,
+                        "{id} path {k}: opacity {found}"
+                    );
                     let rgb = if let Some(agent) = source
                         .strip_prefix("network: ")
                         .and_then(|s| s.rsplit_once("agent "))
@@ -279,7 +310,11 @@ fn check_replay(report: &Value, out: &Path, scene: &Path) {
             .as_array()
             .unwrap()
             .iter()
-            .map(|d| d.as_str().unwrap().to_string())
+            .map(|d| {
+                assert_eq!(d[0], 0, "MATCHING_ID");
+                assert_eq!(d[2], t["stamp"]);
+                d[1].as_str().unwrap().to_string()
+            })
             .collect();
         let gone: BTreeSet<String> = previous.difference(&objects).cloned().collect();
         assert_eq!(deletions, gone, "deletions at {log_time}");
@@ -304,23 +339,23 @@ fn bags_by_rosbags_and_mcap_replay_and_read_back() {
         let dir = tempfile::tempdir().unwrap();
         let report = make_bag(dir.path(), writer, extra);
         let input = PathBuf::from(report["mcap"].as_str().unwrap());
-        let (out, scene, html) = (
-            dir.path().join("out.mcap"),
-            dir.path().join("scene.mcap"),
-            dir.path().join("replay.html"),
-        );
-        let log = replay(
-            &input,
-            &out,
-            &[
-                "--scene",
-                scene.to_str().unwrap(),
-                "--html",
-                html.to_str().unwrap(),
-            ],
-        );
+        let (out, html) = (dir.path().join("out.mcap"), dir.path().join("replay.html"));
+        let listing = || -> BTreeSet<String> {
+            std::fs::read_dir(dir.path())
+                .unwrap()
+                .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect()
+        };
+        let before = listing();
+        let log = replay(&input, &out, &["--html", html.to_str().unwrap()]);
         assert!(log.contains("100 cycles"), "{writer}: {log}");
-        check_replay(&report, &out, &scene);
+        let written: Vec<String> = listing().difference(&before).cloned().collect();
+        assert_eq!(
+            written,
+            ["out.mcap", "replay.html"],
+            "{writer}: one bag, one viewer"
+        );
+        check_replay(&report, &out);
         let page = std::fs::read_to_string(&html).unwrap();
         assert!(page.contains("<html"), "{writer}: the viewer");
     }
@@ -336,18 +371,15 @@ fn the_same_bag_gives_the_same_bytes() {
     let report = make_bag(dir.path(), "rosbags", &[]);
     let input = PathBuf::from(report["mcap"].as_str().unwrap());
     let run = |n: usize| {
-        let files = ["out", "scene", "html"].map(|f| dir.path().join(format!("{f}{n}")));
-        let (scene, html) = (files[1].to_str().unwrap(), files[2].to_str().unwrap());
-        replay(
-            &input,
-            &files[0],
-            &["--scene", scene, "--html", &format!("{html}.html")],
+        let (out, html) = (
+            dir.path().join(format!("out{n}.mcap")),
+            dir.path().join(format!("html{n}.html")),
         );
-        let html = PathBuf::from(format!("{html}.html"));
-        [&files[0], &files[1], &html].map(|f| std::fs::read(f).unwrap())
+        replay(&input, &out, &["--html", html.to_str().unwrap()]);
+        [&out, &html].map(|f| std::fs::read(f).unwrap())
     };
     let (first, second) = (run(1), run(2));
-    for (what, (a, b)) in ["bag", "scene", "viewer"]
+    for (what, (a, b)) in ["bag (its scene included)", "viewer"]
         .iter()
         .zip(first.iter().zip(&second))
     {
@@ -369,25 +401,23 @@ fn a_bag_out_of_log_time_order_gives_the_same_answers() {
         std::fs::create_dir(&sub).unwrap();
         let report = make_bag(&sub, "mcap-none", extra);
         let input = PathBuf::from(report["mcap"].as_str().unwrap());
-        let (out, scene) = (sub.join("out.mcap"), sub.join("scene.mcap"));
-        replay(&input, &out, &["--scene", scene.to_str().unwrap()]);
-        let by_time = |path: &Path| {
-            let r = read_bag(path, true);
-            let mut m: BTreeMap<String, Vec<Value>> = BTreeMap::new();
-            for c in r["mcap"]["channels"].as_object().unwrap().values() {
-                let mut messages = c["messages"].as_array().unwrap().clone();
-                messages.sort_by_key(|m| u64_of(&m[0]));
-                m.insert(c["topic"].as_str().unwrap().into(), messages);
-            }
-            m
-        };
-        (by_time(&out), by_time(&scene))
+        let out = sub.join("out.mcap");
+        replay(&input, &out, &[]);
+        let r = read_bag(&out, true);
+        let mut m: BTreeMap<String, Vec<Value>> = BTreeMap::new();
+        for c in r["mcap"]["channels"].as_object().unwrap().values() {
+            let mut messages = c["messages"].as_array().unwrap().clone();
+            messages.sort_by_key(|m| u64_of(&m[0]));
+            m.insert(c["topic"].as_str().unwrap().into(), messages);
+        }
+        m
     };
-    let (sorted, sorted_scene) = answers("sorted", &[]);
-    let (shuffled, shuffled_scene) = answers("shuffled", &["--shuffle"]);
+    let sorted = answers("sorted", &[]);
+    let shuffled = answers("shuffled", &["--shuffle"]);
     assert_eq!(sorted[OUTPUT].len(), 100);
+    assert_eq!(sorted[SCENE].len(), 100);
     assert_eq!(sorted[OUTPUT], shuffled[OUTPUT], "the predictions");
-    assert_eq!(sorted_scene, shuffled_scene, "the scene");
+    assert_eq!(sorted[SCENE], shuffled[SCENE], "the scene");
 }
 
 // ---- Hostile bags (no oracle: bags made here, broken here).
@@ -712,18 +742,15 @@ fn jam_ros_bag_reports_a_broken_bag_and_leaves_no_output() {
     let (bytes, _) = bag_bytes(30, false, |_, d| d);
     for (name, cut) in [("half", bytes.len() / 2), ("footer", bytes.len() - 3)] {
         let input = write_file(dir.path(), &format!("{name}.mcap"), &bytes[..cut]);
-        let (out, scene) = (dir.path().join("out.mcap"), dir.path().join("scene.mcap"));
-        let o = jam_ros_bag(&input, &out, &["--scene", scene.to_str().unwrap()]);
+        let out = dir.path().join("out.mcap");
+        let o = jam_ros_bag(&input, &out, &[]);
         assert_eq!(o.status.code(), Some(1), "{name}: {}", stderr(&o));
         let log = stderr(&o);
         assert!(
             log.starts_with("error: ") && log.contains(&*input.to_string_lossy()),
             "{log}"
         );
-        assert!(
-            !out.exists() && !scene.exists(),
-            "{name}: output left behind"
-        );
+        assert!(!out.exists(), "{name}: output left behind");
     }
 }
 
@@ -779,6 +806,39 @@ fn messages_that_do_not_decode_are_warnings_naming_them() {
         .collect();
     assert_eq!(answered, expected);
     assert_eq!(copied, 20);
+}
+
+#[test]
+fn a_replayed_bag_replayed_again_has_one_prediction_and_one_scene_per_input() {
+    // The first output holds predictions and a scene; replaying it replaces both (they are
+    // left out and written anew), so the second output has one of each per input again.
+    let (bytes, log_times) = bag_bytes(10, false, |_, d| d);
+    let dir = tempfile::tempdir().unwrap();
+    let input = write_file(dir.path(), "in.mcap", &bytes);
+    let (first, second) = (
+        dir.path().join("first.mcap"),
+        dir.path().join("second.mcap"),
+    );
+    replay(&input, &first, &[]);
+    let log = replay(&first, &second, &[]);
+    assert!(log.contains("20 replaced"), "{log}");
+    let mut times: BTreeMap<String, Vec<u64>> = BTreeMap::new();
+    let mut channels = BTreeSet::new();
+    for record in BagReader::open(&second).unwrap() {
+        if let BagRecord::Message(m) = record.unwrap() {
+            channels.insert((m.channel.topic.clone(), m.channel.id));
+            if m.channel.topic == SCENE {
+                SceneUpdate::from_cdr(&m.data).unwrap();
+            }
+            times
+                .entry(m.channel.topic.clone())
+                .or_default()
+                .push(m.log_time);
+        }
+    }
+    assert_eq!(times[OUTPUT], log_times);
+    assert_eq!(times[SCENE], log_times);
+    assert_eq!(channels.len(), 4, "{channels:?}");
 }
 
 #[test]

@@ -1,5 +1,5 @@
-//! `jam-ros bag`: a rosbag2 MCAP file replayed through the prediction stage, written back with
-//! its predictions and a Foxglove scene (and, on request, jam's HTML viewer).
+//! `jam-ros bag`: a rosbag2 MCAP file replayed through the prediction stage, written back as
+//! one bag with its predictions and a Foxglove scene (and, on request, jam's HTML viewer).
 
 use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam::render::motion::{self, AnimationOptions};
@@ -30,13 +30,11 @@ pub struct Args {
     /// The map's origin LAT,LON for nodes without local_x/local_y.
     #[arg(long, value_parser = parse_origin)]
     pub origin: Option<GeoOrigin>,
-    /// The output bag (MCAP): every input message, and the predictions.
+    /// The output bag (MCAP): every input message, the predictions, and the Foxglove scene
+    /// (lanes, boxes, predicted paths as foxglove_msgs/msg/SceneUpdate) that Foxglove's 3D
+    /// panel shows as it is.
     #[arg(long)]
     pub out: PathBuf,
-    /// Also write the Foxglove scene (lanes, boxes, predicted paths) to this MCAP file; open
-    /// it in Foxglove together with the output bag.
-    #[arg(long)]
-    pub scene: Option<PathBuf>,
     /// Also write jam's HTML replay viewer of the cycles here.
     #[arg(long)]
     pub html: Option<PathBuf>,
@@ -55,7 +53,7 @@ pub struct Args {
     /// The predictions' topic in the output.
     #[arg(long, default_value = bag::OUTPUT_TOPIC)]
     pub output_topic: String,
-    /// The Foxglove scene's topic in the scene file.
+    /// The Foxglove scene's topic in the output.
     #[arg(long, default_value = bag::SCENE_TOPIC)]
     pub scene_topic: String,
 }
@@ -105,31 +103,22 @@ pub fn run(args: Args) -> Result<()> {
         scene_topic: args.scene_topic,
         timeline: args.html.is_some().then_some(title),
     };
-    let summary = bag::replay(
-        &args.input,
-        &args.out,
-        args.scene.as_deref(),
-        &mut node,
-        &l2.map,
-        &options,
-    )?;
+    let summary = bag::replay(&args.input, &args.out, &mut node, &l2.map, &options)?;
     print_warnings("replay", &summary.warnings, summary.warning_count);
     eprintln!(
-        "{} messages read: {} copied, {} replaced (on {}), {} metadata records and \
+        "{} messages read: {} copied, {} replaced (on {} and {}), {} metadata records and \
          attachments left out; {} odometry messages, {} that did not decode",
         summary.messages,
         summary.copied,
         summary.replaced,
         options.output_topic,
+        options.scene_topic,
         summary.records_left_out,
         summary.odometry,
         summary.undecodable
     );
     eprintln!("{}", summary.stats.summary());
     eprintln!("{}", args.out.display());
-    if let Some(scene) = &args.scene {
-        eprintln!("{}", scene.display());
-    }
     if let (Some(path), Some(timeline)) = (&args.html, &summary.timeline) {
         motion::save(timeline, &AnimationOptions::default(), path)?;
         eprintln!("{}", path.display());
