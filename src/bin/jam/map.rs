@@ -4,6 +4,7 @@
 
 use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam::map::sumo::SumoMap;
+use jam::scene::HdMap;
 use jam::scene::input::{lane_type, road_line_type};
 use jam::{Error, Result};
 use std::collections::BTreeMap;
@@ -176,14 +177,23 @@ fn count(items: &mut dyn Iterator<Item = &'static str>) -> String {
         .join(", ")
 }
 
-/// The summary `jam map` prints for a SUMO network.
-pub fn sumo_summary(m: &SumoMap) -> String {
-    let map = &m.map;
+/// What a converted map holds besides its [`HdMap`], for [`map_summary`].
+struct MapExtras<'a> {
+    /// What the lanes line says after the lane types.
+    lanes: String,
+    traffic_lights: usize,
+    controlled_lanes: usize,
+    warnings: usize,
+    skipped: &'a BTreeMap<String, usize>,
+}
+
+/// Counts by kind and type, and what was skipped and why.
+fn map_summary(map: &HdMap, extras: MapExtras<'_>) -> String {
     let mut out = format!(
-        "lanes: {} ({}; {} of them through junctions)\n",
+        "lanes: {} ({}; {})\n",
         map.lanes.len(),
         count(&mut map.lanes.iter().map(|l| lane_type_name(l.lane_type))),
-        map.lanes.iter().filter(|l| l.interpolating).count()
+        extras.lanes
     );
     out += &format!(
         "road lines: {} ({})\n",
@@ -195,68 +205,53 @@ pub fn sumo_summary(m: &SumoMap) -> String {
     out += &format!("stop signs: {}\n", map.stop_signs.len());
     out += &format!(
         "traffic lights: {} (controlling {} lanes)\n",
-        m.traffic_lights.len(),
-        m.traffic_lights
-            .iter()
-            .map(|t| t.links.len())
-            .sum::<usize>()
+        extras.traffic_lights, extras.controlled_lanes
     );
-    out += &format!("warnings: {}\n", m.warnings.len());
-    if !m.skipped.is_empty() {
+    out += &format!("warnings: {}\n", extras.warnings);
+    if !extras.skipped.is_empty() {
         out += "skipped:\n";
-        for (reason, n) in &m.skipped {
+        for (reason, n) in extras.skipped {
             out += &format!("  {n} {reason}\n");
         }
     }
     out
 }
 
-/// The summary `jam map` prints: counts by kind and type, and what was skipped and why.
+/// The summary `jam map` prints for a SUMO network.
+pub fn sumo_summary(m: &SumoMap) -> String {
+    let lanes = &m.map.lanes;
+    map_summary(
+        &m.map,
+        MapExtras {
+            lanes: format!(
+                "{} of them through junctions",
+                lanes.iter().filter(|l| l.interpolating).count()
+            ),
+            traffic_lights: m.traffic_lights.len(),
+            controlled_lanes: m.traffic_lights.iter().map(|t| t.links.len()).sum(),
+            warnings: m.warnings.len(),
+            skipped: &m.skipped,
+        },
+    )
+}
+
+/// The summary `jam map` prints for a Lanelet2 map.
 pub fn summary(m: &Lanelet2Map) -> String {
-    let mut out = String::new();
-    let count = |items: &mut dyn Iterator<Item = &'static str>| {
-        let mut c: BTreeMap<&str, usize> = BTreeMap::new();
-        for i in items {
-            *c.entry(i).or_default() += 1;
-        }
-        c.iter()
-            .map(|(k, v)| format!("{v} {k}"))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    let map = &m.map;
-    let reversed = map.lanes.iter().filter(|l| l.id < 0).count();
-    out += &format!(
-        "lanes: {} ({}; {} of them the reverse direction of a two-way lanelet, {} interpolating)\n",
-        map.lanes.len(),
-        count(&mut map.lanes.iter().map(|l| lane_type_name(l.lane_type))),
-        reversed,
-        map.lanes.iter().filter(|l| l.interpolating).count()
-    );
-    out += &format!(
-        "road lines: {} ({})\n",
-        map.road_lines.len(),
-        count(&mut map.road_lines.iter().map(|l| line_type_name(l.line_type)))
-    );
-    out += &format!("road edges: {}\n", map.road_edges.len());
-    out += &format!("crosswalks: {}\n", map.crosswalks.len());
-    out += &format!("stop signs: {}\n", map.stop_signs.len());
-    out += &format!(
-        "traffic lights: {} (controlling {} lanes)\n",
-        m.traffic_lights.len(),
-        m.traffic_lights
-            .iter()
-            .map(|t| t.lanes.len())
-            .sum::<usize>()
-    );
-    out += &format!("warnings: {}\n", m.warnings.len());
-    if !m.skipped.is_empty() {
-        out += "skipped:\n";
-        for (reason, n) in &m.skipped {
-            out += &format!("  {n} {reason}\n");
-        }
-    }
-    out
+    let lanes = &m.map.lanes;
+    map_summary(
+        &m.map,
+        MapExtras {
+            lanes: format!(
+                "{} of them the reverse direction of a two-way lanelet, {} interpolating",
+                lanes.iter().filter(|l| l.id < 0).count(),
+                lanes.iter().filter(|l| l.interpolating).count()
+            ),
+            traffic_lights: m.traffic_lights.len(),
+            controlled_lanes: m.traffic_lights.iter().map(|t| t.lanes.len()).sum(),
+            warnings: m.warnings.len(),
+            skipped: &m.skipped,
+        },
+    )
 }
 
 /// Runs `jam map`.
