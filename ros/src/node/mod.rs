@@ -8,16 +8,16 @@
 //!
 //! 1. **Stamp.** The header stamp is the frame's time. A stamp not after the previous one
 //!    (a restarted bag or simulation) is a warning and restarts the history from this frame.
-//!    Stamps off the 10 Hz grid re-anchor it ([`grid`]): on-grid input goes to the
+//!    Stamps off the 10 Hz grid re-anchor it: on-grid input goes to the
 //!    [`Session`] unchanged, so it gives exactly the session's predictions.
-//! 2. **Objects** ([`convert`]): every tracked object becomes a session object by ROS
+//! 2. **Objects**: every tracked object becomes a session object by ROS
 //!    conventions, its UUID a track id stable for as long as it is tracked (ids from 1 on;
 //!    the ego is [`EGO_ID`]). An object with a non-finite pose or twist, a zero quaternion, a
 //!    negative or non-finite box, or a UUID already seen in this message is a warning and
 //!    stays out of the session; it is still answered (constant velocity where its pose and
 //!    twist allow, standing still where only its position does, no path otherwise). Past
 //!    [`jam::limits::MAX_FRAME_OBJECTS`] objects, the rest stay out of the session (warned).
-//! 3. **Ego** ([`ego`]): the ego's odometry at the stamp (exact, interpolated, or up to
+//! 3. **Ego**: the ego's odometry at the stamp (exact, interpolated, or up to
 //!    0.2 s extrapolated) joins the frame as [`EGO_ID`], a vehicle with
 //!    [`NodeOptions::ego_box`].
 //! 4. **Pairs.** With an ego: the session's `predict_around(ego, k)` (the ego's k most
@@ -27,7 +27,7 @@
 //!    the k closest pairs. Either way only vehicles, pedestrians and cyclists are paired (the
 //!    model predicts no other type); the others get constant velocity.
 //! 5. **Answer**: every tracked object, in the input's order, with the input's stamp and
-//!    frame `map` ([`paths`]). An object the network predicted gets one path per joint mode
+//!    frame `map`. An object the network predicted gets one path per joint mode
 //!    (up to six, most probable first, confidence = the mode's probability); every other
 //!    object, and every fallback, one constant-velocity path with confidence 1. Kinematics,
 //!    shape, classification and existence probability are the input's.
