@@ -66,12 +66,7 @@ use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
-/// Autoware's tracker output, the node's input.
-pub const TRACKED_TOPIC: &str = "/perception/object_recognition/tracking/objects";
-/// The ego's state.
-pub const ODOMETRY_TOPIC: &str = "/localization/kinematic_state";
-/// The prediction stage's output.
-pub const OUTPUT_TOPIC: &str = "/perception/object_recognition/objects";
+pub use crate::node::{ODOMETRY_TOPIC, OUTPUT_TOPIC, TRACKED_TOPIC};
 
 /// How often the loops look at the stop flag while idle.
 const IDLE_TICK: Duration = Duration::from_millis(100);

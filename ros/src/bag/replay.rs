@@ -15,12 +15,7 @@ use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
 use std::sync::Arc;
 
-/// Autoware's topic of the tracker's output (the node's input).
-pub const TRACKED_TOPIC: &str = "/perception/object_recognition/tracking/objects";
-/// Autoware's topic of the ego's odometry.
-pub const ODOMETRY_TOPIC: &str = "/localization/kinematic_state";
-/// Autoware's topic of the prediction stage's output.
-pub const OUTPUT_TOPIC: &str = "/perception/object_recognition/objects";
+pub use crate::node::{ODOMETRY_TOPIC, OUTPUT_TOPIC, TRACKED_TOPIC};
 
 /// Most warnings a [`ReplaySummary`] keeps (all are counted).
 pub const MAX_KEPT_WARNINGS: usize = 1000;

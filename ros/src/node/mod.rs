@@ -64,6 +64,15 @@ use std::time::{Duration, Instant};
 /// The ego's track id in the session (tracked objects get ids from 1 on).
 pub const EGO_ID: i64 = 0;
 
+/// Autoware's topic of the tracker's output, the node's input
+/// (`autoware_perception_msgs/msg/TrackedObjects`).
+pub const TRACKED_TOPIC: &str = "/perception/object_recognition/tracking/objects";
+/// Autoware's topic of the ego's state (`nav_msgs/msg/Odometry`).
+pub const ODOMETRY_TOPIC: &str = "/localization/kinematic_state";
+/// Autoware's topic of the prediction stage's output
+/// (`autoware_perception_msgs/msg/PredictedObjects`).
+pub const OUTPUT_TOPIC: &str = "/perception/object_recognition/objects";
+
 /// The name of the node's session (in scene names and errors).
 pub const SESSION_NAME: &str = "jam-ros";
 

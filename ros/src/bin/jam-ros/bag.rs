@@ -1,20 +1,11 @@
 //! `jam-ros bag`: a rosbag2 MCAP file replayed through the prediction stage, written back as
 //! one bag with its predictions and a Foxglove scene (and, on request, jam's HTML viewer).
 
-use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
+use crate::stage::{self, StageArgs};
+use jam::Result;
 use jam::render::motion::{self, AnimationOptions};
-use jam::session::Session;
-use jam::{Predictor, Result};
 use jam_ros::bag::{self, ReplayOptions};
-use jam_ros::node::{Node, NodeOptions};
 use std::path::PathBuf;
-use std::sync::Arc;
-
-/// The shipped weights, relative to the workspace root (as `jam`'s default).
-const DEFAULT_WEIGHTS: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../weights/jam_paper_f16.safetensors"
-);
 
 /// Warnings printed in full; the rest are counted.
 const PRINTED_WARNINGS: usize = 20;
@@ -24,12 +15,9 @@ const PRINTED_WARNINGS: usize = 20;
 pub struct Args {
     /// The rosbag2 MCAP file to replay.
     pub input: PathBuf,
-    /// The Lanelet2 map (OSM XML) the bag was recorded on.
-    #[arg(long)]
-    pub lanelet2: PathBuf,
-    /// The map's origin LAT,LON for nodes without local_x/local_y.
-    #[arg(long, value_parser = parse_origin)]
-    pub origin: Option<GeoOrigin>,
+    /// The map the bag was recorded on, the weights, the partners.
+    #[command(flatten)]
+    pub stage: StageArgs,
     /// The output bag (MCAP): every input message, the predictions, and the Foxglove scene
     /// (lanes, boxes, predicted paths as foxglove_msgs/msg/SceneUpdate) that Foxglove's 3D
     /// panel shows as it is.
@@ -38,12 +26,6 @@ pub struct Args {
     /// Also write jam's HTML replay viewer of the cycles here.
     #[arg(long)]
     pub html: Option<PathBuf>,
-    /// Weights (safetensors or reference .pth); default: the shipped weights.
-    #[arg(long, default_value = DEFAULT_WEIGHTS)]
-    pub weights: PathBuf,
-    /// The ego's partners predicted jointly with it.
-    #[arg(long, default_value_t = NodeOptions::default().k)]
-    pub k: usize,
     /// The tracked objects' topic.
     #[arg(long, default_value = bag::TRACKED_TOPIC)]
     pub tracked_topic: String,
@@ -56,10 +38,6 @@ pub struct Args {
     /// The Foxglove scene's topic in the output.
     #[arg(long, default_value = bag::SCENE_TOPIC)]
     pub scene_topic: String,
-}
-
-fn parse_origin(text: &str) -> std::result::Result<GeoOrigin, String> {
-    GeoOrigin::parse(text).map_err(|e| e.to_string())
 }
 
 fn print_warnings(what: &str, warnings: &[String], total: u64) {
@@ -76,21 +54,8 @@ fn print_warnings(what: &str, warnings: &[String], total: u64) {
 
 /// Runs `jam-ros bag`.
 pub fn run(args: Args) -> Result<()> {
-    let l2 = Lanelet2Map::read(&args.lanelet2, args.origin)?;
-    print_warnings("map", &l2.warnings, l2.warnings.len() as u64);
-    let name = args
-        .lanelet2
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "map".into());
-    let index = Session::index_map(&l2.map, &name)?;
-    let predictor = Arc::new(Predictor::load(&args.weights, &candle_core::Device::Cpu)?);
-    let node_options = NodeOptions {
-        k: args.k,
-        deadline: None,
-        ..NodeOptions::default()
-    };
-    let mut node = Node::new(predictor, Arc::new(index), node_options)?;
+    // No deadline: a replay predicts every pair.
+    let (l2, mut node) = stage::node(&args.stage, None)?;
     let title = args
         .input
         .file_name()

@@ -3,6 +3,7 @@
 
 mod bag;
 mod node;
+mod stage;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

@@ -1,20 +1,11 @@
 //! `jam-ros node`: the prediction stage live on DDS.
 
-use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
-use jam::session::Session;
+use crate::stage::{self, StageArgs};
 use jam::{Error, Result};
 use jam_ros::dds::{self, DdsNode, DdsOptions};
-use jam_ros::node::{Node, NodeOptions};
-use std::path::PathBuf;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 use std::time::Duration;
-
-/// The weights used when `--weights` is not given.
-pub const DEFAULT_WEIGHTS: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../weights/jam_paper_f16.safetensors"
-);
 
 /// The highest DDS domain whose RTPS ports fit in 16 bits (ROS 2's limit too).
 const MAX_DOMAIN: u16 = 232;
@@ -22,16 +13,9 @@ const MAX_DOMAIN: u16 = 232;
 /// Arguments of `jam-ros node`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// The Lanelet2 map (.osm) the node predicts on (Autoware's `lanelet2_map.osm`).
-    #[arg(long)]
-    pub lanelet2: PathBuf,
-    /// The map's origin LAT,LON for nodes without local_x/local_y (Lanelet2's
-    /// `UtmProjector(Origin(lat, lon))`).
-    #[arg(long, value_parser = parse_origin)]
-    pub origin: Option<GeoOrigin>,
-    /// Weights (safetensors or reference .pth); default: the shipped test weights.
-    #[arg(long, default_value = DEFAULT_WEIGHTS)]
-    pub weights: PathBuf,
+    /// The map, the weights, the partners.
+    #[command(flatten)]
+    pub stage: StageArgs,
     /// The DDS domain (0..=232); default: $ROS_DOMAIN_ID, else 0.
     #[arg(long)]
     pub domain: Option<u16>,
@@ -39,9 +23,6 @@ pub struct Args {
     /// only, discovery of same-host peers by unicast to 127.0.0.1.
     #[arg(long)]
     pub localhost: bool,
-    /// Partners predicted jointly with the ego per cycle.
-    #[arg(long, default_value_t = NodeOptions::default().k)]
-    pub k: usize,
     /// The network's time budget per cycle (ms); pairs that would not fit fall back to
     /// constant velocity.
     #[arg(long, default_value_t = 80)]
@@ -62,11 +43,6 @@ pub struct Args {
     /// Exit after this many answered cycles (for tests).
     #[arg(long)]
     pub max_cycles: Option<usize>,
-}
-
-/// `--origin LAT,LON`.
-fn parse_origin(text: &str) -> std::result::Result<GeoOrigin, String> {
-    GeoOrigin::parse(text).map_err(|e| e.to_string())
 }
 
 /// The domain: `--domain`, else `$ROS_DOMAIN_ID`, else 0; at most [`MAX_DOMAIN`].
@@ -118,26 +94,8 @@ pub fn run(args: Args) -> Result<()> {
         }
     }
 
-    let l2 = Lanelet2Map::read(&args.lanelet2, args.origin)?;
-    for w in &l2.warnings {
-        eprintln!("warning: {}: {w}", args.lanelet2.display());
-    }
-    let name = args
-        .lanelet2
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "map".into());
-    let map = Arc::new(Session::index_map(&l2.map, &name)?);
-    let predictor = Arc::new(jam::Predictor::load(
-        args.weights.as_path(),
-        &candle_core::Device::Cpu,
-    )?);
-    let node_options = NodeOptions {
-        k: args.k,
-        deadline: Some(Duration::from_millis(args.deadline_ms)),
-        ..NodeOptions::default()
-    };
-    let mut node = Node::new(predictor, map, node_options)?;
+    let deadline = Duration::from_millis(args.deadline_ms);
+    let (_, mut node) = stage::node(&args.stage, Some(deadline))?;
     // One synthetic pair through the network: the first cycle's deadline has a cost estimate,
     // and the first forward pass's allocations are paid before any input.
     let took = node.warm_up()?;
