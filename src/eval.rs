@@ -712,8 +712,14 @@ mod tests {
             ],
             map_features: vec![lane],
             tracks_to_predict: vec![
-                proto::RequiredPrediction { track_index: 0 },
-                proto::RequiredPrediction { track_index: 1 },
+                proto::RequiredPrediction {
+                    track_index: 0,
+                    ..Default::default()
+                },
+                proto::RequiredPrediction {
+                    track_index: 1,
+                    ..Default::default()
+                },
             ],
             objects_of_interest: vec![7, 8],
             ..Default::default()

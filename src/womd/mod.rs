@@ -8,10 +8,13 @@
 //! }
 //! # Ok::<(), jam::Error>(())
 //! ```
+//!
+//! [`write`] goes the other way: [`ScenarioInput`]s → `Scenario` protos and TFRecord files.
 
 pub mod proto;
 pub mod tfrecord;
 mod wire;
+pub mod write;
 
 use crate::error::{Error, Result};
 use crate::scene::input::{

@@ -1,10 +1,14 @@
 //! The subset of Waymo's `waymo.open_dataset.Scenario` proto (`scenario.proto`, `map.proto`)
 //! that the scene builder reads, as hand-written `prost` messages.
 //!
-//! Field tags follow the upstream `.proto` files; fields we do not need (timestamps, the SDC
-//! index, lidar and camera data, speed bumps, driveways) are left out and skipped as unknown
-//! fields when decoding. Enums are kept as their raw `i32` values, which is what the reference
-//! preprocessing writes into its arrays.
+//! Field tags follow the upstream `.proto` files; fields we do not need (lidar and camera
+//! data, speed bumps, driveways, a lane neighbour's boundaries) are left out and skipped as
+//! unknown fields when decoding. Enums are kept as their raw `i32` values, which is what the
+//! reference preprocessing writes into its arrays.
+//!
+//! The upstream files are `proto2`: repeated scalars are unpacked there unless marked
+//! `packed`, and these messages encode them the same way (`packed = "false"`), so that what
+//! [`super::write`] writes is what Waymo's own tools write. Decoding accepts both forms.
 
 /// One track's state at one step (`ObjectState`).
 #[derive(Clone, PartialEq, prost::Message)]
@@ -69,6 +73,9 @@ pub struct RequiredPrediction {
     /// Index into `Scenario.tracks`.
     #[prost(int32, tag = "1")]
     pub track_index: i32,
+    /// `RequiredPrediction.DifficultyLevel`: 0 none, 1 level 1, 2 level 2.
+    #[prost(int32, tag = "2")]
+    pub difficulty: i32,
 }
 
 /// One WOMD scenario (`Scenario`).
@@ -77,6 +84,9 @@ pub struct Scenario {
     /// Unique scenario id.
     #[prost(string, tag = "5")]
     pub scenario_id: String,
+    /// Time of each step (s), one entry per step.
+    #[prost(double, repeated, packed = "false", tag = "1")]
+    pub timestamps_seconds: Vec<f64>,
     /// Index of the current step in every track's states.
     #[prost(int32, tag = "10")]
     pub current_time_index: i32,
@@ -89,8 +99,11 @@ pub struct Scenario {
     /// The static map.
     #[prost(message, repeated, tag = "8")]
     pub map_features: Vec<MapFeature>,
+    /// Index into `tracks` of the autonomous vehicle that recorded the scenario.
+    #[prost(int32, tag = "6")]
+    pub sdc_track_index: i32,
     /// Track ids (not indices) of interacting objects.
-    #[prost(int32, repeated, tag = "4")]
+    #[prost(int32, repeated, packed = "false", tag = "4")]
     pub objects_of_interest: Vec<i32>,
     /// Tracks to predict.
     #[prost(message, repeated, tag = "11")]
@@ -254,7 +267,7 @@ pub struct RoadLine {
 #[derive(Clone, PartialEq, prost::Message)]
 pub struct StopSign {
     /// Ids of the lanes it controls.
-    #[prost(int64, repeated, tag = "1")]
+    #[prost(int64, repeated, packed = "false", tag = "1")]
     pub lane: Vec<i64>,
     /// Where the sign stands.
     #[prost(message, optional, tag = "2")]

@@ -171,3 +171,56 @@ fn jam_render_draws_the_pairs_of_a_sumo_scene() {
     assert!(!early.status.success());
     assert!(String::from_utf8_lossy(&early.stderr).contains("11 steps"));
 }
+
+#[test]
+fn jam_sumo_scenarios_writes_scenarios_that_jam_predict_reads() {
+    // The 15 s FCD with 5 s strides: windows from 0 s and 5 s (a third, from 10 s, would end
+    // after the last frame at 14.9 s); each has a pair valid at all 91 steps.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("jam.tfrecord");
+    let output = jam()
+        .arg("sumo-scenarios")
+        .arg("--sumo-net")
+        .arg(format!("{DATA}/jam.net.xml"))
+        .arg("--fcd")
+        .arg(format!("{DATA}/fcd.xml"))
+        .arg("--tls")
+        .arg(format!("{DATA}/tls.xml"))
+        .arg("--sumo-types")
+        .arg(format!("{DATA}/types.add.xml"))
+        .arg(format!("{DATA}/bikes.trips.xml"))
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stdout = String::from_utf8_lossy(&output.stdout);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    assert!(
+        stdout.contains("2 scenarios written, 0 windows skipped"),
+        "{stdout}"
+    );
+    let ids: Vec<String> = jam::womd::read_scenarios(&out)
+        .unwrap()
+        .map(|s| s.unwrap().scenario_id)
+        .collect();
+    assert_eq!(ids, ["jam_0", "jam_5000"]);
+    let json = dir.path().join("modes.json");
+    let output = jam()
+        .args(["predict", "--test-mode", "--scenario"])
+        .arg(&out)
+        .arg("--out")
+        .arg(&json)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    let modes: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let predictions = modes["predictions"].as_array().unwrap();
+    assert_eq!(predictions.len(), 2);
+    for (p, id) in predictions.iter().zip(&ids) {
+        assert_eq!(p["scenario_id"], id.as_str());
+        assert_eq!(p["modes"].as_array().unwrap().len(), 6);
+    }
+}

@@ -28,6 +28,7 @@ mod scenario_input_synthetic;
 mod submit_bytes;
 mod submit_rules;
 mod sumo;
+mod sumo_scenarios;
 mod womd_bad_input;
 mod womd_decode;
 mod womd_golden;

@@ -131,8 +131,12 @@ fn rich_scenario() -> proto::Scenario {
         ],
         objects_of_interest: vec![7, 8],
         tracks_to_predict: (0..3)
-            .map(|i| proto::RequiredPrediction { track_index: i })
+            .map(|i| proto::RequiredPrediction {
+                track_index: i,
+                ..Default::default()
+            })
             .collect(),
+        ..Default::default()
     }
 }
 

@@ -145,6 +145,7 @@ fn proto_tracks(input: &ScenarioInput) -> proto::Scenario {
             .iter()
             .map(|&i| proto::RequiredPrediction {
                 track_index: i as i32,
+                ..Default::default()
             })
             .collect(),
         ..Default::default()
@@ -156,7 +157,13 @@ fn proto_tracks(input: &ScenarioInput) -> proto::Scenario {
 #[test]
 fn a_hundred_thousand_tracks_to_predict_are_refused_before_decoding() {
     let mut scenario = proto_tracks(&base_scenario());
-    scenario.tracks_to_predict = vec![proto::RequiredPrediction { track_index: 0 }; 100_000];
+    scenario.tracks_to_predict = vec![
+        proto::RequiredPrediction {
+            track_index: 0,
+            ..Default::default()
+        };
+        100_000
+    ];
     let bytes = scenario.encode_to_vec();
     let e = quickly(2, || {
         err(jam::womd::decode_scenario(&bytes, "t.tfrecord: record 0"))

@@ -13,6 +13,7 @@ mod render;
 #[cfg(feature = "render")]
 mod replay;
 mod submit;
+mod sumo_scenarios;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -58,6 +59,9 @@ enum Command {
     /// Write a Waymo interaction-challenge submission (a tar.gz of MotionChallengeSubmission
     /// protos) for WOMD scenario files, or check one (--check).
     Submit(submit::Args),
+    /// Cut a SUMO simulation (network, floating-car data, signals) into WOMD Scenario
+    /// TFRecords: 9.1 s windows, each with its interacting pair to predict.
+    SumoScenarios(sumo_scenarios::Args),
 }
 
 fn main() -> ExitCode {
@@ -76,6 +80,7 @@ fn main() -> ExitCode {
         #[cfg(feature = "render")]
         Command::Replay(args) => replay::run(args),
         Command::Submit(args) => submit::run(args),
+        Command::SumoScenarios(args) => sumo_scenarios::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

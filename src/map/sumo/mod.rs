@@ -64,10 +64,16 @@
 //!
 //! See [`read_fcd_from`]: front bumper → box centre, SUMO's angle → heading, speed → velocity,
 //! classes from the vehicle types ([`VehicleTypes`]).
+//!
+//! # Scenarios
+//!
+//! [`scenarios`] cuts a simulation into WOMD-style 9.1 s scenarios with an interacting pair
+//! each, which [`crate::womd::write`] writes as `Scenario` TFRecords.
 
 mod convert;
 mod fcd;
 mod net;
+pub mod scenarios;
 mod signals;
 mod vclass;
 mod xml;

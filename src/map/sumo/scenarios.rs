@@ -1,0 +1,243 @@
+//! SUMO simulations cut into WOMD-style scenarios: windows of [`WINDOW_STEPS`] steps (9.1 s at
+//! 10 Hz, current step 10) of the floating-car data on the SUMO map, each with an interacting
+//! pair to predict, ready for [`crate::womd::write`].
+//!
+//! ```no_run
+//! use jam::map::sumo::{SumoMap, TlsStates, VehicleTypes, read_fcd};
+//! use jam::map::sumo::scenarios::{CutOptions, cut_scenarios};
+//! use jam::womd::write::ScenarioWriter;
+//! let net = SumoMap::read("jam.net.xml")?;
+//! let mut tracks = read_fcd("fcd.xml", &VehicleTypes::read(&["types.add.xml"])?)?;
+//! net.add_signals(&mut tracks.frames, &TlsStates::read("tls.xml")?);
+//! let cut = cut_scenarios(&net, &tracks.frames, "jam", &CutOptions::default())?;
+//! let mut out = ScenarioWriter::create("jam.tfrecord")?;
+//! for s in &cut.scenarios {
+//!     out.write(&s.input, &s.meta)?;
+//! }
+//! out.finish()?;
+//! # Ok::<(), jam::Error>(())
+//! ```
+//!
+//! # The rules
+//!
+//! - **Windows** start at the first frame's time and every `stride_s` after it (rounded to
+//!   whole milliseconds, at least one step), as long as the window's last step lies within
+//!   the frames. Step `k` of a window starting at `t0` is at `t0 + 0.1·k` s; the frame within
+//!   [`crate::session::GRID_TOLERANCE`] of it gives the step's states and signals (no frame:
+//!   every track invalid there, no signals).
+//! - **Map**: the whole SUMO network ([`SumoMap::map`]), unchanged in every scenario: a
+//!   simulation's network is what its agents drive on, and the scene builder looks up only
+//!   what lies near the pair.
+//! - **Tracks**: every object seen at some step of the window, in order of first appearance
+//!   (within a frame, file order), with one state per step (invalid and zero where absent).
+//! - **The interacting pair**: among the tracks the model predicts (vehicles, pedestrians,
+//!   cyclists: [`crate::session::predictable`]) that are valid at all 91 steps (full history
+//!   and the 80 future steps), the two with the smallest closest approach over the 8 s future
+//!   at their current (step 10) velocities ([`crate::session::closest_approach`]); ties go to
+//!   the smaller distance at step 10, then to the smaller (lower id, higher id). A window
+//!   with fewer than two such tracks is skipped ([`CutScenarios::skipped`]).
+//! - **Targets**: `tracks_to_predict` is the pair in track order, `objects_of_interest` their
+//!   ids; the SDC (`sdc_track_index`) is agent 0 of the pair as [`crate::scene::PairMode::Test`]
+//!   orders it (the second when the first is a vehicle, else the first).
+//! - **Proto-only fields** ([`ScenarioMeta`]): `timestamps_seconds` are the simulation times of
+//!   the steps; difficulties are 0 (none). The id is `<name>_<window start in ms>`.
+
+use super::SumoMap;
+use crate::error::{Error, Result};
+use crate::scene::input::{ScenarioInput, Track, TrackState, object_type};
+use crate::scene::{FUTURE, HISTORY, STEP_SECONDS};
+use crate::session::{Frame, GRID_TOLERANCE, closest_approach, predictable};
+use crate::womd::write::ScenarioMeta;
+use std::collections::HashMap;
+
+/// Steps of a scenario: 11 of history (current step 10) and 80 of future, WOMD's 91.
+pub const WINDOW_STEPS: usize = HISTORY + FUTURE;
+
+/// How [`cut_scenarios`] cuts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CutOptions {
+    /// Seconds between the starts of consecutive windows (at least one step, 0.1 s).
+    pub stride_s: f64,
+}
+
+impl Default for CutOptions {
+    /// A window every 5 s.
+    fn default() -> Self {
+        CutOptions { stride_s: 5.0 }
+    }
+}
+
+/// One cut scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SumoScenario {
+    /// The scenario.
+    pub input: ScenarioInput,
+    /// What its `Scenario` proto holds besides.
+    pub meta: ScenarioMeta,
+    /// Simulation time of its first step (ms).
+    pub start_ms: i64,
+}
+
+/// What [`cut_scenarios`] made.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct CutScenarios {
+    /// One per window with an interacting pair, in time order.
+    pub scenarios: Vec<SumoScenario>,
+    /// Windows without one (fewer than two predictable tracks valid at every step).
+    pub skipped: usize,
+}
+
+/// The start times (ms) of the windows of `frames` (sorted by time) with `options`.
+pub fn window_starts(frames: &[Frame], options: &CutOptions) -> Result<Vec<i64>> {
+    let stride = options.stride_s * 1000.0;
+    if !stride.is_finite() || stride.round() < STEP_SECONDS * 1000.0 || stride > 1e12 {
+        return Err(Error::Invalid(format!(
+            "stride {} s: must be a finite number of seconds, at least {STEP_SECONDS}",
+            options.stride_s
+        )));
+    }
+    let stride = stride.round() as i64;
+    let (Some(first), Some(last)) = (frames.first(), frames.last()) else {
+        return Ok(Vec::new());
+    };
+    let span_ms = ((WINDOW_STEPS - 1) as f64 * STEP_SECONDS * 1000.0).round() as i64;
+    let first_ms = (first.time * 1000.0).round() as i64;
+    let last_s = last.time + GRID_TOLERANCE;
+    let mut starts = Vec::new();
+    let mut start = first_ms;
+    while (start + span_ms) as f64 / 1000.0 <= last_s {
+        starts.push(start);
+        start += stride;
+    }
+    Ok(starts)
+}
+
+/// The frame within [`GRID_TOLERANCE`] of `t` (the nearer one), if any.
+fn frame_at(frames: &[Frame], t: f64) -> Option<&Frame> {
+    let i = frames.partition_point(|f| f.time < t);
+    [i.checked_sub(1), Some(i)]
+        .into_iter()
+        .flatten()
+        .filter_map(|j| frames.get(j))
+        .filter(|f| (f.time - t).abs() <= GRID_TOLERANCE)
+        .min_by(|a, b| (a.time - t).abs().total_cmp(&(b.time - t).abs()))
+}
+
+/// A candidate pair's rank: closest approach, distance now, lower id, higher id.
+type PairKey = (f64, f64, i64, i64);
+
+/// The interacting pair of `input` by the rule of the module docs (track indices, in track
+/// order), over its current step and the [`FUTURE`] steps after it; `None` without one.
+pub fn interacting_pair(input: &ScenarioInput) -> Option<[usize; 2]> {
+    let current = input.current_time_index;
+    let end = current.checked_add(FUTURE)?;
+    let full: Vec<usize> = (0..input.tracks.len())
+        .filter(|&i| {
+            let t = &input.tracks[i];
+            predictable(t.object_type)
+                && t.states.len() > end
+                && t.states[..=end].iter().all(|s| s.valid)
+        })
+        .collect();
+    let horizon = FUTURE as f64 * STEP_SECONDS;
+    let mut best: Option<(PairKey, [usize; 2])> = None;
+    for (k, &a) in full.iter().enumerate() {
+        for &b in &full[k + 1..] {
+            let (sa, sb) = (
+                &input.tracks[a].states[current],
+                &input.tracks[b].states[current],
+            );
+            let (ia, ib) = (input.tracks[a].id, input.tracks[b].id);
+            let key = (
+                closest_approach(sa, sb, horizon),
+                (sb.x - sa.x).hypot(sb.y - sa.y),
+                ia.min(ib),
+                ia.max(ib),
+            );
+            let better = best.as_ref().is_none_or(|(bk, _)| {
+                key.0
+                    .total_cmp(&bk.0)
+                    .then(key.1.total_cmp(&bk.1))
+                    .then(key.2.cmp(&bk.2))
+                    .then(key.3.cmp(&bk.3))
+                    .is_lt()
+            });
+            if better {
+                best = Some((key, [a, b]));
+            }
+        }
+    }
+    best.map(|(_, pair)| pair)
+}
+
+/// The scenario of the window of `frames` starting at `start_ms` on `net`, named
+/// `<name>_<start_ms>`; `None` when it has no interacting pair.
+pub fn cut_window(
+    net: &SumoMap,
+    frames: &[Frame],
+    start_ms: i64,
+    name: &str,
+) -> Option<SumoScenario> {
+    let times: Vec<f64> = (0..WINDOW_STEPS)
+        .map(|k| (start_ms + 100 * k as i64) as f64 / 1000.0)
+        .collect();
+    let mut tracks: Vec<Track> = Vec::new();
+    let mut index: HashMap<i64, usize> = HashMap::new();
+    let mut signals = vec![Vec::new(); WINDOW_STEPS];
+    for (k, &t) in times.iter().enumerate() {
+        let Some(frame) = frame_at(frames, t) else {
+            continue;
+        };
+        signals[k] = frame.signals.clone();
+        for o in &frame.objects {
+            let i = *index.entry(o.id).or_insert_with(|| {
+                tracks.push(Track {
+                    id: o.id,
+                    object_type: o.object_type,
+                    states: vec![TrackState::default(); WINDOW_STEPS],
+                });
+                tracks.len() - 1
+            });
+            tracks[i].states[k] = o.state();
+        }
+    }
+    let mut input = net.map.clone().into_scenario(format!("{name}_{start_ms}"));
+    input.current_time_index = HISTORY - 1;
+    input.tracks = tracks;
+    input.traffic_signals = signals;
+    let [a, b] = interacting_pair(&input)?;
+    input.tracks_to_predict = vec![a, b];
+    input.objects_of_interest = vec![input.tracks[a].id, input.tracks[b].id];
+    let sdc = if input.tracks[a].object_type == object_type::VEHICLE {
+        b
+    } else {
+        a
+    };
+    Some(SumoScenario {
+        input,
+        meta: ScenarioMeta {
+            timestamps_seconds: times,
+            sdc_track_index: Some(sdc),
+            difficulty: Vec::new(),
+        },
+        start_ms,
+    })
+}
+
+/// Every window of `frames` (sorted by time, as [`super::read_fcd`] gives them, with their
+/// signals) on `net` as a scenario named `<name>_<start ms>`, by the rules of the module docs.
+pub fn cut_scenarios(
+    net: &SumoMap,
+    frames: &[Frame],
+    name: &str,
+    options: &CutOptions,
+) -> Result<CutScenarios> {
+    let mut out = CutScenarios::default();
+    for start in window_starts(frames, options)? {
+        match cut_window(net, frames, start, name) {
+            Some(s) => out.scenarios.push(s),
+            None => out.skipped += 1,
+        }
+    }
+    Ok(out)
+}
