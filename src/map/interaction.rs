@@ -341,25 +341,9 @@ pub fn full_history_pairs(scenario: &ScenarioInput) -> Vec<[usize; 2]> {
         .collect()
 }
 
-/// The rule of [`full_history_pairs`] on `agents` (key, position now), in their order: each
-/// with its nearest other (the first at equal distance), a pair already taken the other way
-/// round not repeated.
-pub fn nearest_pairs<K: Copy + PartialEq>(agents: &[(K, [f64; 2])]) -> Vec<(K, K)> {
-    let mut pairs: Vec<(K, K)> = Vec::new();
-    for &(a, pa) in agents {
-        let d = |p: [f64; 2]| (p[0] - pa[0]).hypot(p[1] - pa[1]);
-        let nearest = agents
-            .iter()
-            .filter(|b| b.0 != a)
-            .min_by(|b, c| d(b.1).total_cmp(&d(c.1)));
-        if let Some(&(b, _)) = nearest
-            && !pairs.contains(&(b, a))
-        {
-            pairs.push((a, b));
-        }
-    }
-    pairs
-}
+/// The rule of [`full_history_pairs`] on `agents` (key, position now); it lives with the
+/// session's other pair rules.
+pub use crate::session::nearest_pairs;
 
 #[cfg(test)]
 mod tests {

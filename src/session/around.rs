@@ -77,6 +77,27 @@ pub(crate) fn rank(
     ranked.into_iter().take(policy.k).map(|r| r.2).collect()
 }
 
+/// The pair rule of `jam predict --lanelet2` ([`crate::map::interaction::full_history_pairs`])
+/// on `agents` (key, position now), in their order: each
+/// with its nearest other (the first at equal distance), a pair already taken the other way
+/// round not repeated.
+pub fn nearest_pairs<K: Copy + PartialEq>(agents: &[(K, [f64; 2])]) -> Vec<(K, K)> {
+    let mut pairs: Vec<(K, K)> = Vec::new();
+    for &(a, pa) in agents {
+        let d = |p: [f64; 2]| (p[0] - pa[0]).hypot(p[1] - pa[1]);
+        let nearest = agents
+            .iter()
+            .filter(|b| b.0 != a)
+            .min_by(|b, c| d(b.1).total_cmp(&d(c.1)));
+        if let Some(&(b, _)) = nearest
+            && !pairs.contains(&(b, a))
+        {
+            pairs.push((a, b));
+        }
+    }
+    pairs
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

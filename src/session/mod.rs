@@ -73,7 +73,7 @@ mod frame;
 mod history;
 mod record;
 
-pub use around::{AroundPolicy, closest_approach, predictable};
+pub use around::{AroundPolicy, closest_approach, nearest_pairs, predictable};
 pub use fallback::{FallbackReason, constant_velocity};
 pub use frame::{Frame, Object};
 pub use history::{GRID_TOLERANCE, STEP};
@@ -653,6 +653,21 @@ impl Session {
             .into_iter()
             .map(|other| (ego, other))
             .collect())
+    }
+
+    /// The pairs of `jam replay --lanelet2` now: every agent of a predictable type
+    /// ([`predictable`]) observed at all 11 steps with its nearest such agent, in the
+    /// session's order ([`nearest_pairs`]).
+    pub fn full_history_pairs(&self) -> Vec<(i64, i64)> {
+        let full: Vec<(i64, [f64; 2])> = self
+            .agents()
+            .into_iter()
+            .filter(|(id, object_type, s)| {
+                s.valid && predictable(*object_type) && self.observed_steps(*id) == Some(HISTORY)
+            })
+            .map(|(id, _, s)| (id, [s.x, s.y]))
+            .collect();
+        nearest_pairs(&full)
     }
 
     /// Runs one synthetic pair through the network to measure the cost per pair (and warm

@@ -113,43 +113,15 @@ fn base_scenario() -> ScenarioInput {
 
 /// The proto of `input`'s tracks and tracks to predict (no map), for record-level tests.
 fn proto_tracks(input: &ScenarioInput) -> proto::Scenario {
-    proto::Scenario {
+    let tracks_only = ScenarioInput {
         scenario_id: input.scenario_id.clone(),
-        current_time_index: input.current_time_index as i32,
-        tracks: input
-            .tracks
-            .iter()
-            .map(|t| proto::Track {
-                id: t.id as i32,
-                object_type: t.object_type,
-                states: t
-                    .states
-                    .iter()
-                    .map(|s| proto::ObjectState {
-                        center_x: s.x,
-                        center_y: s.y,
-                        center_z: s.z,
-                        length: s.length,
-                        width: s.width,
-                        height: s.height,
-                        heading: s.heading,
-                        velocity_x: s.vx,
-                        velocity_y: s.vy,
-                        valid: s.valid,
-                    })
-                    .collect(),
-            })
-            .collect(),
-        tracks_to_predict: input
-            .tracks_to_predict
-            .iter()
-            .map(|&i| proto::RequiredPrediction {
-                track_index: i as i32,
-                ..Default::default()
-            })
-            .collect(),
-        ..Default::default()
-    }
+        current_time_index: input.current_time_index,
+        tracks: input.tracks.clone(),
+        tracks_to_predict: input.tracks_to_predict.clone(),
+        ..ScenarioInput::default()
+    };
+    jam::womd::write::scenario_proto(&tracks_only, &Default::default())
+        .expect("the test scenario encodes")
 }
 
 // ---- Limits on claimed sizes ----

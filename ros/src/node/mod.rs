@@ -465,23 +465,16 @@ impl Node {
     }
 }
 
-/// Without an ego: every agent of a predictable type (vehicle, pedestrian, cyclist) observed
-/// at all 11 steps with its nearest such agent (the rule of `jam replay --lanelet2`,
-/// [`jam::map::interaction::nearest_pairs`]), the `k` pairs whose agents are closest now
-/// (ties: the rule's order).
+/// Without an ego: the pairs of `jam replay --lanelet2`
+/// ([`Session::full_history_pairs`]), the `k` whose agents are closest now (ties: the rule's
+/// order).
 fn closest_full_history_pairs(session: &Session, k: usize) -> Vec<(i64, i64)> {
-    let full: Vec<(i64, [f64; 2])> = session
+    let at: HashMap<i64, [f64; 2]> = session
         .agents()
         .into_iter()
-        .filter(|(id, object_type, s)| {
-            s.valid
-                && jam::session::predictable(*object_type)
-                && session.observed_steps(*id) == Some(jam::scene::HISTORY)
-        })
         .map(|(id, _, s)| (id, [s.x, s.y]))
         .collect();
-    let at: HashMap<i64, [f64; 2]> = full.iter().copied().collect();
-    let mut pairs = jam::map::interaction::nearest_pairs(&full);
+    let mut pairs = session.full_history_pairs();
     let d = |(a, b): &(i64, i64)| {
         let (p, q) = (at[a], at[b]);
         (p[0] - q[0]).hypot(p[1] - q[1])

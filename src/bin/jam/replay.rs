@@ -145,18 +145,6 @@ fn scenario_pairs(input: &ScenarioInput, mode: PairMode) -> Result<Vec<(i64, i64
         .collect())
 }
 
-/// The pairs of [`PairRule::FullHistory`] now: agents observed at all 11 steps, in the
-/// session's order, by [`jam::map::interaction::nearest_pairs`].
-fn full_history_pairs(session: &Session) -> Vec<(i64, i64)> {
-    let full: Vec<(i64, [f64; 2])> = session
-        .agents()
-        .into_iter()
-        .filter(|(id, _, s)| s.valid && session.observed_steps(*id) == Some(11))
-        .map(|(id, _, s)| (id, [s.x, s.y]))
-        .collect();
-    jam::map::interaction::nearest_pairs(&full)
-}
-
 /// The sources of the run: every scenario of the WOMD files, the Lanelet2 map with its
 /// tracks, or the SUMO network with its FCD.
 fn sources(args: &Args) -> Result<Vec<Result<Source>>> {
@@ -312,7 +300,7 @@ fn replay(
                 ))),
             },
             PairRule::FullHistory => {
-                let pairs = full_history_pairs(&session);
+                let pairs = session.full_history_pairs();
                 session.predict(&pairs)
             }
         };
