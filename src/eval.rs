@@ -41,6 +41,7 @@
 //! [`stats::EvalStats`] writes a shard's raw statistics to disk and [`stats::merge`] pools any
 //! number of them into the summary a single run over all the inputs gives, bit for bit.
 
+pub mod baseline;
 mod shard;
 pub mod stats;
 

@@ -224,3 +224,50 @@ fn jam_sumo_scenarios_writes_scenarios_that_jam_predict_reads() {
         assert_eq!(p["modes"].as_array().unwrap().len(), 6);
     }
 }
+
+#[test]
+fn named_sumo_scenarios_and_their_constant_velocity_baseline() {
+    // --name gives one simulation's scenarios their own ids; jam eval scores the baseline on
+    // them without reading any weights.
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run7.tfrecord");
+    let output = jam()
+        .arg("sumo-scenarios")
+        .arg("--sumo-net")
+        .arg(format!("{DATA}/jam.net.xml"))
+        .arg("--fcd")
+        .arg(format!("{DATA}/fcd.xml"))
+        .arg("--sumo-types")
+        .arg(format!("{DATA}/types.add.xml"))
+        .arg(format!("{DATA}/bikes.trips.xml"))
+        .args(["--name", "run7", "--out"])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let ids: Vec<String> = jam::womd::read_scenarios(&out)
+        .unwrap()
+        .map(|s| s.unwrap().scenario_id)
+        .collect();
+    assert_eq!(ids, ["run7_0", "run7_5000"]);
+    let output = jam()
+        .args([
+            "eval",
+            "--json",
+            "--baseline",
+            "constant-velocity",
+            "--weights",
+        ])
+        .arg(dir.path().join("no such weights.safetensors"))
+        .arg(&out)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    let report: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    assert_eq!(report["counts"]["pairs_scored"], 2, "{report}");
+}

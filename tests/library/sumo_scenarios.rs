@@ -127,8 +127,9 @@ fn the_pair_is_the_closest_approach_by_brute_force_over_the_frames() {
             })
             .collect();
         // Candidates: vehicles, pedestrians, cyclists in all 91 frames.
+        assert_eq!(window.len(), 91);
         let ids: BTreeSet<i64> = window[0].objects.iter().map(|o| o.id).collect();
-        let full: Vec<(i64, TrackState)> = ids
+        let full: Vec<(i64, TrackState, bool)> = ids
             .into_iter()
             .filter(|&id| {
                 window.iter().all(|f| {
@@ -138,13 +139,19 @@ fn the_pair_is_the_closest_approach_by_brute_force_over_the_frames() {
                 })
             })
             .map(|id| {
-                let o = window[10].objects.iter().find(|o| o.id == id).unwrap();
-                (id, o.state())
+                let at = |k: usize| window[k].objects.iter().find(|o| o.id == id).unwrap();
+                let (first, last) = (at(0).state(), at(90).state());
+                let moves = (last.x - first.x).hypot(last.y - first.y) >= 5.0;
+                (id, at(10).state(), moves)
             })
             .collect();
         let mut best: Option<(f64, f64, i64, i64)> = None;
-        for (i, (ia, sa)) in full.iter().enumerate() {
-            for (ib, sb) in &full[i + 1..] {
+        for (i, (ia, sa, ma)) in full.iter().enumerate() {
+            for (ib, sb, mb) in &full[i + 1..] {
+                // at least one of the two moves 5 m over the window
+                if !ma && !mb {
+                    continue;
+                }
                 let key = (
                     approach(sa, sb),
                     (sb.x - sa.x).hypot(sb.y - sa.y),

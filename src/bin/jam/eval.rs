@@ -2,6 +2,7 @@
 
 use crate::predict::DEFAULT_WEIGHTS;
 use indicatif::{ProgressBar, ProgressStyle};
+use jam::eval::baseline::constant_velocity;
 use jam::eval::stats::{EvalStats, weights_fingerprint};
 use jam::eval::{
     EvalEvent, EvalOptions, EvalSummary, RecordShard, SkipStage, check_inputs, evaluate_files,
@@ -47,6 +48,17 @@ pub struct Args {
     /// the list: split by file where you can.
     #[arg(long, value_name = "I/N", default_value = "0/1")]
     pub shard: RecordShard,
+    /// Score a baseline instead of the network (--weights is then not read):
+    /// `constant-velocity` keeps each target agent's last observed velocity, as one mode.
+    #[arg(long, value_enum)]
+    pub baseline: Option<Baseline>,
+}
+
+/// The baselines `jam eval --baseline` scores with the same metrics code as the network.
+#[derive(Clone, Copy, Debug, clap::ValueEnum)]
+pub enum Baseline {
+    /// One mode per pair: both agents keep their last observed velocity.
+    ConstantVelocity,
 }
 
 /// Counters behind the progress bar.
@@ -82,10 +94,14 @@ pub fn run(args: Args) -> Result<()> {
     };
     config.validate()?;
     check_inputs(&args.scenarios)?;
-    let predictor = Predictor::load(&args.weights, &candle_core::Device::Cpu)?;
-    let model = match &args.stats_out {
-        Some(_) => Some(weights_fingerprint(&args.weights)?),
-        None => None,
+    let predictor = match args.baseline {
+        None => Some(Predictor::load(&args.weights, &candle_core::Device::Cpu)?),
+        Some(Baseline::ConstantVelocity) => None,
+    };
+    let model = match (&args.stats_out, args.baseline) {
+        (None, _) => None,
+        (Some(_), None) => Some(weights_fingerprint(&args.weights)?),
+        (Some(_), Some(Baseline::ConstantVelocity)) => Some("baseline:constant-velocity".into()),
     };
     let options = EvalOptions {
         jobs: usize::from(args.jobs),
@@ -133,7 +149,10 @@ pub fn run(args: Args) -> Result<()> {
     let summary = evaluate_files(
         &args.scenarios,
         &options,
-        &|scenes| predictor.predict_batch(scenes),
+        &|scenes| match &predictor {
+            Some(predictor) => predictor.predict_batch(scenes),
+            None => constant_velocity(scenes),
+        },
         &on_event,
     );
     bar.finish_and_clear();

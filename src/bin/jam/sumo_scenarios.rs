@@ -26,6 +26,10 @@ pub struct Args {
     /// Seconds between the starts of consecutive 9.1 s windows.
     #[arg(long, default_value_t = 5.0)]
     pub stride_s: f64,
+    /// The scenarios' name: their ids are `<name>_<window start in ms>` (default: the
+    /// network file's stem). Give each simulation of one network its own.
+    #[arg(long)]
+    pub name: Option<String>,
     /// The TFRecord file of `waymo.open_dataset.Scenario` protos to write.
     #[arg(long)]
     pub out: PathBuf,
@@ -35,7 +39,10 @@ pub struct Args {
 pub fn run(args: Args) -> Result<()> {
     let net = crate::map::load_sumo(&args.sumo_net)?;
     let frames = crate::map::sumo_frames(&net, &args.fcd, args.tls.as_deref(), &args.sumo_types)?;
-    let name = crate::map::sumo_stem(&args.sumo_net);
+    let name = args
+        .name
+        .clone()
+        .unwrap_or_else(|| crate::map::sumo_stem(&args.sumo_net));
     let starts = window_starts(
         &frames,
         &CutOptions {

@@ -32,7 +32,10 @@
 //!   (within a frame, file order), with one state per step (invalid and zero where absent).
 //! - **The interacting pair**: among the tracks the model predicts (vehicles, pedestrians,
 //!   cyclists: [`crate::session::predictable`]) that are valid at all 91 steps (full history
-//!   and the 80 future steps), the two with the smallest closest approach over the 8 s future
+//!   and the 80 future steps), of the pairs in which at least one agent moves at least
+//!   [`MIN_PAIR_TRAVEL_M`] between the window's first and last step (two agents waiting in a
+//!   queue are close, but nothing happens between them), the two with the smallest closest
+//!   approach over the 8 s future
 //!   at their current (step 10) velocities ([`crate::session::closest_approach`]); ties go to
 //!   the smaller distance at step 10, then to the smaller (lower id, higher id). A window
 //!   with fewer than two such tracks is skipped ([`CutScenarios::skipped`]).
@@ -52,6 +55,10 @@ use std::collections::HashMap;
 
 /// Steps of a scenario: 11 of history (current step 10) and 80 of future, WOMD's 91.
 pub const WINDOW_STEPS: usize = HISTORY + FUTURE;
+
+/// How far (m, first to last step of the window) at least one agent of the interacting pair
+/// must move.
+pub const MIN_PAIR_TRAVEL_M: f64 = 5.0;
 
 /// How [`cut_scenarios`] cuts.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -139,10 +146,17 @@ pub fn interacting_pair(input: &ScenarioInput) -> Option<[usize; 2]> {
                 && t.states[..=end].iter().all(|s| s.valid)
         })
         .collect();
+    let moves = |i: usize| {
+        let (first, last) = (&input.tracks[i].states[0], &input.tracks[i].states[end]);
+        (last.x - first.x).hypot(last.y - first.y) >= MIN_PAIR_TRAVEL_M
+    };
     let horizon = FUTURE as f64 * STEP_SECONDS;
     let mut best: Option<(PairKey, [usize; 2])> = None;
     for (k, &a) in full.iter().enumerate() {
         for &b in &full[k + 1..] {
+            if !moves(a) && !moves(b) {
+                continue;
+            }
             let (sa, sb) = (
                 &input.tracks[a].states[current],
                 &input.tracks[b].states[current],
