@@ -18,6 +18,10 @@ mkdir -p "$work"
 # Python (without it those tests are skipped with the reason).
 "$venv/bin/python" -m pip install --disable-pip-version-check --progress-bar off lanelet2 \
     || echo "python/ci.sh: lanelet2 could not be installed; its tests are skipped" >&2
+# SUMO (its binaries and tools, in a wheel), for the data recipe's test
+# (tests/test_training_recipe.py); without it that test is skipped with the reason.
+"$venv/bin/python" -m pip install --disable-pip-version-check --progress-bar off eclipse-sumo==1.29.0 \
+    || echo "python/ci.sh: eclipse-sumo could not be installed; the recipe's test is skipped" >&2
 # Run from outside the source tree, so that `import jam` is the installed package.
 cd "$work"
 set +e

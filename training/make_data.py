@@ -92,7 +92,15 @@ def main():
     p.add_argument("--sim-s", type=int, default=500, help="simulated seconds per run")
     p.add_argument("--stride-s", type=float, default=2.0, help="seconds between scenario windows")
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--networks", nargs="+", metavar="NAME",
+                   help="only these networks of NETWORKS (default: all)")
     args = p.parse_args()
+    networks = NETWORKS
+    if args.networks:
+        unknown = set(args.networks) - {n for n, _, _ in NETWORKS}
+        if unknown:
+            raise SystemExit(f"unknown networks {sorted(unknown)}; see NETWORKS")
+        networks = [n for n in NETWORKS if n[0] in args.networks]
 
     import sumo
     sumo_home = sumo.SUMO_HOME
@@ -108,7 +116,7 @@ def main():
         (out / "pairs" / split).mkdir(parents=True, exist_ok=True)
 
     jobs = []
-    for name, split, gen in NETWORKS:
+    for name, split, gen in networks:
         net = out / "nets" / f"{name}.net.xml"
         run([Path(sumo_home) / "bin" / "netgenerate", *gen, *COMMON_NET, "-o", net])
         seeds = args.seeds if split == "train" else args.eval_seeds
@@ -125,7 +133,7 @@ def main():
     counts = {s: len(list((out / "pairs" / s).glob("*.npz"))) for s in ["train", "valid", "test"]}
     manifest = {
         "sumo": version,
-        "networks": [{"name": n, "split": s, "netgenerate": g + COMMON_NET} for n, s, g in NETWORKS],
+        "networks": [{"name": n, "split": s, "netgenerate": g + COMMON_NET} for n, s, g in networks],
         "seeds": args.seeds, "eval_seeds": args.eval_seeds, "sim_s": args.sim_s,
         "stride_s": args.stride_s, "pairs": counts,
     }

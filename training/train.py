@@ -106,10 +106,14 @@ def main():
     p.add_argument("--batch-size", type=int, default=16)
     p.add_argument("--lr", type=float, default=3e-4)
     p.add_argument("--weight-decay", type=float, default=0.01)
+    p.add_argument("--warmup-steps", type=int, default=200)
+    p.add_argument("--schedule", choices=["cosine", "constant"], default="cosine",
+                   help="cosine: the learning rate falls to 0 over --minutes of training")
     p.add_argument("--minutes", type=float, default=80, help="stop after this much training")
     p.add_argument("--max-steps", type=int, default=0, help="also stop after this many steps")
     p.add_argument("--checkpoint-minutes", type=float, default=10)
-    p.add_argument("--valid-batches", type=int, default=40)
+    p.add_argument("--valid-batches", type=int, default=40,
+                   help="validate on this many batches, spread evenly over the validation pairs")
     p.add_argument("--log-every", type=int, default=20)
     p.add_argument("--threads", type=int, default=0, help="torch threads (0: the cores)")
     p.add_argument("--seed", type=int, default=3407)
@@ -138,14 +142,17 @@ def main():
     optimizer = torch.optim.AdamW(model.parameters(), lr=args.lr, weight_decay=args.weight_decay)
     parameters = sum(p.numel() for p in model.parameters())
 
-    train_set = DrivingData(str(train_dir / "*.npz"))
-    valid_set = DrivingData(str(valid_dir / "*.npz"))
-    train_set.data_list.sort()  # glob order is the file system's: sort, so seeds mean something
-    valid_set.data_list.sort()
-    if not len(train_set) or not len(valid_set):
-        raise SystemExit(f"no pairs: {len(train_set)} training, {len(valid_set)} validation")
+    def pairs(folder):
+        data = DrivingData(str(folder / "*.npz"))
+        data.data_list.sort()  # glob order is the file system's: sort, so seeds mean something
+        return data
+
+    train_set = pairs(train_dir)
+    if not len(train_set):
+        raise SystemExit(f"no training pairs in {train_dir}")
 
     step, epoch, position, elapsed = 0, 0, 0, 0.0
+    budget = args.minutes * 60
     if args.resume:
         state = torch.load(out / "last.pth", map_location="cpu", weights_only=False)
         model.load_state_dict(state["model_states"])
@@ -157,7 +164,7 @@ def main():
     config = {"encoder_layers": args.encoder_layers, "class_query_N": args.class_query_n,
               "class_query_topK": args.class_query_topk, "modalities": args.modalities,
               "future_len": 80, "neighbors_to_predict": 1, "parameters": parameters,
-              "train_pairs": len(train_set), "valid_pairs": len(valid_set),
+              "train_pairs": len(train_set),
               "torch": torch.__version__, "device": str(device),
               "threads": torch.get_num_threads(), "args": {k: str(v) for k, v in vars(args).items()}}
     (out / "config.json").write_text(json.dumps(config, indent=2) + "\n")
@@ -173,6 +180,12 @@ def main():
         return DataLoader(subset, batch_size=args.batch_size, shuffle=False, num_workers=1,
                           drop_last=True)
 
+    def learning_rate(step, elapsed):
+        warm = min(1.0, (step + 1) / max(args.warmup_steps, 1))
+        if args.schedule == "constant":
+            return args.lr * warm
+        return args.lr * warm * 0.5 * (1 + math.cos(math.pi * min(elapsed / budget, 1.0)))
+
     def inputs_of(batch):
         return {"ego_state": batch[0].float().to(device),
                 "neighbors_state": batch[1].float().to(device),
@@ -180,13 +193,18 @@ def main():
                 "map_crosswalks": batch[3].float().to(device)}
 
     def validate():
+        # read at each checkpoint, so that training may start while the validation data is made
+        valid_set = pairs(valid_dir)
+        if not len(valid_set):
+            raise SystemExit(f"no validation pairs in {valid_dir}")
         model.eval()
-        loader = DataLoader(valid_set, batch_size=args.batch_size, shuffle=False, num_workers=1)
+        n = min(len(valid_set), args.valid_batches * args.batch_size)
+        spread = [round(i * (len(valid_set) - 1) / max(n - 1, 1)) for i in range(n)]
+        loader = DataLoader(torch.utils.data.Subset(valid_set, spread), batch_size=args.batch_size,
+                            shuffle=False, num_workers=1)
         losses, ade, fde, n_ade, n_fde = [], 0.0, 0.0, 0, 0
         with torch.no_grad():
-            for i, batch in enumerate(loader):
-                if i >= args.valid_batches:
-                    break
+            for batch in loader:
                 outputs = model(inputs_of(batch))
                 ego_f, nb_f = batch[4].float().to(device), batch[5].float().to(device)
                 loss, _ = jam_loss(outputs, ego_f, nb_f, args.class_query_n)
@@ -218,15 +236,16 @@ def main():
     writer = csv.writer(log)
     if new_log:
         writer.writerow(["step", "epoch", "elapsed_s", "loss", "ade", "fde", "neighbor_ade",
-                         "neighbor_fde", "pairs_per_s"])
+                         "neighbor_fde", "pairs_per_s", "lr"])
     model.train()
-    budget = args.minutes * 60
     last_checkpoint = elapsed
     window, window_start, window_pairs = [], time.time(), 0
     done = False
     tick = time.time()
     while not done:
         for batch in batches(epoch, position):
+            for group in optimizer.param_groups:
+                group["lr"] = learning_rate(step, elapsed)
             outputs = model(inputs_of(batch))
             ego_f, nb_f = batch[4].float().to(device), batch[5].float().to(device)
             optimizer.zero_grad()
@@ -247,7 +266,7 @@ def main():
                 rate = window_pairs / (time.time() - window_start)
                 mean = np.mean(window, axis=0)
                 writer.writerow([step, epoch, round(elapsed, 1), *[round(float(x), 4) for x in mean],
-                                 round(rate, 2)])
+                                 round(rate, 2), f"{optimizer.param_groups[0]['lr']:.3g}"])
                 log.flush()
                 print(f"step {step} epoch {epoch} {elapsed / 60:.1f} min: loss {mean[0]:.3f} "
                       f"ADE {mean[1]:.2f} FDE {mean[2]:.2f} ({rate:.1f} pairs/s)", flush=True)
