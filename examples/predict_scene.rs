@@ -17,8 +17,9 @@ use std::time::Instant;
 #[derive(Parser)]
 #[command(about = "Predict one scene's joint modes with JAM")]
 struct Args {
-    /// Weights (safetensors or .pth). Default: the shipped untrained test weights.
-    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/weights/jam_paper_f16.safetensors"))]
+    /// Weights (safetensors or .pth). Default: the shipped weights, trained on simulated
+    /// traffic (weights/README.md).
+    #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/weights/jam_sumo_f16.safetensors"))]
     weights: PathBuf,
     /// Scene (.json or reference .npz). Default: the shipped intersection.
     #[arg(long, default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/intersection.json"))]

@@ -13,10 +13,11 @@ use pyo3::types::{PyDict, PyList};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-/// The weights `jam submit` uses without `--weights`: the repository's shipped (untrained) ones.
+/// The weights `jam submit` uses without `--weights`: the repository's shipped ones, trained on
+/// simulated traffic (weights/README.md).
 const DEFAULT_WEIGHTS: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../weights/jam_paper_f16.safetensors"
+    "/../weights/jam_sumo_f16.safetensors"
 );
 
 /// Reasons listed in the error message when nothing is written.
@@ -134,7 +135,7 @@ fn report_dict<'py>(py: Python<'py>, r: &ArchiveReport) -> PyResult<Bound<'py, P
 /// Predicts every scenario of WOMD TFRecord files and writes the Waymo interaction-challenge
 /// submission archive `out` (a gzipped tar of `MotionChallengeSubmission` protos), as
 /// `jam submit` does; the archive is the same bytes for every `jobs`. `weights` is a path, a
-/// `jam.Predictor`, or None for the shipped (untrained) weights. Raises when the metadata is
+/// `jam.Predictor`, or None for the shipped weights (trained on simulated traffic). Raises when the metadata is
 /// incomplete, a file cannot be opened, or a scenario cannot be submitted (unless
 /// `allow_missing`); the archive is read back and checked before this returns a summary dict.
 #[pyfunction]

@@ -191,10 +191,11 @@ fn foreign_truncated_and_mismatched_stats_are_refused() {
             && stderr.contains("other-config.json"),
         "{stderr}"
     );
-    // The same weights under another name are the same model, so this is the same shard twice.
+    // The same weights under another name are the same model, so this is the same shard twice
+    // (`good` ran on the default, the shipped trained weights).
     let copy = dir.path().join("copy.safetensors");
     let shipped =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("weights/jam_paper_f16.safetensors");
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("weights/jam_sumo_f16.safetensors");
     std::fs::copy(&shipped, &copy).unwrap();
     let same_weights = dir.path().join("same-weights.json");
     shard(&[&a], &same_weights, &["--weights", copy.to_str().unwrap()]);
@@ -205,7 +206,7 @@ fn foreign_truncated_and_mismatched_stats_are_refused() {
         "{}",
         text(&out.stderr)
     );
-    // Other weights (the same model in f32).
+    // Other weights (the golden f32 weights of the paper configuration).
     if let Some(f32_weights) = fixture("golden/jam_paper.safetensors") {
         let other_weights = dir.path().join("other-weights.json");
         shard(

@@ -109,7 +109,9 @@ fn the_interactive_scenario_is_submitted_as_jam_predict_predicts_it() {
     assert_eq!(s.uses_lidar_data, Some(false));
     assert_eq!(s.uses_camera_data, Some(false));
     assert_eq!(s.uses_public_model_pretraining, Some(false));
-    assert_eq!(s.num_model_parameters.as_deref(), Some("12.2M"));
+    // The default weights are the shipped trained model (2 encoder layers): 9,043,330
+    // parameters as PyTorch counts them (`training/train.py`'s config.json).
+    assert_eq!(s.num_model_parameters.as_deref(), Some("9.04M"));
     assert_eq!(s.affiliation, None);
 
     let [entry] = &s.scenario_predictions[..] else {
@@ -176,7 +178,7 @@ fn the_interactive_scenario_is_submitted_as_jam_predict_predicts_it() {
     for line in [
         "scenarios: 1 (1 valid, 0 invalid)",
         "modes: 6 modes: 1",
-        "num_model_parameters: 12.2M",
+        "num_model_parameters: 9.04M",
         "account_name: me@example.com",
         "result: valid",
     ] {

@@ -20,6 +20,7 @@ mod fuzz_replay_formats;
 mod fuzz_replay_womd;
 mod golden_model;
 mod golden_shipped;
+mod golden_trained;
 mod metrics_api;
 mod metrics_scoring;
 mod metrics_waymo_cases;

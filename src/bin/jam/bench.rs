@@ -2,7 +2,7 @@
 //! of a side-by-side harness (which reads `median_ms` from the
 //! `--json` line).
 
-use crate::predict::DEFAULT_WEIGHTS;
+use crate::predict::PAPER_TEST_WEIGHTS;
 use jam::model::{Inputs, Jam, Stage};
 use jam::scene::PairMode;
 use jam::{Error, Kernels, Predictor, PredictorOptions, Result, Scene, SceneArrays, SceneMeta};
@@ -18,8 +18,9 @@ const WARMUP: usize = 3;
 /// Arguments of `jam bench`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// Weights (safetensors or reference .pth); default: the shipped test weights.
-    #[arg(long, default_value = DEFAULT_WEIGHTS)]
+    /// Weights (safetensors or reference .pth); default: the shipped untrained
+    /// weights of the paper configuration.
+    #[arg(long, default_value = PAPER_TEST_WEIGHTS)]
     pub weights: PathBuf,
     /// The input: a `.safetensors` with the reference input names (`ego_state`,
     /// `neighbors_state`, `map_lanes`, `map_crosswalks`), a scene `.json`, or a WOMD scenario

@@ -20,7 +20,8 @@ pub struct Args {
     /// WOMD Scenario TFRecord files (any number; read one record at a time).
     #[arg(required = true, num_args = 1..)]
     pub scenarios: Vec<PathBuf>,
-    /// Weights (safetensors or reference .pth); default: the shipped test weights.
+    /// Weights (safetensors or reference .pth); default: the shipped weights, trained on
+    /// simulated traffic (weights/README.md).
     #[arg(long, default_value = DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
     /// Print the report as JSON (`jam metrics --json`'s `breakdown`, `avg`, ... plus `counts`

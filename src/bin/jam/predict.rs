@@ -7,8 +7,16 @@ use jam::scene::PairMode;
 use jam::{Error, JointModes, Predictor, Result, Scene};
 use std::path::PathBuf;
 
-/// The weights used when `--weights` is not given.
+/// The weights used when `--weights` is not given: the shipped weights trained on simulated
+/// traffic (`weights/README.md`).
 pub const DEFAULT_WEIGHTS: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/weights/jam_sumo_f16.safetensors"
+);
+
+/// The shipped untrained weights of the paper configuration, `jam bench`'s default: the speed
+/// figures are for the paper's network.
+pub const PAPER_TEST_WEIGHTS: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/weights/jam_paper_f16.safetensors"
 );
@@ -39,7 +47,8 @@ pub struct Args {
     /// With --lanelet2: the current time (the tracks' timestamp_ms).
     #[arg(long, requires = "lanelet2", allow_negative_numbers = true)]
     pub at_ms: Option<i64>,
-    /// Weights (safetensors or reference .pth); default: the shipped test weights.
+    /// Weights (safetensors or reference .pth); default: the shipped weights, trained on
+    /// simulated traffic (weights/README.md).
     #[arg(long, default_value = DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
     /// With --scenario: the test-style pair only.

@@ -63,7 +63,7 @@ pub struct Args {
     #[arg(long, num_args = 1.., requires = "sumo_net")]
     sumo_types: Vec<PathBuf>,
     /// Model weights (`.safetensors`, or a reference `.pth` checkpoint) to predict with;
-    /// default: the shipped untrained test weights.
+    /// default: the shipped weights, trained on simulated traffic.
     #[arg(long, default_value = DEFAULT_WEIGHTS, conflicts_with = "no_predict")]
     weights: PathBuf,
     /// Draw the scenes alone, without a prediction.

@@ -41,7 +41,8 @@ pub struct Args {
     /// sizes (SUMO's built-in types need none).
     #[arg(long, num_args = 1.., requires = "sumo_net")]
     pub sumo_types: Vec<PathBuf>,
-    /// Weights (safetensors or reference .pth); default: the shipped test weights.
+    /// Weights (safetensors or reference .pth); default: the shipped weights, trained on
+    /// simulated traffic (weights/README.md).
     #[arg(long, default_value = super::predict::DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
     /// Predict the scenario's test-style pair (as `jam predict --test-mode`) instead of its

@@ -25,7 +25,8 @@ pub struct Args {
     /// instead of writing one; fails if the server would refuse it.
     #[arg(long, value_name = "FILE.tar.gz", conflicts_with = "out")]
     pub check: Option<PathBuf>,
-    /// Weights (safetensors or reference .pth); default: the shipped test weights.
+    /// Weights (safetensors or reference .pth); default: the shipped weights, trained on
+    /// simulated traffic (weights/README.md).
     #[arg(long, default_value = DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
     /// The e-mail address registered at waymo.com/open (required by the server).
@@ -95,7 +96,8 @@ pub fn run(args: Args) -> Result<()> {
     };
     if args.weights.as_os_str() == DEFAULT_WEIGHTS {
         eprintln!(
-            "note: these are the shipped untrained test weights (--weights for a trained model)"
+            "note: these are the shipped weights, trained on simulated SUMO traffic, not on WOMD \
+             (--weights for a model trained on WOMD)"
         );
     }
     let options = SubmitOptions {

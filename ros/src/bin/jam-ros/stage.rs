@@ -8,10 +8,11 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Duration;
 
-/// The shipped weights, relative to the workspace root (as `jam`'s default).
+/// The shipped weights trained on simulated traffic, relative to the workspace root (as
+/// `jam`'s default).
 const DEFAULT_WEIGHTS: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../weights/jam_paper_f16.safetensors"
+    "/../weights/jam_sumo_f16.safetensors"
 );
 
 /// The map, the weights and the pairs: the arguments both commands take.
@@ -24,7 +25,8 @@ pub struct StageArgs {
     /// `UtmProjector(Origin(lat, lon))`).
     #[arg(long, value_parser = parse_origin)]
     pub origin: Option<GeoOrigin>,
-    /// Weights (safetensors or reference .pth); default: the shipped test weights.
+    /// Weights (safetensors or reference .pth); default: the shipped weights, trained on
+    /// simulated traffic (weights/README.md).
     #[arg(long, default_value = DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
     /// Partners predicted jointly with the ego per cycle.
