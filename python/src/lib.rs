@@ -1,6 +1,7 @@
 //! `jam._jam`, the extension module of the `jam` Python package: the crate's predictor, WOMD
-//! reader and preprocessing, metrics, challenge submissions, and pictures and animations, for
-//! Python. The public modules (`jam`, `jam.womd`, `jam.metrics`) and the result classes that
+//! reader and preprocessing, SUMO networks and floating-car data, metrics, challenge
+//! submissions, and pictures and animations, for Python. The public modules (`jam`,
+//! `jam.womd`, `jam.sumo`, `jam.metrics`) and the result classes that
 //! display themselves in Jupyter (`jam.Prediction`, `jam.SessionPrediction`) are in
 //! `python/jam/`; `python/README.md` documents them.
 
@@ -12,6 +13,7 @@ mod predictor;
 mod render;
 mod session;
 mod submit;
+mod sumo;
 mod womd;
 
 use pyo3::prelude::*;
@@ -36,6 +38,10 @@ fn _jam(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<womd::PairIterator>()?;
     m.add_function(wrap_pyfunction!(womd::scenarios, m)?)?;
     m.add_function(wrap_pyfunction!(womd::pair_stream, m)?)?;
+    m.add_class::<sumo::PyNetwork>()?;
+    m.add_class::<sumo::PyTracks>()?;
+    m.add_function(wrap_pyfunction!(sumo::read_network, m)?)?;
+    m.add_function(wrap_pyfunction!(sumo::read_fcd, m)?)?;
     m.add_class::<metrics::PyAccumulator>()?;
     m.add_function(wrap_pyfunction!(metrics::breakdown_names, m)?)?;
     m.add_function(wrap_pyfunction!(metrics::challenge_config_json, m)?)?;

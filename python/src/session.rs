@@ -6,6 +6,7 @@ use crate::display::take_raw;
 use crate::errors::{IntoPy, invalid};
 use crate::lock;
 use crate::predictor::PyPredictor;
+use crate::sumo::PyNetwork;
 use crate::womd::PyScenario;
 use jam::scene::HdMap;
 use jam::scene::input::{MapPoint, TrafficSignal};
@@ -38,11 +39,11 @@ const OBJECT_KEYS: [(&str, bool); 11] = [
 const SIGNAL_KEYS: [&str; 3] = ["lane", "state", "stop_point"];
 
 /// A tracker session on an HD map: `jam.Session(predictor, map, *, deadline_ms=None,
-/// max_batch=8, min_history_steps=2)`. The map is a `jam.womd.Scenario` (its map part) or the
-/// path of a map file (`ScenarioInput` / `HdMap` JSON, or a WOMD `.tfrecord`: its first
-/// scenario's map); it is checked and indexed once here. A session is meant to be driven by
-/// one thread (calls from several are serialised); any number of sessions may share one
-/// predictor. `predict` and `predict_around` release the GIL; their results
+/// max_batch=8, min_history_steps=2)`. The map is a `jam.womd.Scenario` (its map part), a
+/// `jam.sumo.Network` (its converted map) or the path of a map file (`ScenarioInput` /
+/// `HdMap` JSON, or a WOMD `.tfrecord`: its first scenario's map); it is checked and indexed
+/// once here. A session is meant to be driven by one thread (calls from several are
+/// serialised); any number of sessions may share one predictor. `predict` and `predict_around` release the GIL; their results
 /// (`jam.SessionPrediction`) draw the frame they were predicted from on this map.
 #[pyclass(module = "jam", name = "Session", frozen)]
 pub struct PySession {
@@ -395,18 +396,21 @@ impl PySession {
             ..SessionOptions::default()
         };
         let predictor = predictor.get().shared();
-        let map_source = match map.cast::<PyScenario>() {
-            Ok(s) => Ok(HdMap::from_scenario(&s.get().input())),
-            Err(_) => Err(map.extract::<PathBuf>().map_err(|_| {
+        let map_source = if let Ok(s) = map.cast::<PyScenario>() {
+            Ok(HdMap::from_scenario(&s.get().input()))
+        } else if let Ok(n) = map.cast::<PyNetwork>() {
+            Ok(n.get().map())
+        } else {
+            Err(map.extract::<PathBuf>().map_err(|_| {
                 invalid(
                     py,
                     format!(
-                        "map: expected a jam.womd.Scenario or a map file path (.json, \
-                         .tfrecord), not {}",
+                        "map: expected a jam.womd.Scenario, a jam.sumo.Network or a map file \
+                         path (.json, .tfrecord), not {}",
                         type_label(map)
                     ),
                 )
-            })?),
+            })?)
         };
         let (session, map) = py
             .detach(move || {

@@ -8,6 +8,8 @@ Waymo's interaction-prediction metrics, in Rust, without TensorFlow.
   `jam.SessionPrediction`: a dict that displays the frame with its predictions).
 - `jam.womd`: Scenario TFRecords (streamed, CRC-checked) and the reference preprocessing's
   per-pair arrays, identical to its `.npz` files.
+- `jam.sumo`: SUMO simulations: a network (`.net.xml`) as a session's map, floating-car data
+  as its frames, with the traffic lights' states.
 - `jam.metrics`: a drop-in for Waymo's `py_metrics_ops.motion_metrics`, plus soft mAP and an
   exactly mergeable, picklable accumulator.
 - `jam.submit` / `jam.submit_check`: the Waymo interaction-challenge submission archive of
@@ -20,7 +22,7 @@ Waymo's interaction-prediction metrics, in Rust, without TensorFlow.
 Errors are `jam.JamError` subclasses carrying the Rust crate's message.
 """
 
-from jam import metrics, womd
+from jam import metrics, sumo, womd
 from jam._errors import (
     FileError,
     FormatError,
@@ -43,6 +45,7 @@ __all__ = [
     "submit",
     "submit_check",
     "metrics",
+    "sumo",
     "womd",
     "JamError",
     "InvalidInputError",

@@ -66,9 +66,10 @@ class Session:
 
     `Session(predictor, map, *, deadline_ms=None, max_batch=8, min_history_steps=2)`: `map`
     is a `jam.womd.Scenario` (its map part: lanes, road lines and edges, crosswalks, stop
-    signs) or the path of a map file: `.json` holding a `ScenarioInput` (what `jam map`
-    writes) or an `HdMap`, or a WOMD `.tfrecord` (its first scenario's map). The map is
-    checked and indexed once, here; any number of sessions may share one predictor.
+    signs), a `jam.sumo.Network` (its converted map) or the path of a map file: `.json`
+    holding a `ScenarioInput` (what `jam map` writes) or an `HdMap`, or a WOMD `.tfrecord`
+    (its first scenario's map). The map is checked and indexed once, here; any number of
+    sessions may share one predictor.
 
     The first frame starts a 10 Hz grid; each later frame must lie within 20 ms of a later
     grid step (steps without a frame are unobserved). Agents keep their last 11 steps and are
@@ -83,7 +84,7 @@ class Session:
     def __init__(
         self,
         predictor: Predictor,
-        map: Union[PathLike, "Scenario"],
+        map: Union[PathLike, "Scenario", "Network"],
         *,
         deadline_ms: Optional[float] = None,
         max_batch: int = 8,
@@ -252,6 +253,73 @@ class Scenario:
         at that step, in track order, as `observe`'s object dicts) and `signals` (the step's
         traffic-signal states as `observe`'s signal dicts)."""
     def __len__(self) -> int: ...
+
+class Network:
+    """A converted SUMO network (`jam.sumo.read_network`): a map `jam.Session` takes."""
+
+    @property
+    def warnings(self) -> List[str]:
+        """What did not convert cleanly (dangling references, unknown vehicle classes, ...)."""
+    @property
+    def skipped(self) -> Dict[str, int]:
+        """Elements left out on purpose (sidewalks, walking areas, ...), counted by reason."""
+    @property
+    def lane_names(self) -> List[str]:
+        """The SUMO lane id of each map lane: map lane id k + 1 is `lane_names[k]`."""
+    @property
+    def crosswalk_names(self) -> List[str]:
+        """The SUMO lane id (a pedestrian crossing's) of each crosswalk, in map order."""
+    @property
+    def traffic_lights(self) -> List[str]:
+        """The ids of the traffic lights (`tlLogic` ids), in file order."""
+    @property
+    def net_offset(self) -> Tuple[float, float]:
+        """The `netOffset` of `<location>` (what netconvert added to the source's
+        coordinates; the map keeps the network's own)."""
+    def counts(self) -> Dict[str, int]:
+        """How many `lanes`, `road_lines`, `road_edges`, `crosswalks`, `stop_signs` the map
+        holds."""
+    def lane_id(self, name: str) -> Optional[int]:
+        """The map lane id of SUMO lane `name`, or None when it is not a map lane."""
+    def lane_name(self, id: int) -> Optional[str]:
+        """The SUMO lane id of map lane `id`, or None."""
+    def __len__(self) -> int:
+        """The number of map lanes."""
+
+class Tracks:
+    """A SUMO FCD file read into frames (`jam.sumo.read_fcd`)."""
+
+    def frames(self) -> List[Dict[str, Any]]:
+        """One dict per `<timestep>`, in time order, as `jam.Session.observe` takes them:
+        `time` (s), `objects` (the timestep's rows in file order, as `observe`'s object
+        dicts: box centre, heading in rad counter-clockwise from +x, velocity along it) and
+        `signals` (as `observe`'s signal dicts; empty when read without a network)."""
+    @property
+    def times(self) -> List[float]:
+        """The time of each frame (s)."""
+    @property
+    def objects(self) -> List[Tuple[str, str]]:
+        """Track id k + 1 is `objects[k]`: ("vehicle" or "person", SUMO id), in order of
+        first appearance."""
+    def id_of(self, sumo_id: str, person: bool = False) -> Optional[int]:
+        """The track id of SUMO vehicle `sumo_id` (person with `person=True`), or None."""
+    @property
+    def warnings(self) -> List[str]:
+        """The vehicle types' warnings, then the FCD's (undefined types, timesteps not 0.1 s
+        apart, ...)."""
+    @property
+    def skipped(self) -> Dict[str, int]:
+        """Rows left out on purpose (containers, persons riding a vehicle), by reason."""
+    def __len__(self) -> int:
+        """The number of frames."""
+
+def read_network(path: PathLike) -> Network: ...
+def read_fcd(
+    path: PathLike,
+    network: Optional[Network] = None,
+    types: Sequence[PathLike] = ...,
+    tls: Optional[PathLike] = None,
+) -> Tracks: ...
 
 class ScenarioIterator(Iterator[Scenario]):
     def __iter__(self) -> "ScenarioIterator": ...
