@@ -94,10 +94,12 @@ impl PyNetwork {
         self.net.lane_name(id).map(str::to_string)
     }
 
+    /// The number of map lanes.
     fn __len__(&self) -> usize {
         self.net.map.lanes.len()
     }
 
+    /// `jam.sumo.Network(N lanes, N crosswalks, N traffic lights, N warnings)`.
     fn __repr__(&self) -> String {
         let m = &self.net.map;
         format!(
@@ -177,10 +179,12 @@ impl PyTracks {
         self.tracks.skipped.clone()
     }
 
+    /// The number of frames.
     fn __len__(&self) -> usize {
         self.tracks.frames.len()
     }
 
+    /// `jam.sumo.Tracks(N frames, T0 s to T1 s, N objects, N warnings)`.
     fn __repr__(&self) -> String {
         let frames = &self.tracks.frames;
         let span = match (frames.first(), frames.last()) {
