@@ -7,6 +7,8 @@
 mod common;
 #[path = "../fuzz_support/formats.rs"]
 mod fuzz_formats;
+#[path = "../fuzz_support/sumo.rs"]
+mod fuzz_sumo;
 #[path = "../../fuzz/bodies/womd.rs"]
 mod fuzz_womd;
 #[path = "../metrics_support/mod.rs"]

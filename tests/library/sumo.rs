@@ -794,3 +794,63 @@ fn mutated_files_never_panic() {
         let _ = read_fcd_from(&fcd[..], &types, "mutant");
     }
 }
+
+#[test]
+fn fuzz_regression_inputs_are_handled_without_a_panic() {
+    // Every input under tests/fuzz_regressions/sumo/ and every seed of the `sumo` fuzz target
+    // (fuzz/corpus/sumo/seed-*) through the target's own function.
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for dir in ["tests/fuzz_regressions/sumo", "fuzz/corpus/sumo"] {
+        let dir = root.join(dir);
+        let found: Vec<PathBuf> = std::fs::read_dir(&dir)
+            .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.is_file())
+            .collect();
+        assert!(!found.is_empty(), "{}: no inputs", dir.display());
+        files.extend(found);
+    }
+    files.sort();
+    let mut failures = Vec::new();
+    for file in files {
+        let bytes = std::fs::read(&file).unwrap();
+        if std::panic::catch_unwind(|| crate::fuzz_sumo::sumo(&bytes)).is_err() {
+            failures.push(file.display().to_string());
+        }
+    }
+    assert!(failures.is_empty(), "inputs that panicked: {failures:#?}");
+}
+
+#[test]
+fn the_fuzz_seed_is_the_test_files_and_cuts_a_scenario() {
+    // The seed `seed-jam` is the network, the FCD, the TLS states and the vehicle types of
+    // tests/data/sumo, joined at NUL bytes: each part reads as its file does, and the FCD cut
+    // at the target's stride has scenarios (so the fuzzer starts from the whole pipeline).
+    let seed =
+        std::fs::read(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus/sumo/seed-jam"))
+            .unwrap();
+    let [net, fcd, tls, types] = crate::fuzz_sumo::parts(&seed);
+    let files = ["jam.net.xml", "fcd.xml", "tls.xml", "types.add.xml"]
+        .map(|f| std::fs::read(data(f)).unwrap());
+    assert_eq!([net, fcd, tls, types], files.each_ref().map(Vec::as_slice));
+    assert_eq!(crate::fuzz_sumo::join([net, fcd, tls, types]), seed);
+    let m = SumoMap::from_bytes(net, "net").unwrap();
+    let types = VehicleTypes::from_bytes(types, "types").unwrap();
+    let mut tracks = read_fcd_from(fcd, &types, "fcd").unwrap();
+    m.add_signals(
+        &mut tracks.frames,
+        &TlsStates::from_bytes(tls, "tls").unwrap(),
+    );
+    let options = jam::map::sumo::scenarios::CutOptions { stride_s: 1.0 };
+    let cut =
+        jam::map::sumo::scenarios::cut_scenarios(&m, &tracks.frames, "seed", &options).unwrap();
+    assert!(!cut.scenarios.is_empty(), "{cut:?}");
+    // Fewer than four parts: the missing ones are empty.
+    assert_eq!(
+        crate::fuzz_sumo::parts(b"a\0b"),
+        [&b"a"[..], b"b", b"", b""]
+    );
+    assert_eq!(crate::fuzz_sumo::parts(b"a\0b\0c\0d\0e")[3], b"d\0e");
+}
+
