@@ -322,6 +322,11 @@ pub const SUMO_MAX_TLS_STATES: u64 = 1 << 24;
 /// Most `<vType>`s read from route and additional files: 2^20.
 pub const SUMO_MAX_VTYPES: u64 = 1 << 20;
 
+/// Most windows cut from one simulation ([`crate::map::sumo::scenarios::window_starts`]):
+/// 2^24, as many as an FCD file of [`SUMO_MAX_TIMESTEPS`] timesteps has at the smallest
+/// stride (0.1 s). Two timesteps a year apart would otherwise make 10^8 windows at 0.1 s.
+pub const SUMO_MAX_WINDOWS: u64 = 1 << 24;
+
 // ---- Animations (`jam::render::motion`).
 
 /// Most frames of an animation's timeline (about 17 minutes at 10 Hz).

@@ -854,3 +854,56 @@ fn the_fuzz_seed_is_the_test_files_and_cuts_a_scenario() {
     assert_eq!(crate::fuzz_sumo::parts(b"a\0b\0c\0d\0e")[3], b"d\0e");
 }
 
+/// Frames of one vehicle at the given times (s), for the cutter.
+fn frames_at(times: &[f64]) -> Vec<jam::session::Frame> {
+    times
+        .iter()
+        .map(|&time| jam::session::Frame {
+            time,
+            objects: vec![jam::session::Object {
+                id: 1,
+                object_type: object_type::VEHICLE,
+                x: 0.0,
+                y: 0.0,
+                z: 0.0,
+                heading: 0.0,
+                vx: 1.0,
+                vy: 0.0,
+                length: 4.0,
+                width: 2.0,
+                height: 1.5,
+            }],
+            signals: Vec::new(),
+        })
+        .collect()
+}
+
+#[test]
+fn far_apart_or_huge_frame_times_are_errors_not_overflows_or_endless_windows() {
+    // Found with hand-made inputs through the `sumo` fuzz target
+    // (tests/fuzz_regressions/sumo/hand-{huge-values,far-timesteps}): a timestep at 1e300 s
+    // overflowed the window arithmetic (a panic with overflow checks), and two timesteps 1e16 s
+    // apart made 2·10^15 windows (out of memory).
+    use jam::map::sumo::scenarios::{CutOptions, MAX_TIME_S, cut_scenarios};
+    let net = SumoMap::default();
+    let options = CutOptions::default();
+    for times in [[0.0, 1e300], [-1e300, 0.0], [0.0, 1e16], [-1e16, 0.0]] {
+        let e = cut_scenarios(&net, &frames_at(&times), "far", &options).unwrap_err();
+        assert_eq!(e.kind(), jam::ErrorKind::Input, "{e}");
+        assert!(
+            e.to_string().contains("windows are cut at times within"),
+            "{e}"
+        );
+    }
+    // Within ±2^53 ms the times are cut; 10^9 s at a 5 s stride would be 2·10^8 windows.
+    assert_eq!(MAX_TIME_S, 2f64.powi(53) / 1000.0);
+    let e = cut_scenarios(&net, &frames_at(&[0.0, 1e9]), "far", &options).unwrap_err();
+    assert_eq!(e.kind(), jam::ErrorKind::Limit, "{e}");
+    assert!(e.to_string().contains("SUMO_MAX_WINDOWS"), "{e}");
+    // 10^7 s: windows start every 5 s while start + 9 s <= 10^7 s + 20 ms, so k = 0 ..=
+    // floor((10^10 + 20 - 9000) / 5000) = 1 999 998: 1 999 999 windows, every one skipped
+    // (one vehicle, no pair), each told from its first and last step.
+    let cut = cut_scenarios(&net, &frames_at(&[0.0, 1e7]), "far", &options).unwrap();
+    assert!(cut.scenarios.is_empty());
+    assert_eq!(cut.skipped, 1_999_999);
+}

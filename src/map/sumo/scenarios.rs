@@ -24,7 +24,8 @@
 //!   whole milliseconds, at least one step), as long as the window's last step lies within
 //!   the frames. Step `k` of a window starting at `t0` is at `t0 + 0.1·k` s; the frame within
 //!   [`crate::session::GRID_TOLERANCE`] of it gives the step's states and signals (no frame:
-//!   every track invalid there, no signals).
+//!   every track invalid there, no signals). Frame times beyond ±[`MAX_TIME_S`] are an error,
+//!   and so are more than [`crate::limits::SUMO_MAX_WINDOWS`] windows.
 //! - **Map**: the whole SUMO network ([`SumoMap::map`]), unchanged in every scenario: a
 //!   simulation's network is what its agents drive on, and the scene builder looks up only
 //!   what lies near the pair.
@@ -47,6 +48,7 @@
 
 use super::SumoMap;
 use crate::error::{Error, Result};
+use crate::limits::{SUMO_MAX_WINDOWS, check};
 use crate::scene::input::{ScenarioInput, Track, TrackState, object_type};
 use crate::scene::{FUTURE, HISTORY, STEP_SECONDS};
 use crate::session::{Frame, GRID_TOLERANCE, closest_approach, predictable};
@@ -59,6 +61,10 @@ pub const WINDOW_STEPS: usize = HISTORY + FUTURE;
 /// How far (m, first to last step of the window) at least one agent of the interacting pair
 /// must move.
 pub const MIN_PAIR_TRAVEL_M: f64 = 5.0;
+
+/// The latest frame time (s), and the earliest negative one, that windows are cut at: 2^53 ms
+/// (about 285 000 years), the milliseconds a float holds exactly.
+pub const MAX_TIME_S: f64 = 9_007_199_254_740.992;
 
 /// How [`cut_scenarios`] cuts.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -107,9 +113,28 @@ pub fn window_starts(frames: &[Frame], options: &CutOptions) -> Result<Vec<i64>>
     let (Some(first), Some(last)) = (frames.first(), frames.last()) else {
         return Ok(Vec::new());
     };
+    for f in [first, last] {
+        if f.time.is_nan() || f.time.abs() > MAX_TIME_S {
+            return Err(Error::Invalid(format!(
+                "frame time {} s: windows are cut at times within ±{MAX_TIME_S} s",
+                f.time
+            )));
+        }
+    }
     let span_ms = ((WINDOW_STEPS - 1) as f64 * STEP_SECONDS * 1000.0).round() as i64;
     let first_ms = (first.time * 1000.0).round() as i64;
     let last_s = last.time + GRID_TOLERANCE;
+    // How many windows the loop below makes (give or take one), before it makes any.
+    let windows = ((last_s * 1000.0 - (first_ms + span_ms) as f64) / stride as f64).floor() + 1.0;
+    if windows > 0.0 {
+        check(
+            "SUMO_MAX_WINDOWS",
+            SUMO_MAX_WINDOWS,
+            format_args!("windows of {} ms", stride),
+            format_args!("frames from {} s to {} s", first.time, last.time),
+            windows as u64,
+        )?;
+    }
     let mut starts = Vec::new();
     let mut start = first_ms;
     while (start + span_ms) as f64 / 1000.0 <= last_s {
@@ -192,9 +217,13 @@ pub fn cut_window(
     start_ms: i64,
     name: &str,
 ) -> Option<SumoScenario> {
-    let times: Vec<f64> = (0..WINDOW_STEPS)
-        .map(|k| (start_ms + 100 * k as i64) as f64 / 1000.0)
-        .collect();
+    let at = |k: usize| start_ms.saturating_add(100 * k as i64) as f64 / 1000.0;
+    // The pair is valid at every step, so a window without a frame at its first or last step
+    // has none: told before anything is built (a simulation with a long gap has many such).
+    if frame_at(frames, at(0)).is_none() || frame_at(frames, at(WINDOW_STEPS - 1)).is_none() {
+        return None;
+    }
+    let times: Vec<f64> = (0..WINDOW_STEPS).map(at).collect();
     let mut tracks: Vec<Track> = Vec::new();
     let mut index: HashMap<i64, usize> = HashMap::new();
     let mut signals = vec![Vec::new(); WINDOW_STEPS];
@@ -215,11 +244,20 @@ pub fn cut_window(
             tracks[i].states[k] = o.state();
         }
     }
-    let mut input = net.map.clone().into_scenario(format!("{name}_{start_ms}"));
-    input.current_time_index = HISTORY - 1;
-    input.tracks = tracks;
-    input.traffic_signals = signals;
-    let [a, b] = interacting_pair(&input)?;
+    let found = ScenarioInput {
+        current_time_index: HISTORY - 1,
+        tracks,
+        traffic_signals: signals,
+        ..ScenarioInput::default()
+    };
+    let [a, b] = interacting_pair(&found)?;
+    // The map is copied only into the windows that are kept.
+    let mut input = ScenarioInput {
+        current_time_index: HISTORY - 1,
+        tracks: found.tracks,
+        traffic_signals: found.traffic_signals,
+        ..net.map.clone().into_scenario(format!("{name}_{start_ms}"))
+    };
     input.tracks_to_predict = vec![a, b];
     input.objects_of_interest = vec![input.tracks[a].id, input.tracks[b].id];
     let sdc = if input.tracks[a].object_type == object_type::VEHICLE {
