@@ -794,3 +794,116 @@ fn mutated_files_never_panic() {
         let _ = read_fcd_from(&fcd[..], &types, "mutant");
     }
 }
+
+#[test]
+fn fuzz_regression_inputs_are_handled_without_a_panic() {
+    // Every input under tests/fuzz_regressions/sumo/ and every seed of the `sumo` fuzz target
+    // (fuzz/corpus/sumo/seed-*) through the target's own function.
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let mut files = Vec::new();
+    for dir in ["tests/fuzz_regressions/sumo", "fuzz/corpus/sumo"] {
+        let dir = root.join(dir);
+        let found: Vec<PathBuf> = std::fs::read_dir(&dir)
+            .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.is_file())
+            .collect();
+        assert!(!found.is_empty(), "{}: no inputs", dir.display());
+        files.extend(found);
+    }
+    files.sort();
+    let mut failures = Vec::new();
+    for file in files {
+        let bytes = std::fs::read(&file).unwrap();
+        if std::panic::catch_unwind(|| crate::fuzz_sumo::sumo(&bytes)).is_err() {
+            failures.push(file.display().to_string());
+        }
+    }
+    assert!(failures.is_empty(), "inputs that panicked: {failures:#?}");
+}
+
+#[test]
+fn the_fuzz_seed_is_the_test_files_and_cuts_a_scenario() {
+    // The seed `seed-jam` is the network, the FCD, the TLS states and the vehicle types of
+    // tests/data/sumo, joined at NUL bytes: each part reads as its file does, and the FCD cut
+    // at the target's stride has scenarios (so the fuzzer starts from the whole pipeline).
+    let seed =
+        std::fs::read(PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fuzz/corpus/sumo/seed-jam"))
+            .unwrap();
+    let [net, fcd, tls, types] = crate::fuzz_sumo::parts(&seed);
+    let files = ["jam.net.xml", "fcd.xml", "tls.xml", "types.add.xml"]
+        .map(|f| std::fs::read(data(f)).unwrap());
+    assert_eq!([net, fcd, tls, types], files.each_ref().map(Vec::as_slice));
+    assert_eq!(crate::fuzz_sumo::join([net, fcd, tls, types]), seed);
+    let m = SumoMap::from_bytes(net, "net").unwrap();
+    let types = VehicleTypes::from_bytes(types, "types").unwrap();
+    let mut tracks = read_fcd_from(fcd, &types, "fcd").unwrap();
+    m.add_signals(
+        &mut tracks.frames,
+        &TlsStates::from_bytes(tls, "tls").unwrap(),
+    );
+    let options = jam::map::sumo::scenarios::CutOptions { stride_s: 1.0 };
+    let cut =
+        jam::map::sumo::scenarios::cut_scenarios(&m, &tracks.frames, "seed", &options).unwrap();
+    assert!(!cut.scenarios.is_empty(), "{cut:?}");
+    // Fewer than four parts: the missing ones are empty.
+    assert_eq!(
+        crate::fuzz_sumo::parts(b"a\0b"),
+        [&b"a"[..], b"b", b"", b""]
+    );
+    assert_eq!(crate::fuzz_sumo::parts(b"a\0b\0c\0d\0e")[3], b"d\0e");
+}
+
+/// Frames of one vehicle at the given times (s), for the cutter.
+fn frames_at(times: &[f64]) -> Vec<jam::session::Frame> {
+    times
+        .iter()
+        .map(|&time| jam::session::Frame {
+            time,
+            objects: vec![jam::session::Object {
+                id: 1,
+                object_type: object_type::VEHICLE,
+                x: 0.0,
+                y: 0.0,
+                z: 0.0,
+                heading: 0.0,
+                vx: 1.0,
+                vy: 0.0,
+                length: 4.0,
+                width: 2.0,
+                height: 1.5,
+            }],
+            signals: Vec::new(),
+        })
+        .collect()
+}
+
+#[test]
+fn far_apart_or_huge_frame_times_are_errors_not_overflows_or_endless_windows() {
+    // Found with hand-made inputs through the `sumo` fuzz target
+    // (tests/fuzz_regressions/sumo/hand-{huge-values,far-timesteps}): a timestep at 1e300 s
+    // overflowed the window arithmetic (a panic with overflow checks), and two timesteps 1e16 s
+    // apart made 2·10^15 windows (out of memory).
+    use jam::map::sumo::scenarios::{CutOptions, MAX_TIME_S, cut_scenarios};
+    let net = SumoMap::default();
+    let options = CutOptions::default();
+    for times in [[0.0, 1e300], [-1e300, 0.0], [0.0, 1e16], [-1e16, 0.0]] {
+        let e = cut_scenarios(&net, &frames_at(&times), "far", &options).unwrap_err();
+        assert_eq!(e.kind(), jam::ErrorKind::Input, "{e}");
+        assert!(
+            e.to_string().contains("windows are cut at times within"),
+            "{e}"
+        );
+    }
+    // Within ±2^53 ms the times are cut; 10^9 s at a 5 s stride would be 2·10^8 windows.
+    assert_eq!(MAX_TIME_S, 2f64.powi(53) / 1000.0);
+    let e = cut_scenarios(&net, &frames_at(&[0.0, 1e9]), "far", &options).unwrap_err();
+    assert_eq!(e.kind(), jam::ErrorKind::Limit, "{e}");
+    assert!(e.to_string().contains("SUMO_MAX_WINDOWS"), "{e}");
+    // 10^7 s: windows start every 5 s while start + 9 s <= 10^7 s + 20 ms, so k = 0 ..=
+    // floor((10^10 + 20 - 9000) / 5000) = 1 999 998: 1 999 999 windows, every one skipped
+    // (one vehicle, no pair), each told from its first and last step.
+    let cut = cut_scenarios(&net, &frames_at(&[0.0, 1e7]), "far", &options).unwrap();
+    assert!(cut.scenarios.is_empty());
+    assert_eq!(cut.skipped, 1_999_999);
+}
