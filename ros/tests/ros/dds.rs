@@ -154,6 +154,9 @@ fn live(k: usize, signal_end: bool) -> Result<LiveRun, String> {
         .args(["--origin", "0,0", "--localhost", "--deadline-ms", "10000"])
         .args(["--domain", &domain.to_string(), "--k", &k.to_string()])
         .args(["--report-every", "2"])
+        // the weights the expected predictions are made with
+        .arg("--weights")
+        .arg(weights_path())
         .env_remove("ROS_DOMAIN_ID")
         .stdin(Stdio::null())
         .stdout(Stdio::null())
