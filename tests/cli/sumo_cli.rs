@@ -172,27 +172,40 @@ fn jam_render_draws_the_pairs_of_a_sumo_scene() {
     assert!(String::from_utf8_lossy(&early.stderr).contains("11 steps"));
 }
 
+/// `jam sumo-scenarios` on the test network and FCD (with the cars' and bicycles' types),
+/// writing `out`, with `extra` arguments.
+fn sumo_scenarios(extra: &[&str], out: &std::path::Path) -> std::process::Output {
+    jam()
+        .arg("sumo-scenarios")
+        .arg("--sumo-net")
+        .arg(format!("{DATA}/jam.net.xml"))
+        .arg("--fcd")
+        .arg(format!("{DATA}/fcd.xml"))
+        .arg("--sumo-types")
+        .arg(format!("{DATA}/types.add.xml"))
+        .arg(format!("{DATA}/bikes.trips.xml"))
+        .args(extra)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
+/// The scenario ids of a written TFRecord, in file order.
+fn scenario_ids(path: &std::path::Path) -> Vec<String> {
+    jam::womd::read_scenarios(path)
+        .unwrap()
+        .map(|s| s.unwrap().scenario_id)
+        .collect()
+}
+
 #[test]
 fn jam_sumo_scenarios_writes_scenarios_that_jam_predict_reads() {
     // The 15 s FCD with 5 s strides: windows from 0 s and 5 s (a third, from 10 s, would end
     // after the last frame at 14.9 s); each has a pair valid at all 91 steps.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("jam.tfrecord");
-    let output = jam()
-        .arg("sumo-scenarios")
-        .arg("--sumo-net")
-        .arg(format!("{DATA}/jam.net.xml"))
-        .arg("--fcd")
-        .arg(format!("{DATA}/fcd.xml"))
-        .arg("--tls")
-        .arg(format!("{DATA}/tls.xml"))
-        .arg("--sumo-types")
-        .arg(format!("{DATA}/types.add.xml"))
-        .arg(format!("{DATA}/bikes.trips.xml"))
-        .arg("--out")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let output = sumo_scenarios(&["--tls", &format!("{DATA}/tls.xml")], &out);
     let stdout = String::from_utf8_lossy(&output.stdout);
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(output.status.success(), "{stderr}");
@@ -200,10 +213,7 @@ fn jam_sumo_scenarios_writes_scenarios_that_jam_predict_reads() {
         stdout.contains("2 scenarios written, 0 windows skipped"),
         "{stdout}"
     );
-    let ids: Vec<String> = jam::womd::read_scenarios(&out)
-        .unwrap()
-        .map(|s| s.unwrap().scenario_id)
-        .collect();
+    let ids = scenario_ids(&out);
     assert_eq!(ids, ["jam_0", "jam_5000"]);
     let json = dir.path().join("modes.json");
     let output = jam()
@@ -231,28 +241,13 @@ fn named_sumo_scenarios_and_their_constant_velocity_baseline() {
     // them without reading any weights.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run7.tfrecord");
-    let output = jam()
-        .arg("sumo-scenarios")
-        .arg("--sumo-net")
-        .arg(format!("{DATA}/jam.net.xml"))
-        .arg("--fcd")
-        .arg(format!("{DATA}/fcd.xml"))
-        .arg("--sumo-types")
-        .arg(format!("{DATA}/types.add.xml"))
-        .arg(format!("{DATA}/bikes.trips.xml"))
-        .args(["--name", "run7", "--out"])
-        .arg(&out)
-        .output()
-        .unwrap();
+    let output = sumo_scenarios(&["--name", "run7"], &out);
     assert!(
         output.status.success(),
         "{}",
         String::from_utf8_lossy(&output.stderr)
     );
-    let ids: Vec<String> = jam::womd::read_scenarios(&out)
-        .unwrap()
-        .map(|s| s.unwrap().scenario_id)
-        .collect();
+    let ids = scenario_ids(&out);
     assert_eq!(ids, ["run7_0", "run7_5000"]);
     let output = jam()
         .args([
