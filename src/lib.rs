@@ -46,7 +46,8 @@ pub mod submit;
 pub mod womd;
 
 pub use error::{Error, ErrorKind, Result};
-pub use model::{JamConfig, Kernels};
+pub use model::weights::LayerPrecision;
+pub use model::{JamConfig, Kernels, Precision};
 pub use modes::{
     AgentTrajectory, JointMode, JointModes, MarginalProposal, RawOutputs, TrajectoryPoint,
 };

@@ -1,8 +1,9 @@
 //! The public pipeline: weights in, [`JointModes`] out.
 
 use crate::error::Result;
+use crate::model::weights::LayerPrecision;
 use crate::model::weights::Weights;
-use crate::model::{Jam, JamConfig, Kernels};
+use crate::model::{Jam, JamConfig, Kernels, Precision};
 use crate::modes::JointModes;
 use crate::scene::Scene;
 use candle_core::{DType, Device};
@@ -22,6 +23,10 @@ pub struct PredictorOptions {
     /// [`Kernels::CandleOnly`]: plain candle ops everywhere (device-neutral);
     /// [`Kernels::Required`]: the fast kernels everywhere, or an error.
     pub kernels: Kernels,
+    /// The dense layers' arithmetic: [`Precision::F32`] (default, exact) or the opt-in, faster
+    /// [`Precision::Int8`] and [`Precision::Bf16`] (f32 compute dtype on the CPU only). Which
+    /// layers took it: [`Predictor::layer_precisions`].
+    pub precision: Precision,
 }
 
 impl Default for PredictorOptions {
@@ -30,6 +35,7 @@ impl Default for PredictorOptions {
             device: Device::Cpu,
             dtype: DType::F32,
             kernels: Kernels::Auto,
+            precision: Precision::F32,
         }
     }
 }
@@ -111,6 +117,8 @@ impl<'a> From<&'a Vec<u8>> for WeightSource<'a> {
 /// A loaded JAM model, ready to predict.
 pub struct Predictor {
     model: Jam,
+    layers: Vec<LayerPrecision>,
+    precision: Precision,
     device: Device,
 }
 
@@ -206,12 +214,59 @@ impl Predictor {
     }
 
     /// Every constructor ends here: the network on `weights`, its layers running
-    /// `options.kernels`.
+    /// `options.kernels` in `options.precision`.
     fn from_weights(weights: Weights, options: PredictorOptions) -> Result<Self> {
+        let weights = weights
+            .with_kernels(options.kernels)
+            .with_precision(options.precision)?;
         Ok(Predictor {
-            model: Jam::new(weights.with_kernels(options.kernels))?,
+            model: Jam::new(weights.clone())?,
+            layers: weights.layer_precisions(),
+            precision: options.precision,
             device: options.device,
         })
+    }
+
+    /// The precision asked for at load ([`PredictorOptions::precision`]).
+    pub fn precision(&self) -> Precision {
+        self.precision
+    }
+
+    /// Every dense layer of the network with the precision it runs in, and why it stays f32
+    /// where another precision was asked for (too narrow to gain, the Gaussian head, a CPU
+    /// without the instructions).
+    pub fn layer_precisions(&self) -> &[LayerPrecision] {
+        &self.layers
+    }
+
+    /// One line on the precision the dense layers took: `int8: 52 of 61 dense layers (the
+    /// rest f32: 7 too narrow to gain, 2 the Gaussian head ...)`; `f32` when that was asked.
+    pub fn precision_summary(&self) -> String {
+        if self.precision == Precision::F32 {
+            return "f32".into();
+        }
+        let took = self
+            .layers
+            .iter()
+            .filter(|l| l.precision == self.precision)
+            .count();
+        let mut reasons: Vec<(&str, usize)> = Vec::new();
+        for why in self.layers.iter().filter_map(|l| l.kept_f32) {
+            match reasons.iter_mut().find(|(r, _)| *r == why) {
+                Some((_, n)) => *n += 1,
+                None => reasons.push((why, 1)),
+            }
+        }
+        let rest: Vec<String> = reasons.iter().map(|(r, n)| format!("{n} {r}")).collect();
+        let mut line = format!(
+            "{}: {took} of {} dense layers",
+            self.precision,
+            self.layers.len()
+        );
+        if !rest.is_empty() {
+            line.push_str(&format!(" (the rest f32: {})", rest.join("; ")));
+        }
+        line
     }
 
     /// The configuration inferred from the weights.

@@ -4,10 +4,12 @@
 
 pub use super::ops::Activation;
 
+use super::ops::lowp::Packed;
 use super::ops::{self, Kernels};
 use super::weights::Weights;
 use crate::error::{Error, Result};
 use candle_core::{D, Tensor};
+use std::sync::Arc;
 
 /// Model width of every attention block.
 pub const D_MODEL: usize = 256;
@@ -18,32 +20,34 @@ pub const D_FF: usize = 4 * D_MODEL;
 /// LayerNorm epsilon (PyTorch's default).
 const LN_EPS: f64 = 1e-5;
 
-/// `nn.Linear` over inputs of any rank (the weight is kept transposed for the GEMM).
+/// `nn.Linear` over inputs of any rank (the weight is kept transposed for the GEMM, and
+/// packed for the weights' [`super::ops::Precision`] when that is not f32).
 #[derive(Clone)]
 pub struct Linear {
     weight_t: Tensor,
     bias: Tensor,
+    packed: Option<Arc<Packed>>,
     kernels: Kernels,
 }
 
 impl Linear {
     /// Loads `weight` `[out, in]` and `bias` `[out]` under `w`.
     pub fn new(w: &Weights, inp: usize, out: usize) -> Result<Self> {
-        let weight_t = w.get("weight", &[out, inp])?.t()?.contiguous()?;
+        let weight = w.get("weight", &[out, inp])?;
         let bias = w.get("bias", &[out])?;
+        Self::from_parts(w, "", &weight, &bias)
+    }
+
+    /// From an explicit weight `[out, in]` and bias `[out]` (slices of a packed projection),
+    /// named `name` under `w` (for [`Weights::layer_precisions`]).
+    pub fn from_parts(w: &Weights, name: &str, weight: &Tensor, bias: &Tensor) -> Result<Self> {
+        let weight_t = weight.t()?.contiguous()?;
+        let bias = bias.contiguous()?;
         Ok(Linear {
+            packed: w.packing(name, &weight_t, &bias)?,
             weight_t,
             bias,
             kernels: w.kernels(),
-        })
-    }
-
-    /// From an explicit weight `[out, in]` and bias `[out]` (slices of a packed projection).
-    pub fn from_parts(weight: &Tensor, bias: &Tensor, kernels: Kernels) -> Result<Self> {
-        Ok(Linear {
-            weight_t: weight.t()?.contiguous()?,
-            bias: bias.contiguous()?,
-            kernels,
         })
     }
 
@@ -54,7 +58,8 @@ impl Linear {
 
     /// `act(x @ weightᵀ + bias)`: one fused GEMM on the CPU.
     pub fn forward_act(&self, x: &Tensor, act: Option<Activation>) -> Result<Tensor> {
-        ops::linear(x, &self.weight_t, &self.bias, act, self.kernels)
+        let packed = self.packed.as_deref();
+        ops::linear(x, &self.weight_t, &self.bias, packed, act, self.kernels)
     }
 }
 
@@ -85,6 +90,7 @@ impl Mlp {
                 Ok(Linear {
                     weight_t: l.weight_t.to_dtype(dtype)?,
                     bias: l.bias.to_dtype(dtype)?,
+                    packed: None,
                     kernels: l.kernels,
                 })
             })
@@ -108,7 +114,10 @@ impl Mlp {
             .layers
             .iter()
             .enumerate()
-            .map(|(i, l)| (&l.weight_t, &l.bias, (i < last).then_some(self.act)))
+            .map(|(i, l)| {
+                let act = (i < last).then_some(self.act);
+                (&l.weight_t, &l.bias, l.packed.as_deref(), act)
+            })
             .collect();
         ops::mlp_max(x, &layers, kernels)
     }
@@ -188,11 +197,12 @@ impl LayerNorm {
     }
 }
 
-/// One `nn.LSTM` layer (gate order i, f, g, o; `bias_ih` and `bias_hh` both applied).
+/// One `nn.LSTM` layer (gate order i, f, g, o; `bias_ih` and `bias_hh` both applied): the
+/// input projection with both biases, and the recurrent one (whose bias is zero).
 #[derive(Clone)]
 struct LstmLayer {
     input: Linear,
-    hidden_t: Tensor,
+    hidden: Linear,
 }
 
 /// A multi-layer `nn.LSTM(batch_first=True)` run over all sequences of a batch at once.
@@ -212,9 +222,15 @@ impl Lstm {
                 let w_hh = w.get(&format!("weight_hh_l{k}"), &[4 * hidden, hidden])?;
                 let b_ih = w.get(&format!("bias_ih_l{k}"), &[4 * hidden])?;
                 let b_hh = w.get(&format!("bias_hh_l{k}"), &[4 * hidden])?;
+                let no_bias = b_hh.zeros_like()?;
                 Ok(LstmLayer {
-                    input: Linear::from_parts(&w_ih, &(b_ih + b_hh)?, w.kernels())?,
-                    hidden_t: w_hh.t()?.contiguous()?,
+                    input: Linear::from_parts(
+                        w,
+                        &format!("weight_ih_l{k}"),
+                        &w_ih,
+                        &(b_ih + b_hh)?,
+                    )?,
+                    hidden: Linear::from_parts(w, &format!("weight_hh_l{k}"), &w_hh, &no_bias)?,
                 })
             })
             .collect::<Result<_>>()?;
@@ -236,8 +252,13 @@ impl Lstm {
 
 impl LstmLayer {
     fn forward(&self, seq: &Tensor) -> Result<Tensor> {
-        let input = (&self.input.weight_t, &self.input.bias);
-        ops::lstm_layer(seq, input, &self.hidden_t, self.input.kernels)
+        let input = (
+            &self.input.weight_t,
+            &self.input.bias,
+            self.input.packed.as_deref(),
+        );
+        let hidden = (&self.hidden.weight_t, self.hidden.packed.as_deref());
+        ops::lstm_layer(seq, input, hidden, self.input.kernels)
     }
 }
 
@@ -277,7 +298,7 @@ impl MultiheadAttention {
     pub fn new(w: &Weights) -> Result<Self> {
         let (in_w, in_b) = Self::in_proj(w)?;
         Ok(MultiheadAttention {
-            projections: Projections::Packed(Linear::from_parts(&in_w, &in_b, w.kernels())?),
+            projections: Projections::Packed(Linear::from_parts(w, "in_proj", &in_w, &in_b)?),
             out_proj: Linear::new(&w.pp("out_proj"), D_MODEL, D_MODEL)?,
             kernels: w.kernels(),
         })
@@ -289,9 +310,10 @@ impl MultiheadAttention {
         let (in_w, in_b) = Self::in_proj(w)?;
         let part = |i: usize| -> Result<Linear> {
             Linear::from_parts(
+                w,
+                ["in_proj.q", "in_proj.k", "in_proj.v"][i],
                 &in_w.narrow(0, i * D_MODEL, D_MODEL)?,
                 &in_b.narrow(0, i * D_MODEL, D_MODEL)?,
-                w.kernels(),
             )
         };
         Ok(MultiheadAttention {

@@ -10,7 +10,7 @@ pub mod layers;
 pub(crate) mod ops;
 pub mod weights;
 
-pub use ops::Kernels;
+pub use ops::{Kernels, Precision};
 
 use crate::error::{Error, Result};
 use candle_core::{DType, Device, Tensor};

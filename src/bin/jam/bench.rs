@@ -5,7 +5,9 @@
 use crate::predict::PAPER_TEST_WEIGHTS;
 use jam::model::{Inputs, Jam, Stage};
 use jam::scene::PairMode;
-use jam::{Error, Kernels, Predictor, PredictorOptions, Result, Scene, SceneArrays, SceneMeta};
+use jam::{
+    Error, Kernels, Precision, Predictor, PredictorOptions, Result, Scene, SceneArrays, SceneMeta,
+};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -40,6 +42,10 @@ pub struct Args {
     /// Plain candle ops everywhere (device-neutral) instead of the fast CPU kernels.
     #[arg(long)]
     pub candle_only: bool,
+    /// The dense layers' arithmetic: f32 (exact), int8 or bf16 (opt-in, faster, where the CPU
+    /// has AVX-512 VNNI / BF16).
+    #[arg(long, default_value = "f32", value_parser = crate::predict::parse_precision)]
+    pub precision: Precision,
     /// Print the result as one JSON line (last line of the output).
     #[arg(long)]
     pub json: bool,
@@ -59,9 +65,13 @@ pub fn run(args: Args) -> Result<()> {
         } else {
             Kernels::Auto
         },
+        precision: args.precision,
         ..PredictorOptions::default()
     };
     let predictor = Predictor::load_with(&args.weights, &options)?;
+    if args.precision != Precision::F32 {
+        eprintln!("precision {}", predictor.precision_summary());
+    }
     let jam = predictor.model();
     let inputs = load_inputs(&args.input, args.batch as usize)?.to_dtype(jam.dtype())?;
 
@@ -87,6 +97,7 @@ pub fn run(args: Args) -> Result<()> {
     totals.sort_by(f64::total_cmp);
     let report = Report {
         engine: format!("jam {}", env!("CARGO_PKG_VERSION")),
+        precision: args.precision,
         batch: args.batch,
         threads: rayon::current_num_threads(),
         iters: args.iters,
@@ -131,6 +142,7 @@ fn timed_forward(jam: &Jam, inputs: &Inputs) -> Result<Timing> {
 #[derive(serde::Serialize)]
 struct Report {
     engine: String,
+    precision: Precision,
     batch: u32,
     threads: usize,
     iters: u32,
@@ -149,12 +161,13 @@ fn in_order<S: serde::Serializer>(stages: &[(&'static str, f64)], s: S) -> Resul
 
 fn print_table(r: &Report, args: &Args) {
     println!(
-        "jam bench: {} on {}, batch {}, {} thread(s), {} iterations{}",
+        "jam bench: {} on {}, batch {}, {} thread(s), {} iterations, {}{}",
         args.weights.display(),
         args.input.display(),
         r.batch,
         r.threads,
         r.iters,
+        args.precision,
         if args.candle_only {
             " (candle ops only)"
         } else {

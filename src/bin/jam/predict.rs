@@ -217,3 +217,8 @@ pub fn run(args: Args) -> Result<()> {
     }
     Ok(())
 }
+
+/// `--precision`'s parser: `f32`, `int8` or `bf16`.
+pub fn parse_precision(s: &str) -> std::result::Result<jam::Precision, String> {
+    s.parse().map_err(|e: jam::Error| e.to_string())
+}

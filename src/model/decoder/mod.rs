@@ -58,7 +58,8 @@ impl GmmPredictor {
     pub fn new(w: &Weights, future_len: usize) -> Result<Self> {
         Ok(GmmPredictor {
             gaussian: Mlp::new(
-                &w.pp("gaussian"),
+                &w.pp("gaussian")
+                    .kept_exact("the Gaussian head computes in f64"),
                 &[(0, D_MODEL, 512), (3, 512, future_len * 4)],
                 Activation::Elu,
             )?

@@ -6,9 +6,19 @@ use super::Activation;
 /// An element type with the activations (see [`Activation`]).
 pub(crate) trait Act: Copy + Send + Sync + 'static {
     fn apply(self, act: Activation) -> Self;
+    /// The slice as f32 (`None` in f64): the reduced-precision kernels read and write f32.
+    fn as_f32(s: &[Self]) -> Option<&[f32]>;
+    /// The slice as mutable f32 (`None` in f64).
+    fn as_f32_mut(s: &mut [Self]) -> Option<&mut [f32]>;
 }
 
 impl Act for f32 {
+    fn as_f32(s: &[f32]) -> Option<&[f32]> {
+        Some(s)
+    }
+    fn as_f32_mut(s: &mut [f32]) -> Option<&mut [f32]> {
+        Some(s)
+    }
     #[inline(always)]
     fn apply(self, act: Activation) -> f32 {
         match act {
@@ -26,6 +36,12 @@ impl Act for f32 {
 }
 
 impl Act for f64 {
+    fn as_f32(_: &[f64]) -> Option<&[f32]> {
+        None
+    }
+    fn as_f32_mut(_: &mut [f64]) -> Option<&mut [f32]> {
+        None
+    }
     #[inline(always)]
     fn apply(self, act: Activation) -> f64 {
         match act {

@@ -4,6 +4,7 @@
 
 use super::bridge::with_slice;
 use super::element::Act;
+use super::lowp::Packed;
 use super::parallel::{apply_parallel, threads};
 use super::{Activation, kernel_bug};
 use crate::error::Result;
@@ -114,6 +115,7 @@ pub(super) fn dense_vec<T: candle_core::WithDType + Act>(
     x: &Tensor,
     weight_t: &Tensor,
     bias: &Tensor,
+    packed: Option<&Packed>,
     act: Option<Activation>,
 ) -> Result<Vec<T>> {
     let (inp, out) = weight_t.dims2()?;
@@ -125,6 +127,7 @@ pub(super) fn dense_vec<T: candle_core::WithDType + Act>(
                 let dense = Dense {
                     w: ws,
                     bias: bs,
+                    packed,
                     act,
                     inp,
                     out,
@@ -137,10 +140,12 @@ pub(super) fn dense_vec<T: candle_core::WithDType + Act>(
 }
 
 /// A Linear layer's weights borrowed as slices: `w` `[inp, out]` row-major (`Wᵀ`), `bias`
-/// `[out]`, and the activation after it.
+/// `[out]`, their reduced-precision packing if the layer has one (which then does the
+/// multiplication), and the activation after it.
 pub(super) struct Dense<'a, T> {
     pub(super) w: &'a [T],
     pub(super) bias: &'a [T],
+    pub(super) packed: Option<&'a Packed>,
     pub(super) act: Option<Activation>,
     pub(super) inp: usize,
     pub(super) out: usize,
@@ -164,6 +169,16 @@ impl<T: candle_core::WithDType + Act> Dense<'_, T> {
                 op,
                 "a dense layer's lengths do not match its shapes",
             ));
+        }
+        if let Some(packed) = self.packed {
+            dst.clear();
+            dst.resize(rows * out, T::zero());
+            let (Some(src), Some(dst32)) = (T::as_f32(src), T::as_f32_mut(dst)) else {
+                return Err(kernel_bug(op, "a reduced-precision layer given f64 rows"));
+            };
+            packed.apply(src, rows, dst32, out, false, threads)?;
+            apply_activation(dst, self.act, threads);
+            return Ok(());
         }
         dst.clear();
         dst.reserve(rows * out);

@@ -4,6 +4,7 @@
 use super::bridge::{cpu_slice, with_slice};
 use super::element::{Act, Float};
 use super::gemm::{Dense, dense_vec};
+use super::lowp::Packed;
 use super::parallel::threads;
 use super::reductions::{max_over, max_rows};
 use super::{Activation, Kernels, Path, by_float, kernel_bug, unfit_cpu_float};
@@ -18,6 +19,7 @@ pub(crate) fn linear(
     x: &Tensor,
     weight_t: &Tensor,
     bias: &Tensor,
+    packed: Option<&Packed>,
     act: Option<Activation>,
     kernels: Kernels,
 ) -> Result<Tensor> {
@@ -26,7 +28,11 @@ pub(crate) fn linear(
         (!weight_t.is_contiguous() || !bias.is_contiguous()).then_some("a weight is strided")
     });
     match kernels.choose("linear", unfit)? {
-        Path::Fast => by_float!("linear", x.dtype(), linear_fast(&x, weight_t, bias, act)),
+        Path::Fast => by_float!(
+            "linear",
+            x.dtype(),
+            linear_fast(&x, weight_t, bias, packed, act)
+        ),
         Path::Generic => {
             let y = linear_generic(&x, weight_t, bias)?;
             match act {
@@ -41,6 +47,7 @@ fn linear_fast<T: candle_core::WithDType + Act>(
     x: &Tensor,
     weight_t: &Tensor,
     bias: &Tensor,
+    packed: Option<&Packed>,
     act: Option<Activation>,
 ) -> Result<Tensor> {
     let (inp, out) = weight_t.dims2()?;
@@ -50,7 +57,7 @@ fn linear_fast<T: candle_core::WithDType + Act>(
             "the input's width is not the weight's",
         ));
     }
-    let dst = dense_vec::<T>("linear", x, weight_t, bias, act)?;
+    let dst = dense_vec::<T>("linear", x, weight_t, bias, packed, act)?;
     let mut dims = x.dims().to_vec();
     if let Some(last) = dims.last_mut() {
         *last = out;
@@ -73,8 +80,14 @@ fn linear_generic(x: &Tensor, weight_t: &Tensor, bias: &Tensor) -> Result<Tensor
     Ok(y.reshape(out_dims)?)
 }
 
-/// One layer of [`mlp_max`]: `weight_t` `[in, out]`, `bias` `[out]`, the activation after it.
-pub(crate) type DenseLayer<'a> = (&'a Tensor, &'a Tensor, Option<Activation>);
+/// One layer of [`mlp_max`]: `weight_t` `[in, out]`, `bias` `[out]`, its reduced-precision
+/// packing if any, the activation after it.
+pub(crate) type DenseLayer<'a> = (
+    &'a Tensor,
+    &'a Tensor,
+    Option<&'a Packed>,
+    Option<Activation>,
+);
 
 /// Groups of rows handled by one task of [`mlp_max`]: enough rows for an efficient GEMM, few
 /// enough that a task's activations stay in the L2 cache.
@@ -89,14 +102,14 @@ pub(crate) fn mlp_max(x: &Tensor, layers: &[DenseLayer<'_>], kernels: Kernels) -
     let x = x.contiguous()?;
     let rank = x.rank();
     let mut tensors = vec![&x];
-    tensors.extend(layers.iter().flat_map(|(w, b, _)| [*w, *b]));
+    tensors.extend(layers.iter().flat_map(|(w, b, _, _)| [*w, *b]));
     let unfit = unfit_cpu_float(&tensors).or_else(|| mlp_max_unfit(&x, layers));
     match kernels.choose("mlp_max", unfit)? {
         Path::Fast => by_float!("mlp_max", x.dtype(), mlp_max_fast(&x, layers)),
         Path::Generic => {
             let mut y = x;
-            for &(w, b, act) in layers {
-                y = linear(&y, w, b, act, kernels)?;
+            for &(w, b, packed, act) in layers {
+                y = linear(&y, w, b, packed, act, kernels)?;
             }
             max_over(&y, rank.saturating_sub(2), kernels)
         }
@@ -113,7 +126,7 @@ fn mlp_max_unfit(x: &Tensor, layers: &[DenseLayer<'_>]) -> Option<&'static str> 
     if layers.is_empty() || width == 0 {
         return Some("no layers, or no input features");
     }
-    for (w, b, _) in layers {
+    for (w, b, _, _) in layers {
         match w.dims() {
             &[inp, out] if inp == width && b.elem_count() == out => width = out,
             _ => return Some("the layers' shapes do not chain"),
@@ -130,15 +143,16 @@ fn mlp_max_fast<T: Float>(x: &Tensor, layers: &[DenseLayer<'_>]) -> Result<Tenso
     // The layers' storages stay locked (read) while their slices are in use.
     let locked: Vec<_> = layers
         .iter()
-        .map(|(w, b, _)| (w.storage_and_layout(), b.storage_and_layout()))
+        .map(|(w, b, _, _)| (w.storage_and_layout(), b.storage_and_layout()))
         .collect();
     let mut weights: Vec<Dense<'_, T>> = Vec::with_capacity(layers.len());
-    for (&(w, _, act), ((ws, wl), (bs, bl))) in layers.iter().zip(&locked) {
+    for (&(w, _, packed, act), ((ws, wl), (bs, bl))) in layers.iter().zip(&locked) {
         let (inp, out) = w.dims2()?;
         let unreadable = || kernel_bug(OP, "a weight is not a contiguous CPU tensor");
         weights.push(Dense {
             w: cpu_slice(ws, wl).ok_or_else(unreadable)?,
             bias: cpu_slice(bs, bl).ok_or_else(unreadable)?,
+            packed,
             act,
             inp,
             out,
@@ -226,8 +240,8 @@ mod tests {
         let x = Tensor::from_vec(values(3 * 5 * inp, 3.0), (3, 5, inp), &dev)?;
         let acts = [Activation::Relu, Activation::Elu, Activation::Gelu];
         for act in [None].into_iter().chain(acts.map(Some)) {
-            let fast = linear(&x, &w, &b, act, Kernels::Required)?;
-            let slow = linear(&x, &w, &b, act, Kernels::CandleOnly)?;
+            let fast = linear(&x, &w, &b, None, act, Kernels::Required)?;
+            let slow = linear(&x, &w, &b, None, act, Kernels::CandleOnly)?;
             assert_eq!(fast.dims(), &[3, 5, out]);
             let diff = (&fast - &slow)?.abs()?.max_all()?.to_scalar::<f32>()?;
             assert!(diff < 1e-6, "{act:?}: {diff}");
@@ -247,7 +261,10 @@ mod tests {
         let b0 = Tensor::from_vec(values(hidden, 2.0), hidden, &dev)?;
         let w1 = Tensor::from_vec(values(hidden * out, 3.0), (hidden, out), &dev)?;
         let b1 = Tensor::from_vec(values(out, 4.0), out, &dev)?;
-        let layers = [(&w0, &b0, Some(Activation::Relu)), (&w1, &b1, None)];
+        let layers = [
+            (&w0, &b0, None, Some(Activation::Relu)),
+            (&w1, &b1, None, None),
+        ];
         let mut x = values(groups * steps * inp, 5.0);
         x[3 * steps * inp + 17] = f32::NAN; // group 3, step 1
         let x = Tensor::from_vec(x, (1, groups, steps, inp), &dev)?;
@@ -257,7 +274,7 @@ mod tests {
         assert_eq!(bits(&fused)?, bits(&stepwise)?);
         // Shapes that do not chain are the generic path's to refuse, not the kernel's to
         // misread: `Required` names the op, `Auto` takes candle's ops (which fail on them).
-        let bad = [(&w1, &b1, None)];
+        let bad = [(&w1, &b1, None, None)];
         let e = mlp_max(&x, &bad, Kernels::Required).unwrap_err();
         assert!(e.to_string().contains("`mlp_max`"), "{e}");
         assert!(mlp_max(&x, &bad, Kernels::Auto).is_err());
@@ -277,7 +294,7 @@ mod tests {
             half(values(4, 2.0), &[4])?,
             half(values(2 * 3, 3.0), &[2, 3])?,
         );
-        let e = linear(&x, &w, &b, None, Kernels::Required).unwrap_err();
+        let e = linear(&x, &w, &b, None, None, Kernels::Required).unwrap_err();
         assert_eq!(e.kind(), crate::ErrorKind::Inference);
         let message = e.to_string();
         assert!(
@@ -286,13 +303,19 @@ mod tests {
                 && message.contains("f32 nor f64"),
             "{message}"
         );
-        assert_eq!(linear(&x, &w, &b, None, Kernels::Auto)?.dims(), &[2, 4]);
+        assert_eq!(
+            linear(&x, &w, &b, None, None, Kernels::Auto)?.dims(),
+            &[2, 4]
+        );
         let (w, b, x) = (
             w.to_dtype(DType::F32)?,
             b.to_dtype(DType::F32)?,
             x.to_dtype(DType::F32)?,
         );
-        assert_eq!(linear(&x, &w, &b, None, Kernels::Required)?.dims(), &[2, 4]);
+        assert_eq!(
+            linear(&x, &w, &b, None, None, Kernels::Required)?.dims(),
+            &[2, 4]
+        );
         Ok(())
     }
 }

@@ -6,6 +6,7 @@ use super::element::Float;
 use super::fastmath::vectorized;
 use super::gemm::{Operand, dense_vec, matmul_into};
 use super::linear::linear;
+use super::lowp::Packed;
 use super::parallel::threads;
 use super::{Kernels, Path, by_float, kernel_bug, unfit_cpu_float};
 use crate::error::Result;
@@ -14,14 +15,15 @@ use rayon::prelude::*;
 
 const OP: &str = "lstm_layer";
 
-/// One LSTM layer: `x` `[N, T, in]`, `input` = (`W_ihᵀ` `[in, 4H]`, both biases summed `[4H]`),
-/// `hidden_t` `[H, 4H]` = `W_hhᵀ`; returns h at every step `[N, T, H]`. The kernel projects
+/// One LSTM layer: `x` `[N, T, in]`, `input` = (`W_ihᵀ` `[in, 4H]`, both biases summed `[4H]`,
+/// their reduced-precision packing if any), `hidden` = (`W_hhᵀ` `[H, 4H]`, its packing if any);
+/// returns h at every step `[N, T, H]`. The kernel projects
 /// every step's input into the gate buffer in one GEMM; then per step one GEMM adds
 /// `h @ W_hhᵀ` into that step's gate rows in place, and the cells update.
 pub(crate) fn lstm_layer(
     x: &Tensor,
-    input: (&Tensor, &Tensor),
-    hidden_t: &Tensor,
+    input: (&Tensor, &Tensor, Option<&Packed>),
+    (hidden_t, hidden_packed): (&Tensor, Option<&Packed>),
     kernels: Kernels,
 ) -> Result<Tensor> {
     let x = x.contiguous()?;
@@ -40,9 +42,14 @@ pub(crate) fn lstm_layer(
         }
     });
     match kernels.choose(OP, unfit)? {
-        Path::Fast => by_float!(OP, x.dtype(), lstm_fast(&x, input, hidden_t)),
+        Path::Fast => by_float!(
+            OP,
+            x.dtype(),
+            lstm_fast(&x, input, (hidden_t, hidden_packed))
+        ),
         Path::Generic => {
-            let gates = linear(&x, input.0, input.1, None, kernels)?; // [N, T, 4H], both biases in
+            // [N, T, 4H], both biases in
+            let gates = linear(&x, input.0, input.1, None, None, kernels)?;
             recurrence_generic(&gates, hidden_t)
         }
     }
@@ -75,13 +82,13 @@ fn recurrence_generic(gates: &Tensor, hidden_t: &Tensor) -> Result<Tensor> {
 
 fn lstm_fast<T: Float>(
     x: &Tensor,
-    (w_ih_t, bias): (&Tensor, &Tensor),
-    hidden_t: &Tensor,
+    (w_ih_t, bias, input_packed): (&Tensor, &Tensor, Option<&Packed>),
+    (hidden_t, hidden_packed): (&Tensor, Option<&Packed>),
 ) -> Result<Tensor> {
     let (n, t, _) = x.dims3()?;
     let (hs, four_h) = hidden_t.dims2()?;
     // Every step's input projection with both biases, in one GEMM, owned here.
-    let mut gates = dense_vec::<T>(OP, x, w_ih_t, bias, None)?;
+    let mut gates = dense_vec::<T>(OP, x, w_ih_t, bias, input_packed, None)?;
     if gates.len() != n * t * four_h {
         return Err(kernel_bug(OP, "the gate buffer's length is not N × T × 4H"));
     }
@@ -96,7 +103,15 @@ fn lstm_fast<T: Float>(
     };
     with_slice::<T, _>(OP, hidden_t, |w| {
         for step in 0..t {
-            if step > 0 {
+            if let (true, Some(packed)) = (step > 0, hidden_packed) {
+                // The same sum in the layer's reduced precision.
+                let (Some(h), Some(g)) =
+                    (T::as_f32(&h), T::as_f32_mut(&mut gates[step * four_h..]))
+                else {
+                    return Err(kernel_bug(OP, "a reduced-precision layer given f64 rows"));
+                };
+                packed.apply(h, n, g, t * four_h, true, threads)?;
+            } else if step > 0 {
                 // gates[:, step] += h @ W_hhᵀ, written in place in the strided step rows.
                 // SAFETY: the destination rows start at `step * 4H` with a row stride of
                 // `T * 4H` inside `gates` (n × T × 4H); h is n × H and w is H × 4H, both
@@ -150,7 +165,8 @@ fn lstm_fast<T: Float>(
                     .copy_from_slice(&h[r * hs..(r + 1) * hs]);
             }
         }
-    })?;
+        Ok(())
+    })??;
     Ok(Tensor::from_vec(out, (n, t, hs), hidden_t.device())?)
 }
 
@@ -177,8 +193,18 @@ mod tests {
             .map(|j| (j as f32 * 0.11).cos() * 2.0)
             .collect();
         let x = Tensor::from_vec(x, (n, t, inp), &dev)?;
-        let fast = lstm_layer(&x, (&w_ih_t, &bias), &hidden_t, Kernels::Required)?;
-        let generic = lstm_layer(&x, (&w_ih_t, &bias), &hidden_t, Kernels::CandleOnly)?;
+        let fast = lstm_layer(
+            &x,
+            (&w_ih_t, &bias, None),
+            (&hidden_t, None),
+            Kernels::Required,
+        )?;
+        let generic = lstm_layer(
+            &x,
+            (&w_ih_t, &bias, None),
+            (&hidden_t, None),
+            Kernels::CandleOnly,
+        )?;
         assert_eq!(fast.dims(), &[n, t, hs]);
         let diff = (fast - generic)?.abs()?.max_all()?.to_scalar::<f32>()?;
         assert!(diff < 1e-6, "kernel and generic LSTM differ by {diff}");

@@ -5,14 +5,15 @@ mod pickle;
 mod pth;
 mod safetensors;
 
-use super::ops::Kernels;
+use super::ops::lowp::{Packed, worth_packing};
+use super::ops::{Kernels, Precision};
 use crate::error::{Error, Result};
 use crate::formats::read_file;
 use crate::limits;
 use candle_core::{DType, Device, Tensor};
 use std::collections::HashMap;
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 /// A view on the weight map under a path prefix, as `VarBuilder` but with this crate's errors.
 #[derive(Clone)]
@@ -22,6 +23,26 @@ pub struct Weights {
     device: Device,
     dtype: DType,
     kernels: Kernels,
+    precision: Precision,
+    /// Why layers under this view stay f32 whatever the precision (`None`: they may not).
+    exact: Option<&'static str>,
+    /// Every dense layer built from these weights (any view) with the precision it took.
+    layers: Arc<Mutex<Vec<LayerPrecision>>>,
+}
+
+/// The precision one dense layer took at load, and why (see
+/// [`crate::Predictor::layer_precisions`]).
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct LayerPrecision {
+    /// The layer's weight path, as in the weight file (`encoder.lane_encoder.line2type_mlp.0`).
+    pub layer: String,
+    /// Its input and output widths.
+    pub shape: [usize; 2],
+    /// The precision its multiplication runs in.
+    pub precision: Precision,
+    /// Why it runs in f32 though another precision was asked for (`None` when it took the one
+    /// asked for).
+    pub kept_f32: Option<&'static str>,
 }
 
 /// The DDP prefix the reference's training script puts on every key.
@@ -96,6 +117,9 @@ impl Weights {
             device: device.clone(),
             dtype,
             kernels: Kernels::Auto,
+            precision: Precision::F32,
+            exact: None,
+            layers: Arc::default(),
         })
     }
 
@@ -181,7 +205,99 @@ impl Weights {
             device: self.device.clone(),
             dtype: self.dtype,
             kernels: self.kernels,
+            precision: self.precision,
+            exact: self.exact,
+            layers: self.layers.clone(),
         }
+    }
+
+    /// The same weights, for dense layers in `precision`. A reduced precision needs the CPU
+    /// kernels on f32 weights on the CPU: with [`Kernels::CandleOnly`], another dtype or
+    /// device it is a configuration error, and on a CPU without its instructions
+    /// [`Error::KernelUnavailable`] under [`Kernels::Required`] (under [`Kernels::Auto`] the
+    /// layers stay f32, and [`Weights::layer_precisions`] says why).
+    pub fn with_precision(mut self, precision: Precision) -> Result<Self> {
+        if precision != Precision::F32 {
+            let unfit = if self.kernels == Kernels::CandleOnly {
+                Some("Kernels::CandleOnly (the reduced precisions are CPU kernels)")
+            } else if self.dtype != DType::F32 {
+                Some("a compute dtype other than f32")
+            } else if !self.device.is_cpu() {
+                Some("a device other than the CPU")
+            } else {
+                None
+            };
+            if let Some(unfit) = unfit {
+                return Err(Error::Config(format!("precision {precision} with {unfit}")));
+            }
+            if let (Kernels::Required, Some(reason)) = (self.kernels, precision.unsupported()) {
+                return Err(Error::KernelUnavailable {
+                    op: precision.name(),
+                    reason,
+                });
+            }
+        }
+        self.precision = precision;
+        Ok(self)
+    }
+
+    /// The view whose dense layers stay f32 whatever the precision, for `why`.
+    pub fn kept_exact(&self, why: &'static str) -> Weights {
+        Weights {
+            exact: Some(why),
+            ..self.clone()
+        }
+    }
+
+    /// The precision of dense layers built from these weights.
+    pub fn precision(&self) -> Precision {
+        self.precision
+    }
+
+    /// Every dense layer built so far from these weights, with the precision it took.
+    pub fn layer_precisions(&self) -> Vec<LayerPrecision> {
+        self.layers.lock().map(|l| l.clone()).unwrap_or_default()
+    }
+
+    /// The reduced-precision packing of the dense layer `name` under this view (`""` for the
+    /// view itself; `weight_t`
+    /// `[in, out]`, `bias` `[out]`), or `None` where it stays f32; the choice is recorded for
+    /// [`Weights::layer_precisions`].
+    pub(crate) fn packing(
+        &self,
+        name: &str,
+        weight_t: &Tensor,
+        bias: &Tensor,
+    ) -> Result<Option<Arc<Packed>>> {
+        let (inp, out) = weight_t.dims2()?;
+        let kept_f32 = match self.precision {
+            Precision::F32 => None,
+            p => self.exact.or(p.unsupported()).or_else(|| {
+                (!worth_packing(inp, out))
+                    .then_some("too narrow to gain (in < 32, or out not a multiple of 64)")
+            }),
+        };
+        let precision = match kept_f32 {
+            Some(_) => Precision::F32,
+            None => self.precision,
+        };
+        if let Ok(mut layers) = self.layers.lock() {
+            layers.push(LayerPrecision {
+                layer: match name {
+                    "" => self.prefix.clone(),
+                    name => self.key(name),
+                },
+                shape: [inp, out],
+                precision,
+                kept_f32,
+            });
+        }
+        if precision == Precision::F32 {
+            return Ok(None);
+        }
+        let w = weight_t.flatten_all()?.to_vec1::<f32>()?;
+        let b = bias.to_vec1::<f32>()?;
+        Ok(Some(Arc::new(Packed::new(precision, &w, &b, inp, out)?)))
     }
 
     /// The same weights, for layers that run `kernels`.
