@@ -38,10 +38,19 @@ pub fn inputs(scenes: &[Scene], device: &Device) -> Result<Inputs> {
 }
 
 /// Predicts validated scenes with `model` and returns each one's raw outputs; an error (never
-/// NaN) if the network produces a non-finite value.
-pub fn forward_scenes(model: &Jam, scenes: &[Scene], device: &Device) -> Result<Vec<RawOutputs>> {
+/// NaN) if the network produces a non-finite value. With `share`, the parts of the scenes that
+/// are the same bit for bit are encoded once ([`Jam::infer_sharing`]).
+pub fn forward_scenes(
+    model: &Jam,
+    scenes: &[Scene],
+    device: &Device,
+    share: bool,
+) -> Result<Vec<RawOutputs>> {
     let inputs = inputs(scenes, device)?.to_dtype(model.dtype())?;
-    let out = model.infer(&inputs)?;
+    let out = match share {
+        true => model.infer_sharing(&inputs, &mut |_| {})?,
+        false => model.infer(&inputs)?,
+    };
     let flat = |name: &str, t: &Tensor| -> Result<Vec<f32>> {
         let v = t.to_dtype(DType::F32)?.flatten_all()?.to_vec1::<f32>()?;
         if v.iter().any(|x| !x.is_finite()) {

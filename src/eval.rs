@@ -42,6 +42,7 @@
 //! number of them into the summary a single run over all the inputs gives, bit for bit.
 
 pub mod baseline;
+pub mod compare;
 mod shard;
 pub mod stats;
 

@@ -27,6 +27,11 @@ pub struct PredictorOptions {
     /// [`Precision::Int8`] and [`Precision::Bf16`] (f32 compute dtype on the CPU only). Which
     /// layers took it: [`Predictor::layer_precisions`].
     pub precision: Precision,
+    /// Encode what the scenes of one batch share bit for bit once (default `true`): the
+    /// ego's map and the agents' histories in a session's pairs around one ego, the padding
+    /// rows of every scene. Exact (the same outputs up to summation order); `false` runs every
+    /// row in full, as the reference does.
+    pub share_identical: bool,
 }
 
 impl Default for PredictorOptions {
@@ -36,6 +41,7 @@ impl Default for PredictorOptions {
             dtype: DType::F32,
             kernels: Kernels::Auto,
             precision: Precision::F32,
+            share_identical: true,
         }
     }
 }
@@ -119,6 +125,7 @@ pub struct Predictor {
     model: Jam,
     layers: Vec<LayerPrecision>,
     precision: Precision,
+    share: bool,
     device: Device,
 }
 
@@ -223,6 +230,7 @@ impl Predictor {
             model: Jam::new(weights.clone())?,
             layers: weights.layer_precisions(),
             precision: options.precision,
+            share: options.share_identical,
             device: options.device,
         })
     }
@@ -288,7 +296,7 @@ impl Predictor {
 
     /// Predicts several scenes as one batch (in order).
     pub fn predict_batch(&self, scenes: &[Scene]) -> Result<Vec<JointModes>> {
-        let raw = crate::batch::forward_scenes(&self.model, scenes, &self.device)?;
+        let raw = crate::batch::forward_scenes(&self.model, scenes, &self.device, self.share)?;
         Ok(scenes
             .iter()
             .zip(raw)

@@ -70,6 +70,59 @@ pub unsafe extern "C" fn jam_predictor_load(
     })
 }
 
+/// `jam_predictor_load_precision`: the dense layers in float32 (exact, the default of
+/// `jam_predictor_load`).
+pub const JAM_PRECISION_F32: i32 = 0;
+/// `jam_predictor_load_precision`: the dense layers in int8 (AVX-512 VNNI): faster, less exact.
+pub const JAM_PRECISION_INT8: i32 = 1;
+/// `jam_predictor_load_precision`: the dense layers in bfloat16 (AVX-512 BF16): faster, less
+/// exact.
+pub const JAM_PRECISION_BF16: i32 = 2;
+
+/// `jam_predictor_load` with the dense layers' arithmetic chosen: `JAM_PRECISION_F32`,
+/// `JAM_PRECISION_INT8` or `JAM_PRECISION_BF16`. Layers too narrow to gain and the Gaussian
+/// heads stay exact; on a CPU without the instructions every layer stays f32.
+///
+/// Errors: those of `jam_predictor_load`, and `JAM_ERROR_INVALID_INPUT` for a precision that
+/// is none of the three.
+///
+/// # Safety
+/// As `jam_predictor_load`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn jam_predictor_load_precision(
+    path: *const c_char,
+    precision: i32,
+    out: *mut *mut JamPredictor,
+) -> JamStatus {
+    boundary(|| {
+        // SAFETY: the caller's contract for `path`.
+        let path = unsafe { self::path(path, "path") }?;
+        let out = Out::new(out, "out")?;
+        let precision = match precision {
+            JAM_PRECISION_F32 => jam_core::Precision::F32,
+            JAM_PRECISION_INT8 => jam_core::Precision::Int8,
+            JAM_PRECISION_BF16 => jam_core::Precision::Bf16,
+            other => {
+                return Err(Failure::from_error(jam_core::Error::Invalid(format!(
+                    "precision {other}: not JAM_PRECISION_F32 (0), _INT8 (1) or _BF16 (2)"
+                ))));
+            }
+        };
+        let options = jam_core::PredictorOptions {
+            precision,
+            ..jam_core::PredictorOptions::default()
+        };
+        let inner = jam_core::Predictor::load(&path, options).map_err(Failure::weights)?;
+        // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
+        unsafe {
+            out.write(into_handle(JamPredictor {
+                inner: Arc::new(inner),
+            }))
+        };
+        Ok(())
+    })
+}
+
 /// Loads a predictor from the bytes of a weights file in memory: a reference PyTorch training
 /// checkpoint (a zip archive, as `torch.save` writes) or safetensors (reference key names; f32,
 /// f16 or bf16), told apart by the bytes. The bytes are copied: the buffer may be freed when

@@ -175,15 +175,44 @@ impl PyPredictor {
 #[pymethods]
 impl PyPredictor {
     #[new]
-    fn new(py: Python<'_>, weights_path: PathBuf) -> PyResult<Self> {
+    #[pyo3(signature = (weights_path, precision = "f32"))]
+    fn new(py: Python<'_>, weights_path: PathBuf, precision: &str) -> PyResult<Self> {
         let path = weights_path.clone();
+        let precision: jam::Precision = precision.parse::<jam::Precision>().py(py)?;
+        let options = PredictorOptions {
+            precision,
+            ..PredictorOptions::default()
+        };
         let inner = py
-            .detach(move || jam::Predictor::load(&path, PredictorOptions::default()))
+            .detach(move || jam::Predictor::load(&path, options))
             .py(py)?;
         Ok(PyPredictor {
             inner: Arc::new(inner),
             weights_path,
         })
+    }
+
+    /// The precision asked for at load: `"f32"`, `"int8"` or `"bf16"`.
+    #[getter]
+    fn precision(&self) -> &'static str {
+        self.inner.precision().name()
+    }
+
+    /// Which dense layers took the precision: a list of dicts (`layer`, `shape`,
+    /// `precision`, `kept_f32`: why it stayed f32, or None).
+    fn layer_precisions<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
+        self.inner
+            .layer_precisions()
+            .iter()
+            .map(|l| {
+                let d = PyDict::new(py);
+                d.set_item("layer", &l.layer)?;
+                d.set_item("shape", l.shape.to_vec())?;
+                d.set_item("precision", l.precision.name())?;
+                d.set_item("kept_f32", l.kept_f32)?;
+                Ok(d)
+            })
+            .collect()
     }
 
     /// The configuration inferred from the weights, as a dict.

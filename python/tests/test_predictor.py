@@ -162,3 +162,29 @@ def test_the_gil_is_released_while_predicting(shipped):
     margin = 0.2 * (end - start)
     middle = [t for t in ticks if start + margin < t < end - margin]
     assert middle, f"no Python progress during {end - start:.3f} s of prediction"
+
+
+def test_reduced_precision_predicts_near_f32_and_names_its_layers(shipped):
+    """int8 and bf16 on the shipped batch: the same output shapes, and scores near f32's (the
+    golden tolerance does not hold in a reduced precision; 0.5 on the joint logits is a loose
+    bound that a broken kernel, whose outputs are noise, would not meet). Which layers took the
+    precision is listed, with the reason for those that stayed f32."""
+    predictor, golden = shipped
+    exact = predictor.predict(inputs_of(golden, slice(0, 2)))
+    for precision in ("int8", "bf16"):
+        reduced = jam.Predictor(repo_file("weights/jam_paper_f16.safetensors"), precision=precision)
+        assert reduced.precision == precision
+        layers = reduced.layer_precisions()
+        assert {l["precision"] for l in layers} <= {precision, "f32"}
+        kept = [l for l in layers if l["precision"] == "f32"]
+        assert all(l["kept_f32"] for l in kept), kept
+        out = reduced.predict(inputs_of(golden, slice(0, 2)))
+        for name in OUTPUT_NAMES:
+            assert out[name].shape == exact[name].shape, name
+        diff = np.abs(out["joint_scores"] - exact["joint_scores"]).max()
+        assert diff < 0.5, f"{precision}: joint scores differ by {diff}"
+
+
+def test_unknown_precision_is_a_clear_error():
+    with pytest.raises(Exception, match="precision"):
+        jam.Predictor(repo_file("weights/jam_paper_f16.safetensors"), precision="int4")

@@ -269,7 +269,53 @@ pub struct EncoderTrace {
     pub agent2map_layers: Vec<Tensor>,
 }
 
+/// For each row of the `[N, ...]` tensors `parts` (taken together), the first row equal to it
+/// bit for bit.
+fn first_of_equal(parts: &[Tensor]) -> Result<Vec<usize>> {
+    let rows: Vec<Vec<u32>> = parts
+        .iter()
+        .map(|p| {
+            Ok(p.to_dtype(DType::F32)?
+                .flatten_all()?
+                .to_vec1::<f32>()?
+                .iter()
+                .map(|v| v.to_bits())
+                .collect())
+        })
+        .collect::<Result<_>>()?;
+    let n = parts.first().map_or(Ok(0), |p| p.dim(0))?;
+    let row = |i: usize| rows.iter().map(move |r| &r[i * r.len() / n..(i + 1) * r.len() / n]);
+    let mut seen: std::collections::HashMap<Vec<&[u32]>, usize> = Default::default();
+    Ok((0..n)
+        .map(|i| *seen.entry(row(i).collect()).or_insert(i))
+        .collect())
+}
+
+/// The distinct rows of `x` `[N, ...]` (bit for bit, in first-seen order) and, for each row
+/// of `x`, the index of its copy among them (`[N]`, u32): `x = distinct[expand]`.
+fn distinct_rows(x: &Tensor) -> Result<(Tensor, Tensor)> {
+    let first = first_of_equal(std::slice::from_ref(x))?;
+    let mut slot = vec![0u32; first.len()];
+    let mut kept = Vec::new();
+    for (i, &f) in first.iter().enumerate() {
+        slot[i] = match f == i {
+            true => {
+                kept.push(i as u32);
+                (kept.len() - 1) as u32
+            }
+            false => slot[f],
+        };
+    }
+    let device = x.device();
+    let kept = Tensor::new(kept.as_slice(), device)?;
+    Ok((
+        x.index_select(&kept, 0)?,
+        Tensor::new(slot.as_slice(), device)?,
+    ))
+}
+
 /// One (row, target agent)'s map as scene-transformer tokens, with its intermediates.
+#[derive(Clone)]
 struct MapTokens {
     /// `[E·P/10 + C·Q/10, 256]`: lane segments then crosswalk segments.
     tokens: Tensor,
@@ -373,6 +419,11 @@ impl Encoder {
     /// Encodes a batch. `ego` `[B, T, 9]`, `neighbors` `[B, A−1, T, 9]`, `lanes` `[B, 2, E, P, 17]`,
     /// `crosswalks` `[B, 2, C, Q, 3]`. With `trace`, the intermediates are kept in
     /// [`EncoderOutput::trace`]; without, only what the decoder reads is assembled.
+    ///
+    /// With `share`, inputs that are the same bit for bit are encoded once: the agent
+    /// histories (every padding row, and the agents that several rows share) and the
+    /// (row, target agent) maps (the ego's, in every pair around it). Each is its own
+    /// computation, so sharing changes no result beyond the GEMMs' summation order.
     pub fn forward(
         &self,
         ego: &Tensor,
@@ -380,6 +431,7 @@ impl Encoder {
         lanes: &Tensor,
         crosswalks: &Tensor,
         trace: bool,
+        share: bool,
     ) -> Result<EncoderOutput> {
         let agents = Tensor::cat(&[ego.unsqueeze(1)?, neighbors.clone()], 1)?;
         let (b, a, t, f) = agents.dims4()?;
@@ -390,9 +442,18 @@ impl Encoder {
         // attention) and, at the same time, each (row, target agent)'s map on its own.
         let device = agents.device();
         let agents_part = || -> Result<_> {
-            let (agent_features, agent_cur_pos) = self
-                .agent_encoder
-                .forward(&agents.reshape((b * a, t, f))?)?;
+            let histories = agents.reshape((b * a, t, f))?;
+            let (agent_features, agent_cur_pos) = match share {
+                true => {
+                    let (unique, expand) = distinct_rows(&histories)?;
+                    let (features, cur_pos) = self.agent_encoder.forward(&unique)?;
+                    (
+                        features.index_select(&expand, 0)?,
+                        cur_pos.index_select(&expand, 0)?,
+                    )
+                }
+                false => self.agent_encoder.forward(&histories)?,
+            };
             let agent_features = agent_features.reshape((b, a, D_MODEL))?;
             let agent_mask = agents
                 .i((.., .., t - 1))?
@@ -409,14 +470,31 @@ impl Encoder {
                 agent2agent,
             ))
         };
-        let maps_part = || {
-            ops::per_sequence(b * n, device, |i| {
+        let maps_part = || -> Result<Vec<MapTokens>> {
+            // Each (row, target agent)'s map is its lanes and crosswalks: with `share`, the
+            // first of identical maps is encoded, and the others take its tokens.
+            let first = match share {
+                true => first_of_equal(&[
+                    lanes.reshape((b * n, ()))?,
+                    crosswalks.reshape((b * n, ()))?,
+                ])?,
+                false => (0..b * n).collect(),
+            };
+            let distinct: Vec<usize> = (0..b * n).filter(|&i| first[i] == i).collect();
+            let encoded = ops::per_sequence(distinct.len(), device, |d| {
+                let i = distinct[d];
                 self.encode_map(
                     &lanes.get(i / n)?.get(i % n)?,
                     &crosswalks.get(i / n)?.get(i % n)?,
                     trace,
                 )
-            })
+            })?;
+            let mut maps = Vec::with_capacity(b * n);
+            for i in 0..b * n {
+                let d = distinct.partition_point(|&j| j < first[i]);
+                maps.push(encoded[d].clone());
+            }
+            Ok(maps)
         };
         let (agents_out, maps) = if device.is_cpu() {
             rayon::join(agents_part, maps_part)

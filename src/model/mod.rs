@@ -291,7 +291,7 @@ impl Jam {
 
     /// [`Jam::forward`], calling `lap` as each [`Stage`] ends (for per-stage timing).
     pub fn forward_with(&self, inputs: &Inputs, lap: &mut dyn FnMut(Stage)) -> Result<Outputs> {
-        self.run(inputs, true, lap)
+        self.run(inputs, true, false, lap)
     }
 
     /// One forward pass for inference: the same outputs and decoder intermediates as
@@ -303,16 +303,32 @@ impl Jam {
 
     /// [`Jam::infer`], calling `lap` as each [`Stage`] ends (what `jam bench` times).
     pub fn infer_with(&self, inputs: &Inputs, lap: &mut dyn FnMut(Stage)) -> Result<Outputs> {
-        self.run(inputs, false, lap)
+        self.run(inputs, false, false, lap)
     }
 
-    fn run(&self, inputs: &Inputs, trace: bool, lap: &mut dyn FnMut(Stage)) -> Result<Outputs> {
+    /// [`Jam::infer_with`], encoding the parts of the batch that are the same bit for bit
+    /// once: the agent histories that rows share (and the padding ones), and the maps of the
+    /// target agents that pairs share (the ego's, in a session's pairs around it). The
+    /// outputs are the same up to the summation order of the GEMMs. What
+    /// [`crate::Predictor`] runs.
+    pub fn infer_sharing(&self, inputs: &Inputs, lap: &mut dyn FnMut(Stage)) -> Result<Outputs> {
+        self.run(inputs, false, true, lap)
+    }
+
+    fn run(
+        &self,
+        inputs: &Inputs,
+        trace: bool,
+        share: bool,
+        lap: &mut dyn FnMut(Stage),
+    ) -> Result<Outputs> {
         let encoder = self.encoder.forward(
             &inputs.ego_state,
             &inputs.neighbors_state,
             &inputs.map_lanes,
             &inputs.map_crosswalks,
             trace,
+            share,
         )?;
         lap(Stage::Encoder);
         let decoder = self.decoder.forward_with(&encoder, lap)?;
@@ -382,7 +398,8 @@ mod tests {
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/intersection.json");
         let mut scene = crate::Scene::from_json(&path).unwrap();
         let raw =
-            crate::batch::forward_scenes(&jam, std::slice::from_ref(&scene), &Device::Cpu).unwrap();
+            crate::batch::forward_scenes(&jam, std::slice::from_ref(&scene), &Device::Cpu, true)
+                .unwrap();
         let raw = raw.into_iter().next().unwrap();
         assert_eq!(raw.future_len, 60);
         assert_eq!(raw.joint_interactions.len(), 2 * 6 * 60 * 4);

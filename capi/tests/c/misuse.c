@@ -91,6 +91,24 @@ static JamPredictor *check_loading(const char *weights, const char *tmp) {
         MUST(jam_predictor_free(&from_buffer));
         CHECK(from_buffer == NULL, "free sets the handle to NULL");
     }
+    /* A chosen precision: an unknown one is refused, f32 and int8 load (int8 stays f32 on a
+       CPU without AVX-512 VNNI) with the same configuration. */
+    EXPECT_ERROR(jam_predictor_load_precision(weights, 7, &p), JAM_ERROR_INVALID_INPUT,
+                 "precision 7");
+    EXPECT_ERROR(jam_predictor_load_precision(NULL, JAM_PRECISION_INT8, &p),
+                 JAM_ERROR_NULL_ARGUMENT, "`path`");
+    CHECK(p == SENTINEL, "a failed load wrote its out-parameter");
+    {
+        const int precisions[] = {JAM_PRECISION_F32, JAM_PRECISION_INT8, JAM_PRECISION_BF16};
+        size_t i;
+        for (i = 0; i < 3; i++) {
+            JamModelConfig c3;
+            MUST(jam_predictor_load_precision(weights, precisions[i], &from_buffer));
+            MUST(jam_predictor_config(from_buffer, &c3));
+            CHECK(memcmp(&c3, &config, sizeof c3) == 0, "config at precision %d", precisions[i]);
+            MUST(jam_predictor_free(&from_buffer));
+        }
+    }
     /* Freeing NULL and a NULL handle is a no-op. */
     MUST(jam_predictor_free(NULL));
     MUST(jam_predictor_free(&from_buffer));

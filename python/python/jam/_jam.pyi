@@ -23,9 +23,19 @@ class Predictor:
 
     `predict` releases the GIL while the network runs, so threads sharing one predictor run
     concurrently.
+
+    `precision` chooses the dense layers' arithmetic: `"f32"` (default, exact), or the opt-in,
+    faster and less exact `"int8"` (AVX-512 VNNI) and `"bf16"` (AVX-512 BF16); on a CPU
+    without the instructions the layers stay f32 (`layer_precisions()` says which took it).
     """
 
-    def __init__(self, weights_path: PathLike) -> None: ...
+    def __init__(self, weights_path: PathLike, precision: str = "f32") -> None: ...
+    @property
+    def precision(self) -> str:
+        """The precision asked for at load: "f32", "int8" or "bf16"."""
+    def layer_precisions(self) -> List[Dict[str, Any]]:
+        """Every dense layer with the precision it runs in: dicts with `layer`, `shape`,
+        `precision` and `kept_f32` (why it stayed f32, or None)."""
     @property
     def config(self) -> Dict[str, int]:
         """The inferred configuration: encoder_layers, marginal_modes, joint_modes,

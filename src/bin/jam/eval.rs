@@ -3,12 +3,13 @@
 use crate::predict::DEFAULT_WEIGHTS;
 use indicatif::{ProgressBar, ProgressStyle};
 use jam::eval::baseline::constant_velocity;
+use jam::eval::compare::PredictionComparison;
 use jam::eval::stats::{EvalStats, weights_fingerprint};
 use jam::eval::{
     EvalEvent, EvalOptions, EvalSummary, RecordShard, SkipStage, check_inputs, evaluate_files,
 };
 use jam::metrics::MotionMetricsConfig;
-use jam::{Error, Predictor, Result};
+use jam::{Error, Result};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::sync::Mutex;
@@ -24,6 +25,16 @@ pub struct Args {
     /// simulated traffic (weights/README.md).
     #[arg(long, default_value = DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
+    /// The dense layers' arithmetic: f32 (default, exact), or the faster int8 or bf16 where the
+    /// CPU has AVX-512 VNNI / BF16 (which layers took it is printed at load).
+    #[arg(long, default_value = "f32", value_parser = crate::predict::parse_precision)]
+    pub precision: jam::Precision,
+    /// Also predict every batch with the weights in this precision and report, after the
+    /// metrics, how far --precision's predictions are from these: the share of pairs with the
+    /// same mode ranking and the same top mode, and the top mode's endpoint distance (p50,
+    /// p99, max). The metrics are --precision's.
+    #[arg(long, value_parser = crate::predict::parse_precision)]
+    pub compare_to: Option<jam::Precision>,
     /// Print the report as JSON (`jam metrics --json`'s `breakdown`, `avg`, ... plus `counts`
     /// and `skipped`) instead of a table.
     #[arg(long)]
@@ -96,9 +107,17 @@ pub fn run(args: Args) -> Result<()> {
     config.validate()?;
     check_inputs(&args.scenarios)?;
     let predictor = match args.baseline {
-        None => Some(Predictor::load(&args.weights, &candle_core::Device::Cpu)?),
+        None => Some(crate::predict::load_predictor(&args.weights, args.precision)?),
         Some(Baseline::ConstantVelocity) => None,
     };
+    let reference = match (&args.compare_to, args.baseline) {
+        (Some(p), None) => Some(crate::predict::load_predictor(&args.weights, *p)?),
+        (Some(_), Some(_)) => {
+            return Err(Error::Invalid("--compare-to compares the network's precisions, not a baseline".into()));
+        }
+        (None, _) => None,
+    };
+    let comparison = Mutex::new(PredictionComparison::default());
     let model = match (&args.stats_out, args.baseline) {
         (None, _) => None,
         (Some(_), None) => Some(weights_fingerprint(&args.weights)?),
@@ -150,9 +169,20 @@ pub fn run(args: Args) -> Result<()> {
     let summary = evaluate_files(
         &args.scenarios,
         &options,
-        &|scenes| match &predictor {
-            Some(predictor) => predictor.predict_batch(scenes),
-            None => constant_velocity(scenes),
+        &|scenes| match (&predictor, &reference) {
+            (Some(predictor), Some(reference)) => {
+                let predicted = predictor.predict_batch(scenes)?;
+                let mut batch = PredictionComparison::default();
+                for (r, p) in reference.predict_batch(scenes)?.iter().zip(&predicted) {
+                    batch.add(r, p);
+                }
+                if let Ok(mut c) = comparison.lock() {
+                    c.merge(batch);
+                }
+                Ok(predicted)
+            }
+            (Some(predictor), None) => predictor.predict_batch(scenes),
+            (None, _) => constant_velocity(scenes),
         },
         &on_event,
     );
@@ -162,7 +192,25 @@ pub fn run(args: Args) -> Result<()> {
         EvalStats::new(&summary, &args.scenarios, &options, model)?.write(path)?;
         eprintln!("statistics of shard {}: {}", options.shard, path.display());
     }
-    print_summary(&summary, args.json, args.stats_out.is_none())
+    let printed = print_summary(&summary, args.json, args.stats_out.is_none());
+    if let (Some(to), Ok(c)) = (args.compare_to, comparison.into_inner()) {
+        let s = c.summary();
+        match args.json {
+            true => println!("{}", serde_json::json!({ "compare_to": to, "comparison": s })),
+            false => println!(
+                "{} against {to} on {} pairs: same mode ranking {:.1} %, same top mode {:.1} %; \
+                 top-mode endpoint distance p50 {:.3} m, p99 {:.3} m, max {:.3} m",
+                args.precision,
+                s.pairs,
+                100.0 * s.same_ranking,
+                100.0 * s.same_top_mode,
+                s.endpoint_p50_m,
+                s.endpoint_p99_m,
+                s.endpoint_max_m
+            ),
+        }
+    }
+    printed
 }
 
 /// Prints the report of `summary` (a table and a count line, or `--json`'s JSON) and fails when

@@ -51,6 +51,10 @@ pub struct Args {
     /// simulated traffic (weights/README.md).
     #[arg(long, default_value = DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
+    /// The dense layers' arithmetic: f32 (default, exact), or the faster int8 or bf16 where the
+    /// CPU has AVX-512 VNNI / BF16 (which layers took it is printed at load).
+    #[arg(long, default_value = "f32", value_parser = crate::predict::parse_precision)]
+    pub precision: jam::Precision,
     /// With --scenario: the test-style pair only.
     #[arg(long)]
     pub test_mode: bool,
@@ -121,7 +125,7 @@ fn lanelet2_scenes(
 
 /// Runs `jam predict`.
 pub fn run(args: Args) -> Result<()> {
-    let predictor = Predictor::load(&args.weights, &candle_core::Device::Cpu)?;
+    let predictor = crate::predict::load_predictor(&args.weights, args.precision)?;
     let mut file = PredictionFile::default();
     let mut done = Vec::new();
     if let Some(path) = &args.scenario {
@@ -221,4 +225,18 @@ pub fn run(args: Args) -> Result<()> {
 /// `--precision`'s parser: `f32`, `int8` or `bf16`.
 pub fn parse_precision(s: &str) -> std::result::Result<jam::Precision, String> {
     s.parse().map_err(|e: jam::Error| e.to_string())
+}
+
+/// The predictor of `weights` on the CPU with its dense layers in `precision`; for a reduced
+/// precision, which layers took it goes to stderr once.
+pub fn load_predictor(weights: &std::path::Path, precision: jam::Precision) -> Result<Predictor> {
+    let options = jam::PredictorOptions {
+        precision,
+        ..jam::PredictorOptions::default()
+    };
+    let predictor = Predictor::load_with(weights, &options)?;
+    if precision != jam::Precision::F32 {
+        eprintln!("precision {}", predictor.precision_summary());
+    }
+    Ok(predictor)
 }

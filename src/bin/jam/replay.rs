@@ -45,6 +45,10 @@ pub struct Args {
     /// simulated traffic (weights/README.md).
     #[arg(long, default_value = super::predict::DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
+    /// The dense layers' arithmetic: f32 (default, exact), or the faster int8 or bf16 where the
+    /// CPU has AVX-512 VNNI / BF16 (which layers took it is printed at load).
+    #[arg(long, default_value = "f32", value_parser = crate::predict::parse_precision)]
+    pub precision: jam::Precision,
     /// Predict the scenario's test-style pair (as `jam predict --test-mode`) instead of its
     /// training-style pairs.
     #[arg(long, conflicts_with_all = ["around", "lanelet2", "sumo_net"])]
@@ -358,7 +362,7 @@ pub fn run(args: Args) -> Result<()> {
     if args.tile_map == 0 {
         return Err(Error::Invalid("--tile-map must be at least 1".into()));
     }
-    let predictor = Arc::new(Predictor::load(&args.weights, &candle_core::Device::Cpu)?);
+    let predictor = Arc::new(crate::predict::load_predictor(&args.weights, args.precision)?);
     let mut out = match &args.out {
         Some(path) => Some(std::io::BufWriter::new(
             std::fs::File::create(path).map_err(|e| Error::io(path, e))?,

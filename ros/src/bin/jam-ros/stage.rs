@@ -29,9 +29,18 @@ pub struct StageArgs {
     /// simulated traffic (weights/README.md).
     #[arg(long, default_value = DEFAULT_WEIGHTS)]
     pub weights: PathBuf,
+    /// The dense layers' arithmetic: f32 (default, exact), or the faster int8 or bf16 where the
+    /// CPU has AVX-512 VNNI / BF16 (more partners fit the cycle's deadline).
+    #[arg(long, default_value = "f32", value_parser = parse_precision)]
+    pub precision: jam::Precision,
     /// Partners predicted jointly with the ego per cycle.
     #[arg(long, default_value_t = NodeOptions::default().k)]
     pub k: usize,
+}
+
+/// `--precision f32|int8|bf16`.
+fn parse_precision(text: &str) -> std::result::Result<jam::Precision, String> {
+    text.parse().map_err(|e: jam::Error| e.to_string())
 }
 
 /// `--origin LAT,LON`.
@@ -52,7 +61,14 @@ pub fn node(args: &StageArgs, deadline: Option<Duration>) -> Result<(Lanelet2Map
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_else(|| "map".into());
     let index = Arc::new(Session::index_map(&l2.map, &name)?);
-    let predictor = Arc::new(Predictor::load(&args.weights, &candle_core::Device::Cpu)?);
+    let options = jam::PredictorOptions {
+        precision: args.precision,
+        ..jam::PredictorOptions::default()
+    };
+    let predictor = Arc::new(Predictor::load(&args.weights, options)?);
+    if args.precision != jam::Precision::F32 {
+        eprintln!("precision {}", predictor.precision_summary());
+    }
     let options = NodeOptions {
         k: args.k,
         deadline,
