@@ -8,6 +8,8 @@ use crate::common;
 
 use candle_core::{DType, Device, Tensor};
 use common::{load_tensors, max_abs_diff};
+use jam::Precision;
+use jam::model::weights::Weights;
 use jam::model::{Inputs, Jam, Kernels};
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -43,13 +45,7 @@ fn run(
         kernels,
     )
     .expect("trained weights load");
-    let inputs = Inputs {
-        ego_state: g["ego_state"].clone(),
-        neighbors_state: g["neighbors_state"].clone(),
-        map_lanes: g["map_lanes"].clone(),
-        map_crosswalks: g["map_crosswalks"].clone(),
-    };
-    let out = jam.infer(&inputs).expect("infer");
+    let out = jam.infer(&golden_inputs(&g)).expect("infer");
     (g, meta, out)
 }
 
@@ -87,11 +83,9 @@ fn golden_trained_outputs_candle_only() {
     outputs_match(Kernels::CandleOnly);
 }
 
-/// Joint minADE and minFDE at 8 s of the pairs, by `training/golden.py`'s definitions, from
-/// jam's outputs, within 1 % of the reference's.
-#[test]
-fn golden_trained_metrics_are_kept() {
-    let (g, meta, out) = run(Kernels::Auto);
+/// Joint minADE and minFDE at 8 s (by `training/golden.py`'s definitions) of `out` against
+/// the golden file's ground truth, and the number of pairs with a final step.
+fn min_ade_fde(g: &HashMap<String, Tensor>, out: &jam::model::Outputs) -> (f64, f64, usize) {
     let flat = |t: &Tensor| t.flatten_all().unwrap().to_vec1::<f32>().unwrap();
     let (traj, gt) = (flat(out.joint_interactions()), flat(&g["ground_truth"]));
     let (rows, modes, steps) = match out.joint_interactions().dims() {
@@ -132,10 +126,24 @@ fn golden_trained_metrics_are_kept() {
             fde_pairs += 1;
         }
     }
-    let min_ade = ade_sum / rows as f64;
-    let min_fde = fde_sum / fde_pairs as f64;
-    let expected_ade: f64 = meta["min_ade"].parse().unwrap();
-    let expected_fde: f64 = meta["min_fde_8s"].parse().unwrap();
+    (ade_sum / rows as f64, fde_sum / fde_pairs as f64, fde_pairs)
+}
+
+/// The reference's minADE and minFDE at 8 s on the pairs, from the file's metadata.
+fn reference_metrics(meta: &HashMap<String, String>) -> (f64, f64) {
+    (
+        meta["min_ade"].parse().unwrap(),
+        meta["min_fde_8s"].parse().unwrap(),
+    )
+}
+
+/// Joint minADE and minFDE at 8 s of the pairs, by `training/golden.py`'s definitions, from
+/// jam's outputs, within 1 % of the reference's.
+#[test]
+fn golden_trained_metrics_are_kept() {
+    let (g, meta, out) = run(Kernels::Auto);
+    let (min_ade, min_fde, fde_pairs) = min_ade_fde(&g, &out);
+    let (expected_ade, expected_fde) = reference_metrics(&meta);
     println!(
         "minADE {min_ade:.4} (reference {expected_ade:.4}), minFDE@8s {min_fde:.4} (reference {expected_fde:.4}) over {fde_pairs} pairs"
     );
@@ -148,6 +156,117 @@ fn golden_trained_metrics_are_kept() {
         (min_fde - expected_fde).abs() <= 0.01 * expected_fde,
         "minFDE {min_fde} vs {expected_fde}"
     );
+}
+
+/// The trained model with its dense layers in `precision` (under `Kernels::Required`).
+fn trained_in(precision: Precision) -> Jam {
+    let weights = Weights::from_safetensors(
+        &repo_file("weights/jam_sumo_f16.safetensors"),
+        DType::F32,
+        &Device::Cpu,
+    )
+    .unwrap()
+    .with_kernels(Kernels::Required)
+    .with_precision(precision)
+    .unwrap();
+    Jam::new(weights).unwrap()
+}
+
+fn golden_inputs(g: &HashMap<String, Tensor>) -> Inputs {
+    Inputs {
+        ego_state: g["ego_state"].clone(),
+        neighbors_state: g["neighbors_state"].clone(),
+        map_lanes: g["map_lanes"].clone(),
+        map_crosswalks: g["map_crosswalks"].clone(),
+    }
+}
+
+/// int8 and bf16 on the held-out pairs, by the bars a reduced precision must meet: minADE
+/// and minFDE at 8 s within 2 % of the reference's (f32), the joint modes ranked as the f32
+/// path ranks them in at least 95 % of the pairs, and each agent's top-mode endpoint within
+/// 0.3 m of f32's.
+#[test]
+fn reduced_precisions_keep_the_trained_accuracy() {
+    let (g, meta) = golden();
+    let (expected_ade, expected_fde) = reference_metrics(&meta);
+    let inputs = golden_inputs(&g);
+    let exact = trained_in(Precision::F32).infer(&inputs).unwrap();
+    let ranking = |out: &jam::model::Outputs| -> Vec<Vec<usize>> {
+        let probs = out.joint_scores().sum(1).unwrap().to_vec2::<f32>().unwrap();
+        probs
+            .iter()
+            .map(|p| {
+                let mut order: Vec<usize> = (0..p.len()).collect();
+                order.sort_by(|&a, &b| p[b].total_cmp(&p[a]));
+                order
+            })
+            .collect()
+    };
+    for precision in [Precision::Int8, Precision::Bf16] {
+        if let Some(why) = precision.unsupported() {
+            eprintln!("SKIPPED: {precision} on the trained weights needs what this CPU lacks: {why}");
+            continue;
+        }
+        let out = trained_in(precision).infer(&inputs).unwrap();
+        let (ade, fde, _) = min_ade_fde(&g, &out);
+        println!("{precision}: minADE {ade:.4} (reference {expected_ade:.4}), minFDE@8s {fde:.4} (reference {expected_fde:.4})");
+        assert!((ade - expected_ade).abs() <= 0.02 * expected_ade, "{precision} minADE {ade}");
+        assert!((fde - expected_fde).abs() <= 0.02 * expected_fde, "{precision} minFDE {fde}");
+        let (ours, theirs) = (ranking(&out), ranking(&exact));
+        let same = ours.iter().zip(&theirs).filter(|(a, b)| a == b).count();
+        println!("{precision}: same ranking in {same} of {} pairs", ours.len());
+        assert!(same as f64 >= 0.95 * ours.len() as f64, "{precision}: {same} of {}", ours.len());
+        // joint_interactions [B, 2, M, T, 4]: the last step's (x, y) of agent a in mode m
+        let end = |o: &jam::model::Outputs, b: usize, a: usize, m: usize| -> (f32, f32) {
+            let t = o.joint_interactions().get(b).unwrap().get(a).unwrap().get(m).unwrap();
+            let last = t.get(t.dim(0).unwrap() - 1).unwrap().to_vec1::<f32>().unwrap();
+            (last[0], last[1])
+        };
+        let mut worst = 0f64;
+        for (b, order) in theirs.iter().enumerate() {
+            for a in 0..2 {
+                let (p, q) = (end(&out, b, a, ours[b][0]), end(&exact, b, a, order[0]));
+                worst = worst.max(f64::from(p.0 - q.0).hypot(f64::from(p.1 - q.1)));
+            }
+        }
+        println!("{precision}: worst top-mode endpoint distance {worst:.4} m");
+        assert!(worst <= 0.3, "{precision}: top-mode endpoints {worst} m apart");
+    }
+}
+
+/// Encoding the identical parts of a batch once changes no output bit: a batch with repeated
+/// rows (rows 0 and 3 the same pair, every row's padding agents) through `infer_sharing`
+/// and `infer`.
+#[test]
+fn sharing_identical_inputs_changes_no_bit() {
+    let (g, _) = golden();
+    let rows = Tensor::new(&[0u32, 1, 2, 0, 4, 1], &Device::Cpu).unwrap();
+    let pick = |name: &str| g[name].index_select(&rows, 0).unwrap();
+    let inputs = Inputs {
+        ego_state: pick("ego_state"),
+        neighbors_state: pick("neighbors_state"),
+        map_lanes: pick("map_lanes"),
+        map_crosswalks: pick("map_crosswalks"),
+    };
+    for precision in [Precision::F32, Precision::Int8] {
+        if precision.unsupported().is_some() {
+            eprintln!("SKIPPED: sharing under {precision}: the CPU lacks it");
+            continue;
+        }
+        let jam = trained_in(precision);
+        let plain = jam.infer(&inputs).unwrap();
+        let shared = jam.infer_sharing(&inputs, &mut |_| {}).unwrap();
+        let bits = |t: &Tensor| -> Vec<u32> {
+            t.flatten_all().unwrap().to_vec1::<f32>().unwrap().iter().map(|v| v.to_bits()).collect()
+        };
+        for (name, a, b) in [
+            ("joint_interactions", plain.joint_interactions(), shared.joint_interactions()),
+            ("joint_scores", plain.joint_scores(), shared.joint_scores()),
+            ("marginal_scores", plain.marginal_scores(), shared.marginal_scores()),
+        ] {
+            assert!(bits(a) == bits(b), "{precision}: {name} changed by sharing");
+        }
+    }
 }
 
 /// The file describes the shipped trained weights, and they are not the untrained test ones.
