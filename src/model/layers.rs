@@ -81,6 +81,13 @@ impl Mlp {
         Ok(Mlp { layers, act })
     }
 
+    /// The dtype of the layers' weights (f32 for none).
+    pub fn dtype(&self) -> candle_core::DType {
+        self.layers
+            .first()
+            .map_or(candle_core::DType::F32, |l| l.weight_t.dtype())
+    }
+
     /// The same layers with their weights in `dtype`.
     pub fn to_dtype(&self, dtype: candle_core::DType) -> Result<Self> {
         let layers = self

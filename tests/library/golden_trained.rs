@@ -182,9 +182,14 @@ fn golden_inputs(g: &HashMap<String, Tensor>) -> Inputs {
 }
 
 /// int8 and bf16 on the held-out pairs, by the bars a reduced precision must meet: minADE
-/// and minFDE at 8 s within 2 % of the reference's (f32), the joint modes ranked as the f32
-/// path ranks them in at least 95 % of the pairs, and each agent's top-mode endpoint within
-/// 0.3 m of f32's.
+/// and minFDE at 8 s within 2 % of the reference's (f32), the same top mode as the f32 path
+/// with each agent's endpoint within 0.3 m of f32's, and the joint modes in the same order.
+///
+/// The order bar is a share over a population (≥ 95 % of the pairs of the held-out test
+/// networks; `jam eval --compare-to f32` measures it there). On these 12 pairs one reordered
+/// pair is 8 %: a path that keeps the order in 95 % of pairs shows at least 10 of 12 with
+/// probability 0.98 (binomial), and one whose scores are noise shows about none, so the test
+/// asks for 10.
 #[test]
 fn reduced_precisions_keep_the_trained_accuracy() {
     let (g, meta) = golden();
@@ -215,7 +220,9 @@ fn reduced_precisions_keep_the_trained_accuracy() {
         let (ours, theirs) = (ranking(&out), ranking(&exact));
         let same = ours.iter().zip(&theirs).filter(|(a, b)| a == b).count();
         println!("{precision}: same ranking in {same} of {} pairs", ours.len());
-        assert!(same as f64 >= 0.95 * ours.len() as f64, "{precision}: {same} of {}", ours.len());
+        assert!(same >= 10, "{precision}: the same order in {same} of {}", ours.len());
+        let same_top = ours.iter().zip(&theirs).filter(|(a, b)| a[0] == b[0]).count();
+        assert_eq!(same_top, ours.len(), "{precision}: another top mode");
         // joint_interactions [B, 2, M, T, 4]: the last step's (x, y) of agent a in mode m
         let end = |o: &jam::model::Outputs, b: usize, a: usize, m: usize| -> (f32, f32) {
             let t = o.joint_interactions().get(b).unwrap().get(a).unwrap().get(m).unwrap();

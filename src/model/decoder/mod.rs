@@ -14,9 +14,9 @@ use super::geometry::sine_embed;
 use super::layers::{
     Activation, CrossTransformer, D_MODEL, Embedding, Mlp, SelfTransformer, key_padding_bias,
 };
-use super::ops::{per_sequence, valid_tokens};
+use super::ops::{mean_over, per_sequence, valid_tokens};
 use super::weights::Weights;
-use super::{Kernels, Stage};
+use super::{Kernels, Precision, Stage};
 use crate::error::Result;
 use candle_core::{D, DType, IndexOp, Tensor};
 use frames::{future_frame, to_scene_frame};
@@ -41,7 +41,8 @@ pub fn keypoint_steps(future_len: usize) -> [usize; 3] {
 
 /// `GMMPredictor`: the Gaussian head (→ T × 4) and the mode score head.
 ///
-/// The Gaussian head computes in f64 whatever the compute dtype, then rounds to it. The
+/// On the exact path the Gaussian head computes in f64 whatever the compute dtype, then rounds
+/// to it (under a reduced precision in f32, see [`GmmPredictor::new`]). The
 /// reference computes it in float32, but the proposals' headings downstream are the angles of
 /// step-to-step differences of these means (`gmm_state_process`), which amplify the last bits
 /// of the head's float32 sums: with the head in f32 the headings differ from the reference's
@@ -54,16 +55,21 @@ pub struct GmmPredictor {
 }
 
 impl GmmPredictor {
-    /// Loads `gaussian.{0,3}` and `modal_score.{0,3}`.
+    /// Loads `gaussian.{0,3}` and `modal_score.{0,3}`. The Gaussian head is f64 on the exact
+    /// path ([`Precision::F32`]), f32 under a reduced precision (whose results are not the
+    /// reference's to the last bits anyway; f64 there would be a tenth of the pass).
     pub fn new(w: &Weights, future_len: usize) -> Result<Self> {
+        let (why, dtype) = match w.precision() {
+            Precision::F32 => ("the Gaussian head computes in f64", DType::F64),
+            _ => ("the Gaussian head computes in f32", DType::F32),
+        };
         Ok(GmmPredictor {
             gaussian: Mlp::new(
-                &w.pp("gaussian")
-                    .kept_exact("the Gaussian head computes in f64"),
+                &w.pp("gaussian").kept_exact(why),
                 &[(0, D_MODEL, 512), (3, 512, future_len * 4)],
                 Activation::Elu,
             )?
-            .to_dtype(DType::F64)?,
+            .to_dtype(dtype)?,
             modal_score: Mlp::new(
                 &w.pp("modal_score"),
                 &[(0, D_MODEL, 64), (3, 64, 1)],
@@ -78,7 +84,7 @@ impl GmmPredictor {
         let (n, m, _) = x.dims3()?;
         let res = self
             .gaussian
-            .forward(&x.to_dtype(DType::F64)?)?
+            .forward(&x.to_dtype(self.gaussian.dtype())?)?
             .to_dtype(x.dtype())?
             .reshape((n, m, self.future_len, 4))?;
         let score = self.modal_score.forward(x)?.squeeze(D::Minus1)?;
@@ -266,6 +272,7 @@ impl GmmFutureEncoder {
 pub struct KeyPointEncoder {
     pre_mlp: Mlp,
     type_emb: Embedding,
+    kernels: Kernels,
 }
 
 impl KeyPointEncoder {
@@ -278,12 +285,13 @@ impl KeyPointEncoder {
                 Activation::Relu,
             )?,
             type_emb: Embedding::new(&w.pp("type_emb"), 4, D_MODEL)?,
+            kernels: w.kernels(),
         })
     }
 
     /// `keypoints` `[B, N, M, K, 4]`, `current` `[B, N, 9]` → `[B, N, M, 256]`.
     pub fn forward(&self, keypoints: &Tensor, current: &Tensor) -> Result<Tensor> {
-        let pos = self.pre_mlp.forward(&sine_embed(keypoints)?)?.mean(3)?;
+        let pos = mean_over(&self.pre_mlp.forward(&sine_embed(keypoints)?)?, 3, self.kernels)?;
         let type_feature =
             self.type_emb
                 .forward(&category(&current.narrow(D::Minus1, 8, 1)?)?)?;
@@ -391,7 +399,7 @@ impl JointInitialDecoder {
             )
         })?;
         let before_mode2mode = Tensor::cat(&rows, 0)?;
-        let agent_summary = before_mode2mode.reshape((b, n, m, d))?.mean(2)?;
+        let agent_summary = mean_over(&before_mode2mode.reshape((b, n, m, d))?, 2, self.kernels)?;
         let agent2agent = self
             .agent2agent_attn
             .forward(&agent_summary, Some(&key_padding_bias(&agent_mask)?))?; // [B, N, D]
@@ -401,8 +409,8 @@ impl JointInitialDecoder {
         let k = modal.dim(0)?;
         let agent = self.agent_query_embedding.table().narrow(0, 0, n)?;
         let mode_agent_query = modal.unsqueeze(0)?.broadcast_add(&agent.unsqueeze(1)?)?; // [N, K, D]
-        let last_content = marginal.content.mean(2)?.unsqueeze(2)?; // [B, N, 1, D]
-        let query_fusion = fusion.mean(2)?.unsqueeze(2)?; // [B, N, 1, D]
+        let last_content = mean_over(&marginal.content, 2, self.kernels)?.unsqueeze(2)?; // [B, N, 1, D]
+        let query_fusion = mean_over(&fusion, 2, self.kernels)?.unsqueeze(2)?; // [B, N, 1, D]
         let query = own_tokens(&enc.encodings)?
             .unsqueeze(2)?
             .broadcast_add(&mode_agent_query.unsqueeze(0)?)?

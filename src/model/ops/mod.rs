@@ -41,7 +41,7 @@ pub use lowp::Precision;
 pub(crate) use lstm::lstm_layer;
 pub(crate) use norm::layer_norm;
 pub(crate) use parallel::{per_sequence, threads};
-pub(crate) use reductions::segment_max;
+pub(crate) use reductions::{mean_over, segment_max};
 
 use crate::error::{Error, Result};
 use candle_core::{DType, Tensor};

@@ -53,6 +53,70 @@ fn max_over_fast<T: Float>(x: &Tensor, dim: usize) -> Result<Tensor> {
     Ok(Tensor::from_vec(out, shape, x.device())?)
 }
 
+/// `x.mean(dim)`, the same arithmetic as candle's (the sum from 0 in index order, then
+/// `sum · (1 / n) + 0`, so bit for bit), in one contiguous pass per output row instead of an
+/// index computation per element; rows split over the threads when there are many.
+pub(crate) fn mean_over(x: &Tensor, dim: usize, kernels: Kernels) -> Result<Tensor> {
+    let x = x.contiguous()?;
+    let unfit = unfit_cpu_float(&[&x]).or_else(|| match x.dims().get(dim) {
+        None => Some("no such dimension"),
+        Some(0) => Some("an empty dimension"),
+        Some(_) if x.elem_count() == 0 => Some("an empty tensor"),
+        Some(_) => None,
+    });
+    let unfit = unfit.or_else(|| {
+        (dim + 1 == x.rank()).then_some("the last dimension (candle sums it in its own order)")
+    });
+    match kernels.choose("mean_over", unfit)? {
+        Path::Fast => by_float!("mean_over", x.dtype(), mean_over_fast(&x, dim)),
+        Path::Generic => Ok(x.mean(dim)?),
+    }
+}
+
+fn mean_over_fast<T: Float>(x: &Tensor, dim: usize) -> Result<Tensor> {
+    let dims = x.dims();
+    let steps = x.dim(dim)?;
+    let outer: usize = dims[..dim].iter().product();
+    let inner: usize = dims[dim + 1..].iter().product();
+    // candle's `mean`: `affine(1 / n, 0)` on the sum, the factors rounded to T.
+    let (scale, zero) = (
+        T::from_f64(1.0 / steps as f64),
+        T::from_f64(0.0),
+    );
+    let out = with_slice::<T, _>("mean_over", x, |xs| {
+        let mut out = vec![T::zero(); outer * inner];
+        let reduce = |o: usize, dst: &mut [T]| {
+            let block = &xs[o * steps * inner..(o + 1) * steps * inner];
+            vectorized(
+                #[inline(always)]
+                || {
+                    for row in block.chunks_exact(inner) {
+                        for (d, &v) in dst.iter_mut().zip(row) {
+                            *d += v;
+                        }
+                    }
+                    for d in dst.iter_mut() {
+                        *d = *d * scale + zero;
+                    }
+                },
+            )
+        };
+        if threads() > 1 && xs.len() >= 1 << 16 && outer > 1 {
+            out.par_chunks_mut(inner)
+                .enumerate()
+                .for_each(|(o, dst)| reduce(o, dst));
+        } else {
+            for (o, dst) in out.chunks_exact_mut(inner).enumerate() {
+                reduce(o, dst);
+            }
+        }
+        out
+    })?;
+    let mut shape = dims.to_vec();
+    shape.remove(dim);
+    Ok(Tensor::from_vec(out, shape, x.device())?)
+}
+
 /// `Encoder.segment_map` for one target agent's map, with the map encoder's last broadcast
 /// add folded in: `features` `[E, P, D]` plus `offset` (one row per element, `[E, D]` or
 /// `[E, 1, D]`), times 1 where `valid` (one flag per point) else 0, max-pooled over each run
@@ -194,6 +258,31 @@ pub(super) fn lanes_map_reduce<T: Copy, A: Copy>(
 mod tests {
     use super::*;
     use candle_core::DType;
+
+    /// The mean kernel and candle's `mean` are the same arithmetic: equal bit for bit over
+    /// every inner dimension, with values whose sums round differently in another order.
+    #[test]
+    fn mean_kernel_equals_candle_bit_for_bit() -> Result<()> {
+        let dev = candle_core::Device::Cpu;
+        let dims = [3usize, 5, 7, 6];
+        let n: usize = dims.iter().product();
+        let v: Vec<f32> = (0..n)
+            .map(|i| ((i as f32 * 0.7).sin() * 10f32.powi((i % 7) as i32 - 3)))
+            .collect();
+        let x = Tensor::from_vec(v, &dims[..], &dev)?;
+        for dim in 0..3 {
+            let fast = mean_over(&x, dim, Kernels::Required)?;
+            let slow = x.mean(dim)?;
+            let bits = |t: &Tensor| -> Result<Vec<u32>> {
+                Ok(t.flatten_all()?.to_vec1::<f32>()?.iter().map(|v| v.to_bits()).collect())
+            };
+            assert_eq!(fast.dims(), slow.dims());
+            assert_eq!(bits(&fast)?, bits(&slow)?, "dim {dim}");
+        }
+        let e = mean_over(&x, 3, Kernels::Required).unwrap_err();
+        assert!(e.to_string().contains("last dimension"), "{e}");
+        Ok(())
+    }
 
     /// The kernel and candle's reduction are two implementations of the same maximum: equal
     /// bit for bit over every dimension, and a NaN anywhere in a reduced run comes out as NaN.

@@ -206,23 +206,42 @@ mod x86 {
         dst_stride: usize,
         accumulate: bool,
     ) {
-        let mut a = vec![0u32; rows * p.groups];
-        let mut row_scale = vec![1f32; rows];
-        // SAFETY: the caller's contract; `a` has `rows × groups` words.
-        unsafe {
-            match p.precision {
-                Precision::Int8 => quantize_rows(src, p.inp, p.groups, &mut a, &mut row_scale),
-                _ => round_rows(src, p.inp, p.groups, &mut a),
+        SCRATCH.with_borrow_mut(|(a, row_scale)| {
+            a.resize(rows * p.groups, 0);
+            row_scale.resize(rows, 1.0);
+            let (a, row_scale) = (&mut a[..rows * p.groups], &mut row_scale[..rows]);
+            // SAFETY: the caller's contract; `a` has `rows × groups` words.
+            unsafe {
+                match p.precision {
+                    Precision::Int8 => quantize_rows(src, p.inp, p.groups, a, row_scale),
+                    _ => round_rows(src, p.inp, p.groups, a),
+                }
             }
-        }
-        let t = Tile {
-            p,
-            a: &a,
-            row_scale: &row_scale,
-            dst: dst.as_mut_ptr(),
-            dst_stride,
-            accumulate,
-        };
+            let t = Tile {
+                p,
+                a,
+                row_scale,
+                dst: dst.as_mut_ptr(),
+                dst_stride,
+                accumulate,
+            };
+            // SAFETY: the caller's contract.
+            unsafe { multiply(&t, rows) };
+        });
+    }
+
+    thread_local! {
+        /// Each thread's converted inputs and row scales, reused from call to call (every word
+        /// of the rows in use is written before it is read).
+        static SCRATCH: std::cell::RefCell<(Vec<u32>, Vec<f32>)> = Default::default();
+    }
+
+    /// Every tile of `rows` rows × the layer's blocks.
+    ///
+    /// # Safety
+    /// As [`rows`]: the CPU has the instructions; the tile's rows exist.
+    unsafe fn multiply(t: &Tile<'_>, rows: usize) {
+        let p = t.p;
         for block in 0..p.out / BLOCK {
             let mut r0 = 0;
             while r0 < rows {
@@ -230,8 +249,8 @@ mod x86 {
                 // SAFETY: rows r0..r0 + n exist in `a` and `dst`, block columns in `dst`.
                 unsafe {
                     match p.precision {
-                        Precision::Int8 => by_rows!(n, tile_int8, &t, r0, block),
-                        _ => by_rows!(n, tile_bf16, &t, r0, block),
+                        Precision::Int8 => by_rows!(n, tile_int8, t, r0, block),
+                        _ => by_rows!(n, tile_bf16, t, r0, block),
                     }
                 }
                 r0 += n;
@@ -296,12 +315,14 @@ mod x86 {
             }
             let amax = _mm512_reduce_max_ps(max);
             let finite = _mm512_reduce_add_ps(poison) == 0.0;
-            // SAFETY: the row's words are `groups × 4 ≥ inp` bytes.
-            unsafe { std::ptr::write_bytes(out, 128, groups * 4) };
             if !finite || amax == 0.0 {
+                // SAFETY: the row's words are `groups × 4 ≥ inp` bytes.
+                unsafe { std::ptr::write_bytes(out, 128, groups * 4) };
                 row_scale[r] = if finite { 0.0 } else { f32::NAN };
                 continue;
             }
+            // SAFETY: bytes inp..groups × 4 are the row's padding, inside its words.
+            unsafe { std::ptr::write_bytes(out.add(inp), 128, groups * 4 - inp) };
             row_scale[r] = amax / 127.0;
             let inv = _mm512_set1_ps(127.0 / amax);
             for (i, c) in x.chunks(LANES).enumerate() {
@@ -311,12 +332,17 @@ mod x86 {
                     let q = _mm512_cvt_roundps_epi32::<
                         { _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC },
                     >(_mm512_mul_ps(v, inv));
-                    let u = _mm512_add_epi32(q, _mm512_set1_epi32(128));
-                    _mm512_mask_cvtusepi32_storeu_epi8(
-                        out.add(i * LANES) as *mut i8,
-                        lanes(c.len()),
-                        u,
-                    );
+                    let u = _mm512_cvtusepi32_epi8(_mm512_add_epi32(q, _mm512_set1_epi32(128)));
+                    // The register form and a plain store: the masked store form of this
+                    // conversion is many times slower on some CPUs (AMD Zen 4 and 5).
+                    let at = out.add(i * LANES);
+                    if c.len() == LANES {
+                        _mm_storeu_si128(at as *mut __m128i, u);
+                    } else {
+                        let mut tail = [0u8; LANES];
+                        _mm_storeu_si128(tail.as_mut_ptr() as *mut __m128i, u);
+                        std::ptr::copy_nonoverlapping(tail.as_ptr(), at, c.len());
+                    }
                 }
             }
         }
