@@ -316,6 +316,14 @@ public:
         handle_ = Handle(raw);
     }
 
+    /** Loads weights from a file with the dense layers in `precision` (`JAM_PRECISION_F32`,
+        `JAM_PRECISION_INT8` or `JAM_PRECISION_BF16`; see `jam_predictor_load_precision`). */
+    Predictor(const std::string &path, int precision) {
+        JamPredictor *raw = nullptr;
+        detail::check(jam_predictor_load_precision(path.c_str(), precision, &raw));
+        handle_ = Handle(raw);
+    }
+
     /** Loads a weights file's bytes from memory (safetensors or a .pth checkpoint; copied). */
     static Predictor from_buffer(const void *data, std::size_t len) {
         JamPredictor *raw = nullptr;

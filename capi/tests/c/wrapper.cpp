@@ -87,6 +87,13 @@ int main(int argc, char **argv) {
                      JAM_ERROR_INVALID_INPUT, "no track with id 4242", __LINE__);
         expect_error([&] { jam::Predictor("/nonexistent.safetensors"); }, JAM_ERROR_IO,
                      "JAM_ERROR_IO: /nonexistent.safetensors", __LINE__);
+        expect_error([&] { jam::Predictor(argv[1], 9); }, JAM_ERROR_INVALID_INPUT,
+                     "precision 9", __LINE__);
+        {
+            const jam::Predictor int8(argv[1], JAM_PRECISION_INT8);
+            jam::Result r = int8.predict(scenario, DEMO_EGO, DEMO_CROSSING);
+            CHECK(r.num_modes() == 6 && r.num_steps() == 80, "int8 sizes");
+        }
         expect_error([&] { moved.mode(6); }, JAM_ERROR_INVALID_INPUT, "mode rank 6", __LINE__);
         expect_error(
             [&] {
