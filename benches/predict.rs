@@ -45,6 +45,7 @@ fn bench(c: &mut Criterion) {
             &inputs.map_lanes,
             &inputs.map_crosswalks,
             false,
+            false,
         )
         .expect("encoder");
     let current = enc
@@ -71,6 +72,7 @@ fn bench(c: &mut Criterion) {
                         &inputs.neighbors_state,
                         &inputs.map_lanes,
                         &inputs.map_crosswalks,
+                        false,
                         false,
                     )
                     .expect("encoder"),

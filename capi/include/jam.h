@@ -6,7 +6,8 @@
  * C++17 users may prefer jam.hpp (RAII handles, exceptions) on top of this header.
  *
  * OBJECTS
- *   JamPredictor  a loaded model      jam_predictor_load, _load_buffer, _config, _free
+ *   JamPredictor  a loaded model      jam_predictor_load, _load_buffer, _load_precision,
+ *                                     _config, _free
  *   JamScenario   tracks, map, signals jam_scenario_new, _add_*, _clear_dynamic, _free
  *   JamResult     one pair's modes    jam_predict, _batch, _tensors, _scene_file;
  *                                     jam_result_info, _mode, _proposal, _raw, _free
@@ -106,6 +107,23 @@
  * Patch version of the header.
  */
 #define JAM_VERSION_PATCH 0
+
+/**
+ * `jam_predictor_load_precision`: the dense layers in float32 (exact, the default of
+ * `jam_predictor_load`).
+ */
+#define JAM_PRECISION_F32 0
+
+/**
+ * `jam_predictor_load_precision`: the dense layers in int8 (AVX-512 VNNI): faster, less exact.
+ */
+#define JAM_PRECISION_INT8 1
+
+/**
+ * `jam_predictor_load_precision`: the dense layers in bfloat16 (AVX-512 BF16): faster, less
+ * exact.
+ */
+#define JAM_PRECISION_BF16 2
 
 /**
  * History steps a track must provide up to and including its current step (10 Hz, 1 s).
@@ -1129,6 +1147,21 @@ const char *jam_status_name(int32_t status);
  * to writable memory for a pointer.
  */
 JamStatus jam_predictor_load(const char *path, struct JamPredictor **out);
+
+/**
+ * `jam_predictor_load` with the dense layers' arithmetic chosen: `JAM_PRECISION_F32`,
+ * `JAM_PRECISION_INT8` or `JAM_PRECISION_BF16`. Layers too narrow to gain and the Gaussian
+ * heads stay f32; on a CPU without the instructions every layer does.
+ *
+ * Errors: those of `jam_predictor_load`, and `JAM_ERROR_INVALID_INPUT` for a precision that
+ * is none of the three.
+ *
+ * # Safety
+ * As `jam_predictor_load`.
+ */
+JamStatus jam_predictor_load_precision(const char *path,
+                                       int32_t precision,
+                                       struct JamPredictor **out);
 
 /**
  * Loads a predictor from the bytes of a weights file in memory: a reference PyTorch training

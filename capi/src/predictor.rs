@@ -81,7 +81,7 @@ pub const JAM_PRECISION_BF16: i32 = 2;
 
 /// `jam_predictor_load` with the dense layers' arithmetic chosen: `JAM_PRECISION_F32`,
 /// `JAM_PRECISION_INT8` or `JAM_PRECISION_BF16`. Layers too narrow to gain and the Gaussian
-/// heads stay exact; on a CPU without the instructions every layer stays f32.
+/// heads stay f32; on a CPU without the instructions every layer does.
 ///
 /// Errors: those of `jam_predictor_load`, and `JAM_ERROR_INVALID_INPUT` for a precision that
 /// is none of the three.

@@ -284,7 +284,10 @@ fn first_of_equal(parts: &[Tensor]) -> Result<Vec<usize>> {
         })
         .collect::<Result<_>>()?;
     let n = parts.first().map_or(Ok(0), |p| p.dim(0))?;
-    let row = |i: usize| rows.iter().map(move |r| &r[i * r.len() / n..(i + 1) * r.len() / n]);
+    let row = |i: usize| {
+        rows.iter()
+            .map(move |r| &r[i * r.len() / n..(i + 1) * r.len() / n])
+    };
     let mut seen: std::collections::HashMap<Vec<&[u32]>, usize> = Default::default();
     Ok((0..n)
         .map(|i| *seen.entry(row(i).collect()).or_insert(i))
@@ -489,12 +492,10 @@ impl Encoder {
                     trace,
                 )
             })?;
-            let mut maps = Vec::with_capacity(b * n);
-            for i in 0..b * n {
-                let d = distinct.partition_point(|&j| j < first[i]);
-                maps.push(encoded[d].clone());
-            }
-            Ok(maps)
+            Ok(first
+                .iter()
+                .map(|&f| encoded[distinct.partition_point(|&j| j < f)].clone())
+                .collect())
         };
         let (agents_out, maps) = if device.is_cpu() {
             rayon::join(agents_part, maps_part)

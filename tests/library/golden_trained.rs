@@ -209,24 +209,56 @@ fn reduced_precisions_keep_the_trained_accuracy() {
     };
     for precision in [Precision::Int8, Precision::Bf16] {
         if let Some(why) = precision.unsupported() {
-            eprintln!("SKIPPED: {precision} on the trained weights needs what this CPU lacks: {why}");
+            eprintln!(
+                "SKIPPED: {precision} on the trained weights needs what this CPU lacks: {why}"
+            );
             continue;
         }
         let out = trained_in(precision).infer(&inputs).unwrap();
         let (ade, fde, _) = min_ade_fde(&g, &out);
-        println!("{precision}: minADE {ade:.4} (reference {expected_ade:.4}), minFDE@8s {fde:.4} (reference {expected_fde:.4})");
-        assert!((ade - expected_ade).abs() <= 0.02 * expected_ade, "{precision} minADE {ade}");
-        assert!((fde - expected_fde).abs() <= 0.02 * expected_fde, "{precision} minFDE {fde}");
+        println!(
+            "{precision}: minADE {ade:.4} (reference {expected_ade:.4}), minFDE@8s {fde:.4} (reference {expected_fde:.4})"
+        );
+        assert!(
+            (ade - expected_ade).abs() <= 0.02 * expected_ade,
+            "{precision} minADE {ade}"
+        );
+        assert!(
+            (fde - expected_fde).abs() <= 0.02 * expected_fde,
+            "{precision} minFDE {fde}"
+        );
         let (ours, theirs) = (ranking(&out), ranking(&exact));
         let same = ours.iter().zip(&theirs).filter(|(a, b)| a == b).count();
-        println!("{precision}: same ranking in {same} of {} pairs", ours.len());
-        assert!(same >= 10, "{precision}: the same order in {same} of {}", ours.len());
-        let same_top = ours.iter().zip(&theirs).filter(|(a, b)| a[0] == b[0]).count();
+        println!(
+            "{precision}: same ranking in {same} of {} pairs",
+            ours.len()
+        );
+        assert!(
+            same >= 10,
+            "{precision}: the same order in {same} of {}",
+            ours.len()
+        );
+        let same_top = ours
+            .iter()
+            .zip(&theirs)
+            .filter(|(a, b)| a[0] == b[0])
+            .count();
         assert_eq!(same_top, ours.len(), "{precision}: another top mode");
         // joint_interactions [B, 2, M, T, 4]: the last step's (x, y) of agent a in mode m
         let end = |o: &jam::model::Outputs, b: usize, a: usize, m: usize| -> (f32, f32) {
-            let t = o.joint_interactions().get(b).unwrap().get(a).unwrap().get(m).unwrap();
-            let last = t.get(t.dim(0).unwrap() - 1).unwrap().to_vec1::<f32>().unwrap();
+            let t = o
+                .joint_interactions()
+                .get(b)
+                .unwrap()
+                .get(a)
+                .unwrap()
+                .get(m)
+                .unwrap();
+            let last = t
+                .get(t.dim(0).unwrap() - 1)
+                .unwrap()
+                .to_vec1::<f32>()
+                .unwrap();
             (last[0], last[1])
         };
         let mut worst = 0f64;
@@ -237,7 +269,10 @@ fn reduced_precisions_keep_the_trained_accuracy() {
             }
         }
         println!("{precision}: worst top-mode endpoint distance {worst:.4} m");
-        assert!(worst <= 0.3, "{precision}: top-mode endpoints {worst} m apart");
+        assert!(
+            worst <= 0.3,
+            "{precision}: top-mode endpoints {worst} m apart"
+        );
     }
 }
 
@@ -264,12 +299,26 @@ fn sharing_identical_inputs_changes_no_bit() {
         let plain = jam.infer(&inputs).unwrap();
         let shared = jam.infer_sharing(&inputs, &mut |_| {}).unwrap();
         let bits = |t: &Tensor| -> Vec<u32> {
-            t.flatten_all().unwrap().to_vec1::<f32>().unwrap().iter().map(|v| v.to_bits()).collect()
+            t.flatten_all()
+                .unwrap()
+                .to_vec1::<f32>()
+                .unwrap()
+                .iter()
+                .map(|v| v.to_bits())
+                .collect()
         };
         for (name, a, b) in [
-            ("joint_interactions", plain.joint_interactions(), shared.joint_interactions()),
+            (
+                "joint_interactions",
+                plain.joint_interactions(),
+                shared.joint_interactions(),
+            ),
             ("joint_scores", plain.joint_scores(), shared.joint_scores()),
-            ("marginal_scores", plain.marginal_scores(), shared.marginal_scores()),
+            (
+                "marginal_scores",
+                plain.marginal_scores(),
+                shared.marginal_scores(),
+            ),
         ] {
             assert!(bits(a) == bits(b), "{precision}: {name} changed by sharing");
         }

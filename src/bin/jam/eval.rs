@@ -107,13 +107,18 @@ pub fn run(args: Args) -> Result<()> {
     config.validate()?;
     check_inputs(&args.scenarios)?;
     let predictor = match args.baseline {
-        None => Some(crate::predict::load_predictor(&args.weights, args.precision)?),
+        None => Some(crate::predict::load_predictor(
+            &args.weights,
+            args.precision,
+        )?),
         Some(Baseline::ConstantVelocity) => None,
     };
     let reference = match (&args.compare_to, args.baseline) {
         (Some(p), None) => Some(crate::predict::load_predictor(&args.weights, *p)?),
         (Some(_), Some(_)) => {
-            return Err(Error::Invalid("--compare-to compares the network's precisions, not a baseline".into()));
+            return Err(Error::Invalid(
+                "--compare-to compares the network's precisions, not a baseline".into(),
+            ));
         }
         (None, _) => None,
     };
@@ -196,7 +201,10 @@ pub fn run(args: Args) -> Result<()> {
     if let (Some(to), Ok(c)) = (args.compare_to, comparison.into_inner()) {
         let s = c.summary();
         match args.json {
-            true => println!("{}", serde_json::json!({ "compare_to": to, "comparison": s })),
+            true => println!(
+                "{}",
+                serde_json::json!({ "compare_to": to, "comparison": s })
+            ),
             false => println!(
                 "{} against {to} on {} pairs: same mode ranking {:.1} %, same top mode {:.1} %; \
                  top-mode endpoint distance p50 {:.3} m, p99 {:.3} m, max {:.3} m",

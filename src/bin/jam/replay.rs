@@ -362,7 +362,10 @@ pub fn run(args: Args) -> Result<()> {
     if args.tile_map == 0 {
         return Err(Error::Invalid("--tile-map must be at least 1".into()));
     }
-    let predictor = Arc::new(crate::predict::load_predictor(&args.weights, args.precision)?);
+    let predictor = Arc::new(crate::predict::load_predictor(
+        &args.weights,
+        args.precision,
+    )?);
     let mut out = match &args.out {
         Some(path) => Some(std::io::BufWriter::new(
             std::fs::File::create(path).map_err(|e| Error::io(path, e))?,

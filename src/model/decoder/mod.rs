@@ -291,7 +291,11 @@ impl KeyPointEncoder {
 
     /// `keypoints` `[B, N, M, K, 4]`, `current` `[B, N, 9]` → `[B, N, M, 256]`.
     pub fn forward(&self, keypoints: &Tensor, current: &Tensor) -> Result<Tensor> {
-        let pos = mean_over(&self.pre_mlp.forward(&sine_embed(keypoints)?)?, 3, self.kernels)?;
+        let pos = mean_over(
+            &self.pre_mlp.forward(&sine_embed(keypoints)?)?,
+            3,
+            self.kernels,
+        )?;
         let type_feature =
             self.type_emb
                 .forward(&category(&current.narrow(D::Minus1, 8, 1)?)?)?;

@@ -79,10 +79,7 @@ fn mean_over_fast<T: Float>(x: &Tensor, dim: usize) -> Result<Tensor> {
     let outer: usize = dims[..dim].iter().product();
     let inner: usize = dims[dim + 1..].iter().product();
     // candle's `mean`: `affine(1 / n, 0)` on the sum, the factors rounded to T.
-    let (scale, zero) = (
-        T::from_f64(1.0 / steps as f64),
-        T::from_f64(0.0),
-    );
+    let (scale, zero) = (T::from_f64(1.0 / steps as f64), T::from_f64(0.0));
     let out = with_slice::<T, _>("mean_over", x, |xs| {
         let mut out = vec![T::zero(); outer * inner];
         let reduce = |o: usize, dst: &mut [T]| {
@@ -267,14 +264,18 @@ mod tests {
         let dims = [3usize, 5, 7, 6];
         let n: usize = dims.iter().product();
         let v: Vec<f32> = (0..n)
-            .map(|i| ((i as f32 * 0.7).sin() * 10f32.powi((i % 7) as i32 - 3)))
+            .map(|i| (i as f32 * 0.7).sin() * 10f32.powi((i % 7) as i32 - 3))
             .collect();
         let x = Tensor::from_vec(v, &dims[..], &dev)?;
         for dim in 0..3 {
             let fast = mean_over(&x, dim, Kernels::Required)?;
             let slow = x.mean(dim)?;
             let bits = |t: &Tensor| -> Result<Vec<u32>> {
-                Ok(t.flatten_all()?.to_vec1::<f32>()?.iter().map(|v| v.to_bits()).collect())
+                Ok(t.flatten_all()?
+                    .to_vec1::<f32>()?
+                    .iter()
+                    .map(|v| v.to_bits())
+                    .collect())
             };
             assert_eq!(fast.dims(), slow.dims());
             assert_eq!(bits(&fast)?, bits(&slow)?, "dim {dim}");
