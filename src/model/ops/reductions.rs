@@ -15,42 +15,10 @@ use rayon::prelude::*;
 /// NaN propagates.
 pub(crate) fn max_over(x: &Tensor, dim: usize, kernels: Kernels) -> Result<Tensor> {
     let x = x.contiguous()?;
-    let unfit = unfit_cpu_float(&[&x]).or_else(|| match x.dims().get(dim) {
-        None => Some("no such dimension"),
-        Some(0) => Some("an empty dimension"),
-        Some(_) if x.elem_count() == 0 => Some("an empty tensor"),
-        Some(_) => None,
-    });
-    match kernels.choose("max_over", unfit)? {
+    match kernels.choose("max_over", unfit_reduction(&x, dim))? {
         Path::Fast => by_float!("max_over", x.dtype(), max_over_fast(&x, dim)),
         Path::Generic => Ok(x.max(dim)?),
     }
-}
-
-fn max_over_fast<T: Float>(x: &Tensor, dim: usize) -> Result<Tensor> {
-    let dims = x.dims();
-    let steps = x.dim(dim)?;
-    let outer: usize = dims[..dim].iter().product();
-    let inner: usize = dims[dim + 1..].iter().product();
-    let out = with_slice::<T, _>("max_over", x, |xs| {
-        let mut out = vec![T::zero(); outer * inner];
-        let reduce = |o: usize, dst: &mut [T]| {
-            max_rows(&xs[o * steps * inner..(o + 1) * steps * inner], dst)
-        };
-        if threads() > 1 && xs.len() >= 1 << 16 && outer > 1 {
-            out.par_chunks_mut(inner)
-                .enumerate()
-                .for_each(|(o, dst)| reduce(o, dst));
-        } else {
-            for (o, dst) in out.chunks_exact_mut(inner).enumerate() {
-                reduce(o, dst);
-            }
-        }
-        out
-    })?;
-    let mut shape = dims.to_vec();
-    shape.remove(dim);
-    Ok(Tensor::from_vec(out, shape, x.device())?)
 }
 
 /// `x.mean(dim)`, the same arithmetic as candle's (the sum from 0 in index order, then
@@ -58,13 +26,7 @@ fn max_over_fast<T: Float>(x: &Tensor, dim: usize) -> Result<Tensor> {
 /// index computation per element; rows split over the threads when there are many.
 pub(crate) fn mean_over(x: &Tensor, dim: usize, kernels: Kernels) -> Result<Tensor> {
     let x = x.contiguous()?;
-    let unfit = unfit_cpu_float(&[&x]).or_else(|| match x.dims().get(dim) {
-        None => Some("no such dimension"),
-        Some(0) => Some("an empty dimension"),
-        Some(_) if x.elem_count() == 0 => Some("an empty tensor"),
-        Some(_) => None,
-    });
-    let unfit = unfit.or_else(|| {
+    let unfit = unfit_reduction(&x, dim).or_else(|| {
         (dim + 1 == x.rank()).then_some("the last dimension (candle sums it in its own order)")
     });
     match kernels.choose("mean_over", unfit)? {
@@ -73,38 +35,64 @@ pub(crate) fn mean_over(x: &Tensor, dim: usize, kernels: Kernels) -> Result<Tens
     }
 }
 
+/// Why a reduction's kernel does not take `x` over `dim` (`None`: it does).
+fn unfit_reduction(x: &Tensor, dim: usize) -> Option<&'static str> {
+    unfit_cpu_float(&[x]).or_else(|| match x.dims().get(dim) {
+        None => Some("no such dimension"),
+        Some(0) => Some("an empty dimension"),
+        Some(_) if x.elem_count() == 0 => Some("an empty tensor"),
+        Some(_) => None,
+    })
+}
+
+fn max_over_fast<T: Float>(x: &Tensor, dim: usize) -> Result<Tensor> {
+    reduce_over("max_over", x, dim, max_rows::<T>)
+}
+
 fn mean_over_fast<T: Float>(x: &Tensor, dim: usize) -> Result<Tensor> {
+    let steps = x.dim(dim)?;
+    // candle's `mean`: `affine(1 / n, 0)` on the sum, the factors rounded to T.
+    let (scale, zero) = (T::from_f64(1.0 / steps as f64), T::from_f64(0.0));
+    reduce_over("mean_over", x, dim, |block: &[T], dst: &mut [T]| {
+        vectorized(
+            #[inline(always)]
+            || {
+                for row in block.chunks_exact(dst.len()) {
+                    for (d, &v) in dst.iter_mut().zip(row) {
+                        *d += v;
+                    }
+                }
+                for d in dst.iter_mut() {
+                    *d = *d * scale + zero;
+                }
+            },
+        )
+    })
+}
+
+/// `x` (contiguous) reduced over `dim` by `reduce(block, dst)`: for each index of the
+/// dimensions before `dim`, `block` is its `steps × inner` values and `dst` its `inner`
+/// outputs, zeros when called. The blocks split over the threads when there are many.
+fn reduce_over<T: Float>(
+    op: &str,
+    x: &Tensor,
+    dim: usize,
+    reduce: impl Fn(&[T], &mut [T]) + Sync,
+) -> Result<Tensor> {
     let dims = x.dims();
     let steps = x.dim(dim)?;
     let outer: usize = dims[..dim].iter().product();
     let inner: usize = dims[dim + 1..].iter().product();
-    // candle's `mean`: `affine(1 / n, 0)` on the sum, the factors rounded to T.
-    let (scale, zero) = (T::from_f64(1.0 / steps as f64), T::from_f64(0.0));
-    let out = with_slice::<T, _>("mean_over", x, |xs| {
+    let out = with_slice::<T, _>(op, x, |xs| {
         let mut out = vec![T::zero(); outer * inner];
-        let reduce = |o: usize, dst: &mut [T]| {
-            let block = &xs[o * steps * inner..(o + 1) * steps * inner];
-            vectorized(
-                #[inline(always)]
-                || {
-                    for row in block.chunks_exact(inner) {
-                        for (d, &v) in dst.iter_mut().zip(row) {
-                            *d += v;
-                        }
-                    }
-                    for d in dst.iter_mut() {
-                        *d = *d * scale + zero;
-                    }
-                },
-            )
-        };
+        let block = |o: usize| &xs[o * steps * inner..(o + 1) * steps * inner];
         if threads() > 1 && xs.len() >= 1 << 16 && outer > 1 {
             out.par_chunks_mut(inner)
                 .enumerate()
-                .for_each(|(o, dst)| reduce(o, dst));
+                .for_each(|(o, dst)| reduce(block(o), dst));
         } else {
             for (o, dst) in out.chunks_exact_mut(inner).enumerate() {
-                reduce(o, dst);
+                reduce(block(o), dst);
             }
         }
         out
