@@ -241,7 +241,8 @@ impl Weights {
         Ok(self)
     }
 
-    /// The view whose dense layers stay f32 whatever the precision, for `why`.
+    /// The view whose dense layers stay out of the reduced precision (f32, or the f64 the
+    /// layer converts itself to), for `why`.
     pub fn kept_exact(&self, why: &'static str) -> Weights {
         Weights {
             exact: Some(why),
@@ -260,9 +261,8 @@ impl Weights {
     }
 
     /// The reduced-precision packing of the dense layer `name` under this view (`""` for the
-    /// view itself; `weight_t`
-    /// `[in, out]`, `bias` `[out]`), or `None` where it stays f32; the choice is recorded for
-    /// [`Weights::layer_precisions`].
+    /// view itself; `weight_t` `[in, out]`, `bias` `[out]`), or `None` where it stays f32; the
+    /// choice is recorded for [`Weights::layer_precisions`].
     pub(crate) fn packing(
         &self,
         name: &str,
