@@ -10,7 +10,6 @@ mod predict;
 mod preprocess;
 #[cfg(feature = "render")]
 mod render;
-#[cfg(feature = "render")]
 mod replay;
 mod submit;
 mod sumo_scenarios;
@@ -54,7 +53,6 @@ enum Command {
     /// its floating-car data) through a `Session`
     /// frame by frame, as a stack would, predicting at every step from the 11th on; print the
     /// latency per frame.
-    #[cfg(feature = "render")]
     Replay(replay::Args),
     /// Write a Waymo interaction-challenge submission (a tar.gz of MotionChallengeSubmission
     /// protos) for WOMD scenario files, or check one (--check).
@@ -77,7 +75,6 @@ fn main() -> ExitCode {
         Command::Preprocess(args) => preprocess::run(args),
         #[cfg(feature = "render")]
         Command::Render(args) => render::run(args),
-        #[cfg(feature = "render")]
         Command::Replay(args) => replay::run(args),
         Command::Submit(args) => submit::run(args),
         Command::SumoScenarios(args) => sumo_scenarios::run(args),

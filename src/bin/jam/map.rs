@@ -72,6 +72,7 @@ pub fn sumo_frames(
 
 /// The scenario of the SUMO network `net` with the FCD `fcd` at `at_ms` (named
 /// `<network stem>_<t>ms`) and its pairs, as [`lanelet2_scenario_at`] does.
+#[cfg(feature = "render")]
 pub fn sumo_scenario_at(
     net: &Path,
     fcd: &Path,

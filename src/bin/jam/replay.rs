@@ -2,12 +2,11 @@
 //! would, predicting at every step from the 11th on: WOMD scenarios, a Lanelet2 map with
 //! INTERACTION track files, or a SUMO network with its floating-car data.
 
-use jam::render::motion::{self, AnimationOptions, ReplayBuilder, ReplayPrediction};
 use jam::scene::{HdMap, PairMode, ScenarioInput, SceneBuilder};
 use jam::session::{AroundPolicy, Frame, FrameRecord, Session, SessionOptions, scenario_frames};
 use jam::{Error, Predictor, Result};
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -213,7 +212,8 @@ fn sources(args: &Args) -> Result<Vec<Result<Source>>> {
 }
 
 /// `path`, or `<stem>_<id>.<ext>` beside it when the run has several scenarios.
-fn output_path(path: &Path, id: &str, several: bool) -> PathBuf {
+#[cfg(feature = "render")]
+fn output_path(path: &std::path::Path, id: &str, several: bool) -> PathBuf {
     if !several {
         return path.to_path_buf();
     }
@@ -261,8 +261,7 @@ fn replay(
     if args.deadline_ms.is_some() {
         session.warm_up()?;
     }
-    let drawing = args.html.is_some() || args.gif.is_some();
-    let mut pictures = drawing.then(|| ReplayBuilder::new(map.clone(), Some(id.clone())));
+    let mut pictures = Pictures::new(args, &map, &id)?;
     let ego = match &rule {
         PairRule::Around { ego, .. } => {
             ego.or_else(|| frames.first()?.objects.first().map(|o| o.id))
@@ -276,9 +275,7 @@ fn replay(
         session.observe(frame)?;
         let observe_ms = t.elapsed().as_secs_f64() * 1e3;
         if step < 10 {
-            if let Some(p) = pictures.as_mut() {
-                p.push(frame, Vec::new())?;
-            }
+            pictures.push(frame, &[])?;
             continue;
         }
         let prediction = match &rule {
@@ -314,18 +311,11 @@ fn replay(
             Err(e) => {
                 eprintln!("error: {id}, frame {step}: {e}");
                 tally.errors += 1;
-                if let Some(p) = pictures.as_mut() {
-                    p.push(frame, Vec::new())?;
-                }
+                pictures.push(frame, &[])?;
                 continue;
             }
         };
-        if let Some(p) = pictures.as_mut() {
-            // A pair that cannot be placed in the frame (`no_current_state`) is left out
-            // of its picture; its line in `--out` says what happened.
-            let (shown, _) = ReplayPrediction::of_frame(frame, &prediction.pairs)?;
-            p.push(frame, shown)?;
-        }
+        pictures.push(frame, &prediction.pairs)?;
         let record = FrameRecord::new(&id, &prediction, observe_ms);
         tally.total.push(record.latency_ms.total);
         tally
@@ -345,16 +335,70 @@ fn replay(
         }
         tally.frames += 1;
     }
-    if let Some(p) = pictures {
-        let timeline = p.finish()?;
-        let options = AnimationOptions::default();
+    pictures.finish(args, &id, several)
+}
+
+/// The replay's pictures (`--html`, `--gif`): each frame's predictions as seen from that
+/// frame. Without the `render` feature there are none, and asking for them is an error.
+struct Pictures {
+    #[cfg(feature = "render")]
+    builder: Option<jam::render::motion::ReplayBuilder>,
+}
+
+#[cfg(feature = "render")]
+impl Pictures {
+    fn new(args: &Args, map: &HdMap, id: &str) -> Result<Self> {
+        let drawing = args.html.is_some() || args.gif.is_some();
+        Ok(Pictures {
+            builder: drawing
+                .then(|| jam::render::motion::ReplayBuilder::new(map.clone(), Some(id.into()))),
+        })
+    }
+
+    /// Adds `frame` with its predicted `pairs`. A pair that cannot be placed in the frame
+    /// (`no_current_state`) is left out of its picture; its line in `--out` says what
+    /// happened.
+    fn push(&mut self, frame: &Frame, pairs: &[jam::session::PairResult]) -> Result<()> {
+        if let Some(b) = self.builder.as_mut() {
+            let (shown, _) = jam::render::motion::ReplayPrediction::of_frame(frame, pairs)?;
+            b.push(frame, shown)?;
+        }
+        Ok(())
+    }
+
+    fn finish(self, args: &Args, id: &str, several: bool) -> Result<()> {
+        let Some(b) = self.builder else {
+            return Ok(());
+        };
+        let timeline = b.finish()?;
+        let options = jam::render::motion::AnimationOptions::default();
         for path in [&args.html, &args.gif].into_iter().flatten() {
-            let file = output_path(path, &id, several);
-            motion::save(&timeline, &options, &file)?;
+            let file = output_path(path, id, several);
+            jam::render::motion::save(&timeline, &options, &file)?;
             eprintln!("replay of {id}: {}", file.display());
         }
+        Ok(())
     }
-    Ok(())
+}
+
+#[cfg(not(feature = "render"))]
+impl Pictures {
+    fn new(args: &Args, _: &HdMap, _: &str) -> Result<Self> {
+        match args.html.is_some() || args.gif.is_some() {
+            true => Err(Error::Invalid(
+                "--html and --gif need jam built with the `render` feature".into(),
+            )),
+            false => Ok(Pictures {}),
+        }
+    }
+
+    fn push(&mut self, _: &Frame, _: &[jam::session::PairResult]) -> Result<()> {
+        Ok(())
+    }
+
+    fn finish(self, _: &Args, _: &str, _: bool) -> Result<()> {
+        Ok(())
+    }
 }
 
 /// Runs `jam replay`.
@@ -417,8 +461,10 @@ pub fn run(args: Args) -> Result<()> {
 }
 
 #[cfg(test)]
+#[cfg(feature = "render")]
 mod tests {
     use super::*;
+    use jam::render::motion::{ReplayBuilder, ReplayPrediction};
     use jam::session::{
         FallbackReason, FramePrediction, Object, PairOutcome, PairResult, PredictTiming,
     };
