@@ -67,7 +67,7 @@ pub struct MarginalProposal {
 }
 
 /// The raw decoder outputs of one scene, flat row-major, under the reference's names.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct RawOutputs {
     /// `[2, M, T, 4]`: mean x, mean y (scene frame), raw scale x, raw scale y.
     pub marginal_interactions: Vec<f32>,

@@ -112,15 +112,7 @@ mod tests {
                 })
                 .collect(),
             marginals: [Vec::new(), Vec::new()],
-            raw: RawOutputs {
-                marginal_interactions: Vec::new(),
-                marginal_scores: Vec::new(),
-                joint_interactions: Vec::new(),
-                joint_scores: Vec::new(),
-                marginal_modes: 0,
-                joint_modes: 0,
-                future_len: 0,
-            },
+            raw: RawOutputs::default(),
         }
     }
 

@@ -44,7 +44,7 @@ pub struct Args {
     pub candle_only: bool,
     /// The dense layers' arithmetic: f32 (exact), int8 or bf16 (opt-in, faster, where the CPU
     /// has AVX-512 VNNI / BF16).
-    #[arg(long, default_value = "f32", value_parser = crate::predict::parse_precision)]
+    #[arg(long, default_value = "f32", value_parser = str::parse::<jam::Precision>)]
     pub precision: Precision,
     /// Print the result as one JSON line (last line of the output).
     #[arg(long)]

@@ -27,13 +27,13 @@ pub struct Args {
     pub weights: PathBuf,
     /// The dense layers' arithmetic: f32 (default, exact), or the faster int8 or bf16 where the
     /// CPU has AVX-512 VNNI / BF16 (which layers took it is printed at load).
-    #[arg(long, default_value = "f32", value_parser = crate::predict::parse_precision)]
+    #[arg(long, default_value = "f32", value_parser = str::parse::<jam::Precision>)]
     pub precision: jam::Precision,
     /// Also predict every batch with the weights in this precision and report, after the
     /// metrics, how far --precision's predictions are from these: the share of pairs with the
     /// same mode ranking and the same top mode, and the top mode's endpoint distance (p50,
     /// p99, max). The metrics are --precision's.
-    #[arg(long, value_parser = crate::predict::parse_precision)]
+    #[arg(long, value_parser = str::parse::<jam::Precision>)]
     pub compare_to: Option<jam::Precision>,
     /// Print the report as JSON (`jam metrics --json`'s `breakdown`, `avg`, ... plus `counts`
     /// and `skipped`) instead of a table.

@@ -53,7 +53,7 @@ pub struct Args {
     pub weights: PathBuf,
     /// The dense layers' arithmetic: f32 (default, exact), or the faster int8 or bf16 where the
     /// CPU has AVX-512 VNNI / BF16 (which layers took it is printed at load).
-    #[arg(long, default_value = "f32", value_parser = crate::predict::parse_precision)]
+    #[arg(long, default_value = "f32", value_parser = str::parse::<jam::Precision>)]
     pub precision: jam::Precision,
     /// With --scenario: the test-style pair only.
     #[arg(long)]
@@ -220,11 +220,6 @@ pub fn run(args: Args) -> Result<()> {
         )));
     }
     Ok(())
-}
-
-/// `--precision`'s parser: `f32`, `int8` or `bf16`.
-pub fn parse_precision(s: &str) -> std::result::Result<jam::Precision, String> {
-    s.parse().map_err(|e: jam::Error| e.to_string())
 }
 
 /// The predictor of `weights` on the CPU with its dense layers in `precision`; for a reduced

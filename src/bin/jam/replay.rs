@@ -46,7 +46,7 @@ pub struct Args {
     pub weights: PathBuf,
     /// The dense layers' arithmetic: f32 (default, exact), or the faster int8 or bf16 where the
     /// CPU has AVX-512 VNNI / BF16 (which layers took it is printed at load).
-    #[arg(long, default_value = "f32", value_parser = crate::predict::parse_precision)]
+    #[arg(long, default_value = "f32", value_parser = str::parse::<jam::Precision>)]
     pub precision: jam::Precision,
     /// Predict the scenario's test-style pair (as `jam predict --test-mode`) instead of its
     /// training-style pairs.

@@ -244,6 +244,15 @@ mod tests {
     use super::*;
     use candle_core::DType;
 
+    /// The bits of every element of an f32 tensor.
+    fn bits(t: &Tensor) -> Result<Vec<u32>> {
+        Ok(t.flatten_all()?
+            .to_vec1::<f32>()?
+            .iter()
+            .map(|v| v.to_bits())
+            .collect())
+    }
+
     /// The mean kernel and candle's `mean` are the same arithmetic: equal bit for bit over
     /// every inner dimension, with values whose sums round differently in another order.
     #[test]
@@ -258,13 +267,6 @@ mod tests {
         for dim in 0..3 {
             let fast = mean_over(&x, dim, Kernels::Required)?;
             let slow = x.mean(dim)?;
-            let bits = |t: &Tensor| -> Result<Vec<u32>> {
-                Ok(t.flatten_all()?
-                    .to_vec1::<f32>()?
-                    .iter()
-                    .map(|v| v.to_bits())
-                    .collect())
-            };
             assert_eq!(fast.dims(), slow.dims());
             assert_eq!(bits(&fast)?, bits(&slow)?, "dim {dim}");
         }
@@ -313,13 +315,6 @@ mod tests {
         let valid: Vec<bool> = (0..e * p)
             .map(|i| i % 7 != 2 && !(2 * p..2 * p + segment).contains(&i))
             .collect();
-        let bits = |t: &Tensor| -> Result<Vec<u32>> {
-            Ok(t.flatten_all()?
-                .to_vec1::<f32>()?
-                .iter()
-                .map(|v| v.to_bits())
-                .collect())
-        };
         for offset in [vec![e, d], vec![e, 1, d]] {
             let offset = Tensor::randn(0f32, 1.0, offset, &dev)?;
             let fast = segment_max(&valid, &features, &offset, segment, Kernels::Required)?;

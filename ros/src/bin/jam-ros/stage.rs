@@ -31,16 +31,11 @@ pub struct StageArgs {
     pub weights: PathBuf,
     /// The dense layers' arithmetic: f32 (default, exact), or the faster int8 or bf16 where the
     /// CPU has AVX-512 VNNI / BF16 (more partners fit the cycle's deadline).
-    #[arg(long, default_value = "f32", value_parser = parse_precision)]
+    #[arg(long, default_value = "f32", value_parser = str::parse::<jam::Precision>)]
     pub precision: jam::Precision,
     /// Partners predicted jointly with the ego per cycle.
     #[arg(long, default_value_t = NodeOptions::default().k)]
     pub k: usize,
-}
-
-/// `--precision f32|int8|bf16`.
-fn parse_precision(text: &str) -> std::result::Result<jam::Precision, String> {
-    text.parse().map_err(|e: jam::Error| e.to_string())
 }
 
 /// `--origin LAT,LON`.

@@ -3,10 +3,6 @@
 //! [`ROWS`] rows × one 64-column block, whose sums stay in 24 registers across the whole
 //! input, with the scale, the bias (or the destination's values) applied once at the end.
 
-use super::Precision;
-use super::pack::Packed;
-use crate::error::{Error, Result};
-
 /// Rows per tile: 6 rows × 4 vectors = 24 accumulators, with the 4 weight vectors and the
 /// broadcast input within the 32 vector registers.
 pub(super) const ROWS: usize = 6;
@@ -35,29 +31,22 @@ pub(super) fn has_bf16() -> bool {
     false
 }
 
-/// `rows` rows of `src` through `p` into `dst` (see [`Packed::apply`]), on this thread.
-pub(super) fn rows(
-    p: &Packed,
-    src: &[f32],
-    rows: usize,
-    dst: &mut [f32],
-    dst_stride: usize,
-    accumulate: bool,
-) -> Result<()> {
-    if p.precision.unsupported().is_some() || p.precision == Precision::F32 {
-        return Err(Error::Internal(format!(
-            "the {} dense kernel ran on a CPU without it",
-            p.precision
-        )));
-    }
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: the CPU has the kernel's instruction sets (checked just above), and
-    // `Packed::apply` checked that `src` holds `rows` rows of `p.inp` and `dst` `rows` rows of
-    // `p.out` at `dst_stride`, which is all the kernels read and write.
-    unsafe {
-        x86::rows(p, src, rows, dst, dst_stride, accumulate);
-    }
-    Ok(())
+#[cfg(target_arch = "x86_64")]
+pub(super) use x86::rows;
+
+/// Off x86-64 no precision but f32 is supported, so [`Packed::apply`] never calls this.
+///
+/// # Safety
+/// None needed: it does nothing.
+#[cfg(not(target_arch = "x86_64"))]
+pub(super) unsafe fn rows(
+    _: &super::pack::Packed,
+    _: &[f32],
+    _: usize,
+    _: &mut [f32],
+    _: usize,
+    _: bool,
+) {
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -195,10 +184,12 @@ mod x86 {
         finish_bf16
     );
 
+    /// `rows` rows of `src` through `p` into `dst` (see [`Packed::apply`]), on this thread.
+    ///
     /// # Safety
     /// The CPU has the precision's instruction sets; the lengths are as [`Packed::apply`]
     /// checked them.
-    pub(super) unsafe fn rows(
+    pub(in super::super) unsafe fn rows(
         p: &Packed,
         src: &[f32],
         rows: usize,

@@ -71,7 +71,11 @@ impl Packed {
         inp: usize,
         out: usize,
     ) -> Result<Packed> {
-        if weight_t.len() != inp * out || bias.len() != out || !out.is_multiple_of(BLOCK) {
+        if inp == 0
+            || weight_t.len() != inp * out
+            || bias.len() != out
+            || !out.is_multiple_of(BLOCK)
+        {
             return Err(Error::Internal(format!(
                 "packing a {inp}→{out} layer for {precision}: lengths or width unfit"
             )));
@@ -198,17 +202,29 @@ impl Packed {
                 self.precision, self.inp, self.out
             )));
         }
+        if self.precision.unsupported().is_some() || self.precision == Precision::F32 {
+            return Err(Error::Internal(format!(
+                "the {} dense kernel ran on a CPU without it",
+                self.precision
+            )));
+        }
+        // SAFETY: the CPU has the kernel's instruction sets (checked just above), and every
+        // call below gets whole rows of `src` (`inp` wide) and the rows of `dst` they write, as
+        // checked above for the whole.
+        let run = |s: &[f32], d: &mut [f32]| unsafe {
+            kernel::rows(self, s, s.len() / self.inp, d, dst_stride, accumulate)
+        };
         let chunk = match threads > 1 && rows * self.out * self.inp > 1 << 16 {
             true => rows.div_ceil(threads).next_multiple_of(kernel::ROWS),
             false => rows.max(1),
         };
         if chunk >= rows {
-            return kernel::rows(self, src, rows, dst, dst_stride, accumulate);
+            run(src, dst);
+        } else {
+            dst.par_chunks_mut(chunk * dst_stride)
+                .zip(src.par_chunks(chunk * self.inp))
+                .for_each(|(d, s)| run(s, d));
         }
-        dst.par_chunks_mut(chunk * dst_stride)
-            .zip(src.par_chunks(chunk * self.inp))
-            .try_for_each(|(d, s)| {
-                kernel::rows(self, s, s.len() / self.inp, d, dst_stride, accumulate)
-            })
+        Ok(())
     }
 }
