@@ -83,7 +83,7 @@ impl std::str::FromStr for Precision {
     type Err = crate::Error;
     fn from_str(s: &str) -> crate::Result<Precision> {
         Precision::from_name(s).ok_or_else(|| {
-            crate::Error::Config(format!("unknown precision {s:?} (f32, int8 or bf16)"))
+            crate::Error::Invalid(format!("unknown precision {s:?} (f32, int8 or bf16)"))
         })
     }
 }
