@@ -36,7 +36,8 @@ fn bench(c: &mut Criterion) {
     g.finish();
 
     let jam: &Jam = predictor.model();
-    let inputs = jam::batch::inputs(std::slice::from_ref(&scene), &device).expect("inputs");
+    let inputs =
+        jam::predictor::batch::inputs(std::slice::from_ref(&scene), &device).expect("inputs");
     let enc = jam
         .encoder()
         .forward(

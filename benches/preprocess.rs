@@ -31,7 +31,7 @@ fn bench(c: &mut Criterion) {
         eprintln!("SKIPPED: womd/womd_scenario_input.tfrecord not found (set JAM_FIXTURES)");
         return;
     };
-    let Some(Ok(input)) = jam::womd::read_scenarios(&path)
+    let Some(Ok(input)) = jam::sources::womd::read_scenarios(&path)
         .ok()
         .and_then(|mut s| s.next())
     else {
@@ -73,7 +73,7 @@ fn bench(c: &mut Criterion) {
 }
 
 fn lanelet2(c: &mut Criterion) {
-    use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
+    use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
     let origin = Some(GeoOrigin {
         lat: 49.0,
         lon: 8.4,

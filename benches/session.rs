@@ -53,7 +53,7 @@ fn bench(c: &mut Criterion) {
         eprintln!("SKIPPED: womd/womd_scenario_input.tfrecord not found (set JAM_FIXTURES)");
         return;
     };
-    let input: ScenarioInput = jam::womd::read_scenarios(&path)
+    let input: ScenarioInput = jam::sources::womd::read_scenarios(&path)
         .unwrap()
         .next()
         .unwrap()

@@ -5,7 +5,7 @@
 //! cargo run --release --example predict_scene -- --weights my.safetensors --scene my_scene.json
 //! ```
 //!
-//! `--scene` takes a scene JSON (schema in `jam::scene::json`) or a reference `.npz` pair file;
+//! `--scene` takes a scene JSON (schema in `jam::sources::scene_file`) or a reference `.npz` pair file;
 //! `--weights` a safetensors file or a reference `.pth` checkpoint. A picture of the scene and
 //! its joint modes goes to `--picture` (default `predict_scene.png`).
 
@@ -72,10 +72,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     println!("prediction took {:.1} ms", elapsed.as_secs_f64() * 1e3);
 
-    let picture = jam::render::RenderInput::from_scene(&scene, Some(&modes));
-    jam::render::save(
+    let picture = jam::sinks::render::RenderInput::from_scene(&scene, Some(&modes));
+    jam::sinks::render::save(
         &picture,
-        &jam::render::RenderOptions::default(),
+        &jam::sinks::render::RenderOptions::default(),
         &args.picture,
     )?;
     println!(

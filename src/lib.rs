@@ -24,26 +24,21 @@
 //! ```
 //!
 //! With `default-features = false` the crate is the library alone, without the `cli` (the
-//! `jam` binary) and `render` (`jam::render`) features. Every error is an [`Error`] with an
+//! `jam` binary) and `render` (`jam::sinks::render`) features. Every error is an [`Error`] with an
 //! [`ErrorKind`].
 
-pub mod batch;
 pub mod error;
 pub mod eval;
 mod formats;
 pub mod limits;
-pub mod map;
 pub mod metrics;
 pub mod model;
 pub mod modes;
-pub mod pipeline;
 pub mod predictor;
-#[cfg(feature = "render")]
-pub mod render;
 pub mod scene;
 pub mod session;
-pub mod submit;
-pub mod womd;
+pub mod sinks;
+pub mod sources;
 
 pub use error::{Error, ErrorKind, Result};
 pub use model::weights::LayerPrecision;

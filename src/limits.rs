@@ -225,7 +225,7 @@ pub const HD_MAP_JSON_MAX_BYTES: u64 = 4 << 30;
 /// WOMD crop holds a few tens of thousands, a city at WOMD's 0.5 m sampling a few million).
 pub const MAX_HD_MAP_POINTS: u64 = 50_000_000;
 
-// ---- Lanelet2 maps (OSM XML) and INTERACTION track files (`jam::map`).
+// ---- Lanelet2 maps (OSM XML) and INTERACTION track files (`jam::sources`).
 //
 // A city-scale Lanelet2 map is a few hundred MB with a few million nodes; the limits sit an
 // order of magnitude above that. Counts are checked as the streaming reader meets each element,
@@ -271,7 +271,7 @@ pub const LANELET2_MAX_LANE_POINTS: u64 = 1 << 26;
 /// hundred million. Past it the conversion still finishes (simpler centre lines, a warning).
 pub const LANELET2_MAX_GEOMETRY_WORK: u64 = 1 << 32;
 
-// ---- SUMO networks, floating-car data, traffic-light states and vehicle types (`jam::map::sumo`).
+// ---- SUMO networks, floating-car data, traffic-light states and vehicle types (`jam::sources::sumo`).
 //
 // A city-scale SUMO network (`.net.xml`) is a few hundred MB with about a million lanes; an
 // hour of floating-car data at 0.1 s for a city is some GB. Counts are checked as the
@@ -322,12 +322,12 @@ pub const SUMO_MAX_TLS_STATES: u64 = 1 << 24;
 /// Most `<vType>`s read from route and additional files: 2^20.
 pub const SUMO_MAX_VTYPES: u64 = 1 << 20;
 
-/// Most windows cut from one simulation ([`crate::map::sumo::scenarios::window_starts`]):
+/// Most windows cut from one simulation ([`crate::sources::sumo::scenarios::window_starts`]):
 /// 2^24, as many as an FCD file of [`SUMO_MAX_TIMESTEPS`] timesteps has at the smallest
 /// stride (0.1 s). Two timesteps a year apart would otherwise make 10^8 windows at 0.1 s.
 pub const SUMO_MAX_WINDOWS: u64 = 1 << 24;
 
-// ---- Animations (`jam::render::motion`).
+// ---- Animations (`jam::sinks::render::motion`).
 
 /// Most frames of an animation's timeline (about 17 minutes at 10 Hz).
 pub const MAX_ANIMATION_FRAMES: u64 = 10_000;

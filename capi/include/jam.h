@@ -1447,7 +1447,7 @@ JamStatus jam_predict_tensors(const struct JamPredictor *predictor,
                               struct JamResult **out);
 
 /**
- * Predicts a scene file: a scene JSON (the schema of `jam::scene::json`, for example the
+ * Predicts a scene file: a scene JSON (the schema of `jam::sources::scene_file`, for example the
  * shipped `examples/intersection.json`) or, for a `.npz` path, a reference preprocessing pair
  * file. On success `*out` receives a new result, owned by the caller; it is in the global
  * frame when the file has a pose, else in the scene frame.

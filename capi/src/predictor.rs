@@ -6,9 +6,7 @@ use candle_core::Device;
 use std::ffi::{c_char, c_void};
 use std::sync::Arc;
 
-/// Seconds between two steps: the model's 10 Hz, as a double (`jam::modes::STEP_SECONDS` is
-/// the same value in f32; a unit test checks it).
-const STEP_SECONDS: f64 = 0.1;
+use jam_core::scene::STEP_SECONDS;
 
 /// A loaded JAM model (opaque). Immutable once loaded: any number of threads may predict with
 /// the same `const JamPredictor *` at the same time. Free it with `jam_predictor_free`, after

@@ -226,7 +226,7 @@ fn c_golden_womd_scenario() {
     ) else {
         return;
     };
-    let input = jam_core::womd::read_scenarios(&tf)
+    let input = jam_core::sources::womd::read_scenarios(&tf)
         .unwrap()
         .next()
         .unwrap()
@@ -618,7 +618,7 @@ fn womd_session_files(
     dir: &Path,
 ) -> Option<(std::path::PathBuf, std::path::PathBuf, std::path::PathBuf)> {
     let tf = fixture("womd/womd_scenario_input.tfrecord")?;
-    let input = jam_core::womd::read_scenarios(&tf)
+    let input = jam_core::sources::womd::read_scenarios(&tf)
         .unwrap()
         .next()
         .unwrap()

@@ -5,7 +5,7 @@
 #![allow(dead_code)] // each target uses one body
 
 use jam::scene::{PairMode, SceneBuilder};
-use jam::womd::TfRecordReader;
+use jam::sources::womd::TfRecordReader;
 use std::io::Cursor;
 
 /// Most pairs built per mode and input (each costs a scene build).
@@ -16,14 +16,14 @@ const PAIRS: usize = 8;
 pub fn tfrecord(data: &[u8]) {
     let records = TfRecordReader::new(Cursor::new(data), "fuzz.tfrecord").take(1000);
     for bytes in records.flatten() {
-        let _ = jam::womd::decode_scenario(&bytes, "fuzz.tfrecord: record");
+        let _ = jam::sources::womd::decode_scenario(&bytes, "fuzz.tfrecord: record");
     }
 }
 
 /// `scenario`: `data` decoded as a `Scenario` proto, its warnings, its pairs in both modes and
 /// their scenes.
 pub fn scenario(data: &[u8]) {
-    let Ok(input) = jam::womd::decode_scenario(data, "fuzz") else {
+    let Ok(input) = jam::sources::womd::decode_scenario(data, "fuzz") else {
         return;
     };
     let _ = input.warnings();

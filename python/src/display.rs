@@ -6,10 +6,10 @@
 use crate::errors::{IntoPy, invalid};
 use crate::render::{self, Format, animation_options};
 use jam::modes::RawOutputs;
-use jam::render::RenderOptions;
-use jam::render::motion::{ReplayBuilder, ReplayPrediction, Timeline};
 use jam::scene::HdMap;
 use jam::session::{Frame, PairResult};
+use jam::sinks::render::RenderOptions;
+use jam::sinks::render::motion::{ReplayBuilder, ReplayPrediction, Timeline};
 use jam::{JointModes, Scene};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
@@ -124,7 +124,7 @@ impl PredictionDisplay {
         py: Python<'_>,
         row: isize,
         format: Format,
-        options: &jam::render::motion::AnimationOptions,
+        options: &jam::sinks::render::motion::AnimationOptions,
     ) -> PyResult<Vec<u8>> {
         let (row, (scene, modes)) = self.row(py, row)?;
         let title = self.title(row);
@@ -163,7 +163,7 @@ impl PredictionDisplay {
     /// Jupyter's HTML: the interactive viewer of row 0 in an iframe, with a caption naming
     /// the row when the batch has several.
     fn html(&self, py: Python<'_>) -> PyResult<String> {
-        let options = jam::render::motion::AnimationOptions::default();
+        let options = jam::sinks::render::motion::AnimationOptions::default();
         let html = self.draw(py, 0, Format::Html, &options)?;
         let n = self.rows.len();
         let caption = (n > 1).then(|| {
@@ -184,7 +184,7 @@ impl PredictionDisplay {
 
     /// Jupyter's PNG: the still of row 0 with its modes.
     fn png<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
-        let options = jam::render::motion::AnimationOptions::default();
+        let options = jam::sinks::render::motion::AnimationOptions::default();
         let png = self.draw(py, 0, Format::Png, &options)?;
         Ok(PyBytes::new(py, &png))
     }
@@ -245,7 +245,7 @@ impl SessionDisplay {
         &self,
         py: Python<'_>,
         format: Format,
-        options: &jam::render::motion::AnimationOptions,
+        options: &jam::sinks::render::motion::AnimationOptions,
     ) -> PyResult<Vec<u8>> {
         py.detach(|| render::timeline_picture(&*self.timeline()?, format, options))
             .py(py)
@@ -281,7 +281,7 @@ impl SessionDisplay {
     /// Jupyter's HTML: the viewer of the frame in an iframe, with a caption naming the pairs
     /// that could not be drawn (an agent not in the frame) when there are any.
     fn html(&self, py: Python<'_>) -> PyResult<String> {
-        let options = jam::render::motion::AnimationOptions::default();
+        let options = jam::sinks::render::motion::AnimationOptions::default();
         let html = self.draw(py, Format::Html, &options)?;
         let (_, left_out) = self.shown().py(py)?;
         let caption = (!left_out.is_empty())
@@ -297,7 +297,7 @@ impl SessionDisplay {
 
     /// Jupyter's PNG: the frame as a still.
     fn png<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyBytes>> {
-        let options = jam::render::motion::AnimationOptions::default();
+        let options = jam::sinks::render::motion::AnimationOptions::default();
         let png = self.draw(py, Format::Png, &options)?;
         Ok(PyBytes::new(py, &png))
     }

@@ -5,9 +5,9 @@
 use crate::errors::{IntoPy, invalid};
 use crate::predictor::PyPredictor;
 use crate::womd::PyScenario;
-use jam::render::motion::{self, AnimationOptions, Timeline};
-use jam::render::{RenderInput, RenderOptions, render_png, render_svg};
 use jam::scene::{PairMode, ScenarioInput};
+use jam::sinks::render::motion::{self, AnimationOptions, Timeline};
+use jam::sinks::render::{RenderInput, RenderOptions, render_png, render_svg};
 use jam::{Error, JointModes, Scene};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
@@ -149,7 +149,7 @@ fn draw(
     let predict = |scene: &Scene| predictor.map(|p| p.predict(scene)).transpose();
     match source {
         Source::Scenario { input, pair, mode } => {
-            let pairs = jam::pipeline::scenario_pairs(input, *mode)?;
+            let pairs = jam::scene::scenario_pairs(input, *mode)?;
             let count = pairs.len();
             let chosen = pairs.into_iter().nth(*pair).ok_or_else(|| {
                 Error::Invalid(format!(

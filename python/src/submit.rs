@@ -3,7 +3,7 @@
 
 use crate::errors::{IntoPy, to_py};
 use crate::predictor::PyPredictor;
-use jam::submit::{
+use jam::sinks::submit::{
     ArchiveReport, NotSubmitted, SubmissionMetadata, SubmitOptions, check_archive,
     expected_scenarios, parameter_count, write_submission,
 };
@@ -70,7 +70,7 @@ fn not_submitted_dict<'py>(py: Python<'py>, n: &NotSubmitted) -> PyResult<Bound<
 /// `members` as a list of dicts.
 fn members_list<'py>(
     py: Python<'py>,
-    members: &[jam::submit::archive::MemberInfo],
+    members: &[jam::sinks::submit::archive::MemberInfo],
 ) -> PyResult<Bound<'py, PyList>> {
     let list = PyList::empty(py);
     for m in members {

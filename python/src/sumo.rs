@@ -1,9 +1,9 @@
 //! `jam.sumo`: SUMO networks (`.net.xml`) as maps a `jam.Session` takes, and SUMO's
-//! floating-car data (`--fcd-output`) as the frames its `observe` takes (`jam::map::sumo`).
+//! floating-car data (`--fcd-output`) as the frames its `observe` takes (`jam::sources::sumo`).
 
 use crate::errors::{IntoPy, invalid};
-use jam::map::sumo::{SumoMap, SumoObject, SumoTracks, TlsStates, VehicleTypes};
 use jam::scene::HdMap;
+use jam::sources::sumo::{SumoMap, SumoObject, SumoTracks, TlsStates, VehicleTypes};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::collections::BTreeMap;
@@ -234,7 +234,7 @@ pub fn read_fcd(
     let (tracks, warnings) = py
         .detach(move || -> jam::Result<_> {
             let types = VehicleTypes::read(&types)?;
-            let mut tracks = jam::map::sumo::read_fcd(path, &types)?;
+            let mut tracks = jam::sources::sumo::read_fcd(path, &types)?;
             if let Some(net) = &net {
                 match tls {
                     Some(tls) => net.add_signals(&mut tracks.frames, &TlsStates::read(tls)?),

@@ -122,7 +122,7 @@ impl PyScenario {
     /// prediction; `jam.render(scenario, "html", predictor=...)` adds one), in an iframe.
     fn _repr_html_(&self, py: Python<'_>) -> PyResult<String> {
         let html = crate::render::scenario_display(py, Arc::clone(&self.input), "html")?;
-        let options = jam::render::RenderOptions::default();
+        let options = jam::sinks::render::RenderOptions::default();
         Ok(crate::render::iframe(
             &String::from_utf8_lossy(&html),
             options.width,
@@ -238,7 +238,9 @@ impl ScenarioIterator {
 }
 
 fn open(py: Python<'_>, path: PathBuf) -> PyResult<Scenarios> {
-    let scenarios = py.detach(move || jam::womd::read_scenarios(path)).py(py)?;
+    let scenarios = py
+        .detach(move || jam::sources::womd::read_scenarios(path))
+        .py(py)?;
     Ok(Box::new(scenarios))
 }
 

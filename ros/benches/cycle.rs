@@ -10,8 +10,8 @@
 //! - `cycle/host_100_k4`: the three together — the figure to hold under 2 ms.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam::session::Session;
+use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam_ros::msg::*;
 use jam_ros::node::{Node, NodeOptions};
 use std::hint::black_box;

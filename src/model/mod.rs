@@ -397,9 +397,13 @@ mod tests {
         let jam = Jam::new(weights_with_future(60)).unwrap();
         let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/intersection.json");
         let mut scene = crate::Scene::from_json(&path).unwrap();
-        let raw =
-            crate::batch::forward_scenes(&jam, std::slice::from_ref(&scene), &Device::Cpu, true)
-                .unwrap();
+        let raw = crate::predictor::batch::forward_scenes(
+            &jam,
+            std::slice::from_ref(&scene),
+            &Device::Cpu,
+            true,
+        )
+        .unwrap();
         let raw = raw.into_iter().next().unwrap();
         assert_eq!(raw.future_len, 60);
         assert_eq!(raw.joint_interactions.len(), 2 * 6 * 60 * 4);
@@ -423,7 +427,7 @@ mod tests {
                 .iter()
                 .all(|m| m.iter().all(|p| p.trajectory.len() == 60))
         );
-        let e = crate::submit::scenario_entry(&modes)
+        let e = crate::sinks::submit::scenario_entry(&modes)
             .unwrap_err()
             .to_string();
         assert!(

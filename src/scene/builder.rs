@@ -3,7 +3,7 @@
 //!
 //! ```no_run
 //! use jam::scene::{PairMode, SceneBuilder};
-//! for scenario in jam::womd::read_scenarios("scenario.tfrecord")? {
+//! for scenario in jam::sources::womd::read_scenarios("scenario.tfrecord")? {
 //!     let scenario = scenario?;
 //!     let builder = SceneBuilder::new(&scenario)?;
 //!     for (pair, built) in builder.build_all(PairMode::Training)? {

@@ -4,7 +4,7 @@
 //! # Integration point
 //!
 //! This is where an autonomy stack plugs in. WOMD scenarios decode into it
-//! (`jam::womd::read_scenarios`); a stack fills it from its own tracker and HD map and hands it
+//! (`jam::sources::womd::read_scenarios`); a stack fills it from its own tracker and HD map and hands it
 //! to [`crate::scene::SceneBuilder`], which reproduces the reference preprocessing.
 //!
 //! Conventions (those of the Waymo Open Motion Dataset):
@@ -350,4 +350,17 @@ pub struct TrafficSignal {
     pub state: i32,
     /// Where the stop line crosses the lane.
     pub stop_point: MapPoint,
+}
+
+/// What a `Scenario` proto holds that a [`ScenarioInput`] does not.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ScenarioMeta {
+    /// `timestamps_seconds`, one per step; empty: `0.1 · k` s for step k, one per step of
+    /// the longest track (or of the signals, if longer).
+    pub timestamps_seconds: Vec<f64>,
+    /// `sdc_track_index` (an index into `tracks`); `None`: the first track to predict, or 0.
+    pub sdc_track_index: Option<usize>,
+    /// `RequiredPrediction.difficulty` (0 none, 1 level 1, 2 level 2) of each track to
+    /// predict, in order; missing entries are 0.
+    pub difficulty: Vec<i32>,
 }

@@ -3,9 +3,7 @@
 //! a Lanelet2 file or its own HD map) and hands it to a [`crate::session::Session`].
 
 use super::input::{Crosswalk, Lane, MapPoint, RoadEdge, RoadLine, ScenarioInput, StopSign};
-use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
-use std::path::Path;
 
 /// A static HD map in one global metric frame, with the conventions of [`ScenarioInput`]
 /// (ids unique per kind, map order kept, lane speed limits in mph).
@@ -32,33 +30,6 @@ impl HdMap {
             road_edges: scenario.road_edges.clone(),
             crosswalks: scenario.crosswalks.clone(),
             stop_signs: scenario.stop_signs.clone(),
-        }
-    }
-
-    /// Reads a map file: by its extension, `.json` — a `ScenarioInput` JSON (the map part is
-    /// read; tracks, signals and targets are ignored) or an `HdMap` JSON, at most
-    /// [`crate::limits::HD_MAP_JSON_MAX_BYTES`] — or `.tfrecord` (also `.tfrecord-NNNNN-of-NNNNN`)
-    /// — a WOMD Scenario file, whose first scenario's map is taken.
-    pub fn read(path: impl AsRef<Path>) -> Result<HdMap> {
-        let path = path.as_ref();
-        let name = path.file_name().and_then(|n| n.to_str()).unwrap_or("");
-        if name.ends_with(".json") {
-            crate::formats::json::read(
-                path,
-                "HD_MAP_JSON_MAX_BYTES",
-                crate::limits::HD_MAP_JSON_MAX_BYTES,
-            )
-        } else if name.ends_with(".tfrecord") || name.contains(".tfrecord-") {
-            let first = crate::womd::read_scenarios(path)?.next().ok_or_else(|| {
-                Error::Invalid(format!("{}: the file holds no scenario", path.display()))
-            })??;
-            Ok(HdMap::from_scenario(&first))
-        } else {
-            Err(Error::Invalid(format!(
-                "{}: a map file is `.json` (ScenarioInput or HdMap JSON) or `.tfrecord` (WOMD \
-                 Scenarios: the first one's map)",
-                path.display()
-            )))
         }
     }
 

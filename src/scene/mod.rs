@@ -30,23 +30,25 @@
 
 mod agents;
 pub mod builder;
+mod frame;
 mod geometry;
 pub mod input;
-mod json;
 pub mod lanes;
 mod map;
 pub mod map_index;
 mod nearest;
-mod npz;
 pub mod pairs;
 pub mod spatial;
 pub(crate) mod validate;
 
 pub use builder::{AgentMapCache, NpzArray, NpzData, PairArrays, SceneBuilder};
+pub use frame::{Frame, GRID_TOLERANCE, Object};
 pub use input::ScenarioInput;
-pub use json::SceneJson;
 pub use map::HdMap;
-pub use pairs::{AgentPair, PairMode, select_pairs};
+pub use pairs::{
+    AgentPair, PairMode, ScenarioPair, closest_approach, nearest_pairs, predictable,
+    scenario_pairs, select_pairs,
+};
 
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};

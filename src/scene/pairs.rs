@@ -1,6 +1,7 @@
 //! Which agent pairs a scenario yields, as the reference's `process_data` chooses them.
 
 use super::input::{ScenarioInput, TrackState};
+use super::{Scene, SceneBuilder};
 use crate::error::{Error, Result};
 use crate::limits::{MAX_SCENARIO_PAIRS, check};
 use serde::{Deserialize, Serialize};
@@ -201,4 +202,69 @@ fn training_pairs(
         }
     }
     Ok(pairs)
+}
+
+/// One agent pair of a scenario: its reference file stem and its scene, or why it has none.
+pub struct ScenarioPair {
+    /// `<scenario>_<a>_<b>_<interest|r>`.
+    pub name: String,
+    /// The model input, or this pair's error.
+    pub scene: Result<Scene>,
+}
+
+/// The pairs of a scenario in `mode` (the pairs `jam preprocess` writes), sorted by name. The
+/// outer error is for the scenario as a whole.
+pub fn scenario_pairs(input: &ScenarioInput, mode: PairMode) -> Result<Vec<ScenarioPair>> {
+    let builder = SceneBuilder::new(input)?;
+    let mut pairs: Vec<ScenarioPair> = builder
+        .pairs(mode)?
+        .into_iter()
+        .map(|pair| ScenarioPair {
+            name: pair.file_stem(&input.scenario_id),
+            scene: builder.scene(pair, mode),
+        })
+        .collect();
+    pairs.sort_by(|a, b| a.name.cmp(&b.name));
+    Ok(pairs)
+}
+
+/// Whether agents of WOMD type `object_type` can be a pair's agents: vehicles, pedestrians
+/// and cyclists (the scene of an unset or "other" agent is refused).
+pub fn predictable(object_type: i32) -> bool {
+    use crate::scene::input::object_type::{CYCLIST, VEHICLE};
+    (VEHICLE..=CYCLIST).contains(&object_type)
+}
+
+/// The closest approach (m) of two agents moving at constant velocity over `[0, horizon]`.
+pub fn closest_approach(a: &TrackState, b: &TrackState, horizon: f64) -> f64 {
+    let (px, py) = (b.x - a.x, b.y - a.y);
+    let (vx, vy) = ((b.vx - a.vx) as f64, (b.vy - a.vy) as f64);
+    let v2 = vx * vx + vy * vy;
+    let t = if v2 > 0.0 {
+        (-(px * vx + py * vy) / v2).clamp(0.0, horizon)
+    } else {
+        0.0
+    };
+    (px + vx * t).hypot(py + vy * t)
+}
+
+/// The pair rule of `jam predict --lanelet2` ([`crate::sources::interaction::full_history_pairs`])
+/// on `agents` (key, position now), in their order: each
+/// with its nearest other (the first at equal distance), a pair already taken the other way
+/// round not repeated.
+pub fn nearest_pairs<K: Copy + PartialEq>(agents: &[(K, [f64; 2])]) -> Vec<(K, K)> {
+    let mut pairs: Vec<(K, K)> = Vec::new();
+    for &(a, pa) in agents {
+        let d = |p: [f64; 2]| (p[0] - pa[0]).hypot(p[1] - pa[1]);
+        let nearest = agents
+            .iter()
+            .filter(|b| b.0 != a)
+            .min_by(|b, c| d(b.1).total_cmp(&d(c.1)));
+        if let Some(&(b, _)) = nearest
+            && !pairs.contains(&(b, a))
+        {
+            pairs.push((a, b));
+        }
+    }
+    pairs
 }

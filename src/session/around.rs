@@ -1,5 +1,6 @@
 //! Which agents interact with the ego: the rule of [`crate::session::Session::predict_around`].
 
+use crate::scene::closest_approach;
 use crate::scene::input::TrackState;
 use serde::{Deserialize, Serialize};
 
@@ -34,26 +35,6 @@ impl Default for AroundPolicy {
     }
 }
 
-/// Whether agents of WOMD type `object_type` can be a pair's agents: vehicles, pedestrians
-/// and cyclists (the scene of an unset or "other" agent is refused).
-pub fn predictable(object_type: i32) -> bool {
-    use crate::scene::input::object_type::{CYCLIST, VEHICLE};
-    (VEHICLE..=CYCLIST).contains(&object_type)
-}
-
-/// The closest approach (m) of two agents moving at constant velocity over `[0, horizon]`.
-pub fn closest_approach(a: &TrackState, b: &TrackState, horizon: f64) -> f64 {
-    let (px, py) = (b.x - a.x, b.y - a.y);
-    let (vx, vy) = ((b.vx - a.vx) as f64, (b.vy - a.vy) as f64);
-    let v2 = vx * vx + vy * vy;
-    let t = if v2 > 0.0 {
-        (-(px * vx + py * vy) / v2).clamp(0.0, horizon)
-    } else {
-        0.0
-    };
-    (px + vx * t).hypot(py + vy * t)
-}
-
 /// The ranked partners of `ego` among `others` (id, state now): the ids, best first.
 pub(crate) fn rank(
     ego: &TrackState,
@@ -75,27 +56,6 @@ pub(crate) fn rank(
             .then(a.2.cmp(&b.2))
     });
     ranked.into_iter().take(policy.k).map(|r| r.2).collect()
-}
-
-/// The pair rule of `jam predict --lanelet2` ([`crate::map::interaction::full_history_pairs`])
-/// on `agents` (key, position now), in their order: each
-/// with its nearest other (the first at equal distance), a pair already taken the other way
-/// round not repeated.
-pub fn nearest_pairs<K: Copy + PartialEq>(agents: &[(K, [f64; 2])]) -> Vec<(K, K)> {
-    let mut pairs: Vec<(K, K)> = Vec::new();
-    for &(a, pa) in agents {
-        let d = |p: [f64; 2]| (p[0] - pa[0]).hypot(p[1] - pa[1]);
-        let nearest = agents
-            .iter()
-            .filter(|b| b.0 != a)
-            .min_by(|b, c| d(b.1).total_cmp(&d(c.1)));
-        if let Some(&(b, _)) = nearest
-            && !pairs.contains(&(b, a))
-        {
-            pairs.push((a, b));
-        }
-    }
-    pairs
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 //! marked with the reason.
 
 use crate::modes::TrajectoryPoint;
+use crate::scene::STEP_SECONDS;
 use crate::scene::input::TrackState;
 use serde::{Deserialize, Serialize};
 use std::fmt;
@@ -61,7 +62,7 @@ pub fn constant_velocity(s: &TrackState, age: f64, steps: usize) -> Vec<Trajecto
     let speed = vx.hypot(vy) as f32;
     (1..=steps)
         .map(|k| {
-            let t = age + 0.1 * k as f64;
+            let t = age + STEP_SECONDS * k as f64;
             TrajectoryPoint {
                 x: (s.x + vx * t) as f32,
                 y: (s.y + vy * t) as f32,

@@ -1,14 +1,8 @@
 //! Each agent's last 11 states on the 10 Hz grid, and the frame-to-grid rule.
 
-use super::frame::Object;
-use crate::scene::HISTORY;
+use crate::scene::Object;
 use crate::scene::input::TrackState;
-
-/// Grid spacing (s): the model's 10 Hz.
-pub const STEP: f64 = 0.1;
-
-/// How far (s) a frame's time may lie from its grid step: ±20 ms.
-pub const GRID_TOLERANCE: f64 = 0.02;
+use crate::scene::{GRID_TOLERANCE, HISTORY, STEP_SECONDS};
 
 /// One agent's states over the history window, by grid step.
 #[derive(Clone, Debug)]
@@ -73,12 +67,12 @@ fn slot(step: i64) -> usize {
 /// The grid step of a frame at `time` on the grid starting at `origin`, or `None` when the
 /// time lies more than [`GRID_TOLERANCE`] from every step.
 pub(crate) fn grid_step(origin: f64, time: f64) -> Option<i64> {
-    let steps = (time - origin) / STEP;
+    let steps = (time - origin) / STEP_SECONDS;
     let k = steps.round();
     if !k.is_finite() || k.abs() > (1u64 << 52) as f64 {
         return None;
     }
-    ((time - (origin + k * STEP)).abs() <= GRID_TOLERANCE + 1e-9).then_some(k as i64)
+    ((time - (origin + k * STEP_SECONDS)).abs() <= GRID_TOLERANCE + 1e-9).then_some(k as i64)
 }
 
 #[cfg(test)]

@@ -69,15 +69,14 @@
 
 mod around;
 mod fallback;
-mod frame;
 mod history;
-mod record;
 
-pub use around::{AroundPolicy, closest_approach, nearest_pairs, predictable};
+pub use crate::scene::nearest_pairs;
+pub use crate::scene::{Frame, Object};
+pub use crate::scene::{GRID_TOLERANCE, STEP_SECONDS};
+pub use crate::scene::{closest_approach, predictable};
+pub use around::AroundPolicy;
 pub use fallback::{FallbackReason, constant_velocity};
-pub use frame::{Frame, Object};
-pub use history::{GRID_TOLERANCE, STEP};
-pub use record::{FrameRecord, LatencyRecord, PairRecord};
 
 use crate::error::{Error, Result};
 use crate::limits::{
@@ -647,7 +646,7 @@ impl Session {
         let others = self
             .agents
             .iter()
-            .filter(|a| a.id != ego && around::predictable(a.object_type))
+            .filter(|a| a.id != ego && predictable(a.object_type))
             .map(|a| (a.id, a.at(current)));
         Ok(around::rank(&ego_state, others, policy)
             .into_iter()
@@ -703,7 +702,7 @@ impl Session {
         let agents = ids.map(|id| {
             let agent = &self.agents[self.by_id[&id]];
             let last = agent.last_step.min(current);
-            let age = (current - last) as f64 * STEP;
+            let age = (current - last) as f64 * STEP_SECONDS;
             constant_velocity(&agent.at(last), age, FUTURE)
         });
         PairResult {
@@ -755,7 +754,7 @@ pub fn scenario_frames(input: &ScenarioInput) -> Vec<Frame> {
         .unwrap_or(0);
     (0..steps)
         .map(|step| Frame {
-            time: step as f64 * STEP,
+            time: step as f64 * STEP_SECONDS,
             objects: input
                 .tracks
                 .iter()

@@ -7,8 +7,8 @@ use candle_core::{IndexOp, Tensor};
 use common::{fixture, load_tensors};
 use jam::eval::{EvalReport, SkipStage, eval_tracks};
 use jam::metrics::{EvalScenario, MetricsAccumulator, MotionMetricsConfig};
-use jam::pipeline::scenario_pairs;
 use jam::scene::PairMode;
+use jam::scene::scenario_pairs;
 use jam::{JointModes, RawOutputs};
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -154,7 +154,7 @@ fn eval_numbers_match_the_metrics_of_the_reference_outputs() {
         .position(|p| p == INTEREST_PAIR)
         .expect("the interest pair is in the golden batch");
     let g = load_tensors(&golden);
-    let input = jam::womd::read_scenarios(&tf)
+    let input = jam::sources::womd::read_scenarios(&tf)
         .unwrap()
         .next()
         .unwrap()

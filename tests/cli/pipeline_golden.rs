@@ -6,8 +6,9 @@ use crate::common;
 use candle_core::{Device, IndexOp, Tensor};
 use common::{fixture, load_tensors};
 use jam::Predictor;
-use jam::pipeline::{PredictionFile, scenario_pairs};
 use jam::scene::PairMode;
+use jam::scene::scenario_pairs;
+use jam::sinks::predictions::PredictionFile;
 use std::collections::HashMap;
 use std::process::Command;
 
@@ -43,7 +44,7 @@ fn golden_tfrecord_to_predictions() {
     ) else {
         return;
     };
-    let input = jam::womd::read_scenarios(&tf)
+    let input = jam::sources::womd::read_scenarios(&tf)
         .unwrap()
         .next()
         .unwrap()

@@ -663,7 +663,7 @@ fn womd_scenarios() -> Vec<ScenarioInput> {
         "womd/womd_interactive_style.tfrecord",
     ] {
         let path = common::fixture(file).unwrap();
-        for s in jam::womd::read_scenarios(path).unwrap() {
+        for s in jam::sources::womd::read_scenarios(path).unwrap() {
             out.push(s.unwrap());
         }
     }
@@ -1004,7 +1004,7 @@ fn hd_map_files_are_read_by_extension() {
 )]
 fn a_womd_tfrecord_map_is_its_first_scenarios() {
     let path = common::fixture("womd/womd_scenario_input.tfrecord").unwrap();
-    let first = jam::womd::read_scenarios(&path)
+    let first = jam::sources::womd::read_scenarios(&path)
         .unwrap()
         .next()
         .unwrap()

@@ -6,10 +6,10 @@
 use crate::common;
 
 use common::{fixture, os, text};
-use jam::pipeline::PredictionFile;
-use jam::submit::archive::{ArchiveMember, read_archive};
-use jam::submit::proto::{MotionChallengeSubmission, PredictionKind, SubmissionType};
-use jam::submit::{format_parameter_count, parameter_count};
+use jam::sinks::predictions::PredictionFile;
+use jam::sinks::submit::archive::{ArchiveMember, read_archive};
+use jam::sinks::submit::proto::{MotionChallengeSubmission, PredictionKind, SubmissionType};
+use jam::sinks::submit::{format_parameter_count, parameter_count};
 use std::ffi::OsStr;
 use std::path::{Path, PathBuf};
 use std::process::Output;
@@ -296,7 +296,7 @@ fn check_refuses_a_broken_or_invalid_archive() {
     );
 
     // An archive of the reference script's metadata: 'N/A' parameters, no entries' problems.
-    let mut writer = jam::submit::archive::ArchiveWriter::create(
+    let mut writer = jam::sinks::submit::archive::ArchiveWriter::create(
         &bad,
         &MotionChallengeSubmission {
             submission_type: Some(2),
@@ -312,7 +312,7 @@ fn check_refuses_a_broken_or_invalid_archive() {
     )
     .unwrap();
     writer
-        .push(&jam::submit::proto::ChallengeScenarioPredictions {
+        .push(&jam::sinks::submit::proto::ChallengeScenarioPredictions {
             scenario_id: Some("x".into()),
             prediction_set: None,
         })

@@ -193,7 +193,7 @@ fn sumo_scenarios(extra: &[&str], out: &std::path::Path) -> std::process::Output
 
 /// The scenario ids of a written TFRecord, in file order.
 fn scenario_ids(path: &std::path::Path) -> Vec<String> {
-    jam::womd::read_scenarios(path)
+    jam::sources::womd::read_scenarios(path)
         .unwrap()
         .map(|s| s.unwrap().scenario_id)
         .collect()

@@ -3,8 +3,8 @@
 //! accepted; `Ok` or `Err` is fine, a panic is the bug.
 #![allow(dead_code)]
 
-use jam::map::interaction;
-use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
+use jam::sources::interaction;
+use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
 
 /// A Lanelet2 map from the bytes, with and without an origin; what converts goes through the
 /// scene builder's map index, and the bytes are also read as an INTERACTION track file.

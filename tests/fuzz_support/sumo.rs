@@ -3,8 +3,8 @@
 //! accepted; `Ok` or `Err` is fine, a panic is the bug.
 #![allow(dead_code)]
 
-use jam::map::sumo::scenarios::{CutOptions, cut_scenarios};
-use jam::map::sumo::{SumoMap, TlsStates, VehicleTypes, read_fcd_from};
+use jam::sources::sumo::scenarios::{CutOptions, cut_scenarios};
+use jam::sources::sumo::{SumoMap, TlsStates, VehicleTypes, read_fcd_from};
 
 /// The byte that separates the input's parts (XML holds no NUL, so the parts of a seed made of
 /// real files are those files).

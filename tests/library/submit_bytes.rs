@@ -7,8 +7,8 @@
 //! the submission lists them in network order.
 
 use jam::modes::{AgentTrajectory, JointMode, JointModes, RawOutputs, TrajectoryPoint};
-use jam::submit::archive::ArchiveWriter;
-use jam::submit::{SubmissionMetadata, scenario_entry};
+use jam::sinks::submit::archive::ArchiveWriter;
+use jam::sinks::submit::{SubmissionMetadata, scenario_entry};
 use std::io::Read;
 
 /// Global x of agent `a` in network mode `j` at future step `t` (0..80): every value is an

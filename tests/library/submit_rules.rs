@@ -1,11 +1,11 @@
 //! Every validation rule of a submission, each with a case that breaks it (and the valid case
 //! it was made from).
 
-use jam::submit::proto::{
+use jam::sinks::submit::proto::{
     ChallengeScenarioPredictions, JointPrediction, MotionChallengeSubmission, ObjectTrajectory,
     PredictionKind, PredictionSet, ScoredJointTrajectory, Trajectory,
 };
-use jam::submit::{
+use jam::sinks::submit::{
     EntryProblem, MetadataProblem, SubmissionMetadata, is_parameter_count, validate_entry,
     validate_metadata,
 };

@@ -1,13 +1,13 @@
-//! SUMO networks, floating-car data and traffic-light states (`jam::map::sumo`) on the SUMO-made
+//! SUMO networks, floating-car data and traffic-light states (`jam::sources::sumo`) on the SUMO-made
 //! files under `tests/data/sumo/` and on small hand-written files.
 //!
 //! Expected values come from elsewhere than the converter: the network and state files parsed
 //! here with roxmltree, and conventions worked out by hand.
 
-use jam::map::sumo::{
+use jam::scene::input::{MPH_PER_MPS, lane_type, object_type, signal_state};
+use jam::sources::sumo::{
     SumoMap, SumoObject, TlsStates, VehicleTypes, read_fcd, read_fcd_from, signal_state_of,
 };
-use jam::scene::input::{MPH_PER_MPS, lane_type, object_type, signal_state};
 use std::collections::{HashMap, HashSet};
 use std::path::PathBuf;
 use std::sync::OnceLock;
@@ -716,8 +716,8 @@ fn a_prediction_on_the_sumo_scene() {
     let types = VehicleTypes::read(&[data("types.add.xml"), data("bikes.trips.xml")]).unwrap();
     let tracks = read_fcd(data("fcd.xml"), &types).unwrap();
     let scenario =
-        jam::map::interaction::scenario_at(&net().map, &tracks.frames, 5.0, "sumo").unwrap();
-    let pairs = jam::map::interaction::full_history_pairs(&scenario);
+        jam::sources::interaction::scenario_at(&net().map, &tracks.frames, 5.0, "sumo").unwrap();
+    let pairs = jam::sources::interaction::full_history_pairs(&scenario);
     assert!(pairs.len() >= 2, "{pairs:?}");
     let builder = jam::scene::SceneBuilder::new(&scenario).unwrap();
     for [a, b] in pairs {
@@ -842,9 +842,9 @@ fn the_fuzz_seed_is_the_test_files_and_cuts_a_scenario() {
         &mut tracks.frames,
         &TlsStates::from_bytes(tls, "tls").unwrap(),
     );
-    let options = jam::map::sumo::scenarios::CutOptions { stride_s: 1.0 };
+    let options = jam::sources::sumo::scenarios::CutOptions { stride_s: 1.0 };
     let cut =
-        jam::map::sumo::scenarios::cut_scenarios(&m, &tracks.frames, "seed", &options).unwrap();
+        jam::sources::sumo::scenarios::cut_scenarios(&m, &tracks.frames, "seed", &options).unwrap();
     assert!(!cut.scenarios.is_empty(), "{cut:?}");
     // Fewer than four parts: the missing ones are empty.
     assert_eq!(
@@ -884,7 +884,7 @@ fn far_apart_or_huge_frame_times_are_errors_not_overflows_or_endless_windows() {
     // (tests/fuzz_regressions/sumo/hand-{huge-values,far-timesteps}): a timestep at 1e300 s
     // overflowed the window arithmetic (a panic with overflow checks), and two timesteps 1e16 s
     // apart made 2·10^15 windows (out of memory).
-    use jam::map::sumo::scenarios::{CutOptions, MAX_TIME_S, cut_scenarios};
+    use jam::sources::sumo::scenarios::{CutOptions, MAX_TIME_S, cut_scenarios};
     let net = SumoMap::default();
     let options = CutOptions::default();
     for times in [[0.0, 1e300], [-1e300, 0.0], [0.0, 1e16], [-1e16, 0.0]] {

@@ -1,20 +1,21 @@
-//! SUMO simulations cut into WOMD scenarios (`jam::map::sumo::scenarios`) and written as
-//! `Scenario` TFRecords (`jam::womd::write`), on the files under `tests/data/sumo/`.
+//! SUMO simulations cut into WOMD scenarios (`jam::sources::sumo::scenarios`) and written as
+//! `Scenario` TFRecords (`jam::sinks::womd`), on the files under `tests/data/sumo/`.
 //!
 //! Expected values come from the definitions (window starts, steps, the closest approach
 //! worked out here by brute force over the FCD frames) and from the reader, never from the
 //! writer's output alone.
 
-use jam::map::sumo::scenarios::{CutOptions, WINDOW_STEPS, cut_scenarios};
-use jam::map::sumo::{SumoMap, TlsStates, VehicleTypes, read_fcd};
+use jam::scene::input::ScenarioMeta;
 use jam::scene::input::{
     Boundary, Crosswalk, Lane, LaneNeighbor, MapPoint, RoadEdge, RoadLine, ScenarioInput, StopSign,
     Track, TrackState, TrafficSignal,
 };
 use jam::scene::{PairMode, SceneBuilder};
 use jam::session::Frame;
-use jam::womd::write::{ScenarioMeta, ScenarioWriter, encode_scenario};
-use jam::womd::{proto, read_scenarios};
+use jam::sinks::womd::{ScenarioWriter, encode_scenario};
+use jam::sources::sumo::scenarios::{CutOptions, WINDOW_STEPS, cut_scenarios};
+use jam::sources::sumo::{SumoMap, TlsStates, VehicleTypes, read_fcd};
+use jam::sources::womd::{proto, read_scenarios};
 use prost::Message;
 use std::collections::BTreeSet;
 use std::path::PathBuf;
@@ -41,8 +42,8 @@ fn sim() -> &'static (SumoMap, Vec<Frame>) {
 }
 
 /// Every window with a stride of 1 s.
-fn cut() -> &'static jam::map::sumo::scenarios::CutScenarios {
-    static CUT: OnceLock<jam::map::sumo::scenarios::CutScenarios> = OnceLock::new();
+fn cut() -> &'static jam::sources::sumo::scenarios::CutScenarios {
+    static CUT: OnceLock<jam::sources::sumo::scenarios::CutScenarios> = OnceLock::new();
     CUT.get_or_init(|| {
         let (net, frames) = sim();
         cut_scenarios(net, frames, "jam", &CutOptions { stride_s: 1.0 }).unwrap()
@@ -315,7 +316,10 @@ fn every_field_the_reader_keeps_survives_a_hand_made_scenario() {
         ..ScenarioMeta::default()
     };
     let bytes = encode_scenario(&input, &meta).unwrap();
-    assert_eq!(jam::womd::decode_scenario(&bytes, "hand").unwrap(), input);
+    assert_eq!(
+        jam::sources::womd::decode_scenario(&bytes, "hand").unwrap(),
+        input
+    );
     let proto = proto::Scenario::decode(&bytes[..]).unwrap();
     let times: Vec<f64> = (0..91).map(|k| k as f64 / 10.0).collect();
     assert_eq!(proto.timestamps_seconds, times);

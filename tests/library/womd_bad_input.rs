@@ -5,7 +5,7 @@ use crate::common;
 
 use jam::ScenarioInput;
 use jam::scene::{PairMode, SceneBuilder};
-use jam::womd::tfrecord::{TfRecordReader, encode_record};
+use jam::sources::womd::tfrecord::{TfRecordReader, encode_record};
 use std::io::Cursor;
 
 fn scenario_bytes() -> Option<Vec<u8>> {
@@ -15,7 +15,7 @@ fn scenario_bytes() -> Option<Vec<u8>> {
 
 fn scenario() -> Option<ScenarioInput> {
     let path = common::fixture("womd/womd_scenario_input.tfrecord")?;
-    jam::womd::read_scenarios(path)
+    jam::sources::womd::read_scenarios(path)
         .expect("open")
         .next()
         .map(|s| s.expect("decode"))
@@ -125,7 +125,7 @@ fn record_that_is_not_a_scenario_is_an_error_and_the_next_record_still_decodes()
     let garbage = encode_record(&[0xff; 64]); // wire type 7: not protobuf at all
     let empty = encode_record(b""); // valid protobuf, but no Scenario content
     std::fs::write(&path, [garbage, empty, bytes].concat()).unwrap();
-    let all: Vec<_> = jam::womd::read_scenarios(&path).unwrap().collect();
+    let all: Vec<_> = jam::sources::womd::read_scenarios(&path).unwrap().collect();
     std::fs::remove_dir_all(&dir).ok();
     assert_eq!(all.len(), 3);
     let msg = message(&all[0]);
@@ -233,7 +233,7 @@ fn test_mode_on_three_tracks_to_predict_is_an_error_not_a_crash() {
     let Some(path) = common::fixture("womd/motion_data_one_scenario.tfrecord") else {
         return;
     };
-    let input = jam::womd::read_scenarios(path)
+    let input = jam::sources::womd::read_scenarios(path)
         .unwrap()
         .next()
         .unwrap()

@@ -7,7 +7,7 @@ use jam::ScenarioInput;
 
 fn load(rel: &str) -> Option<ScenarioInput> {
     let path = common::fixture(rel)?;
-    let mut all: Vec<_> = jam::womd::read_scenarios(path)
+    let mut all: Vec<_> = jam::sources::womd::read_scenarios(path)
         .unwrap()
         .collect::<jam::Result<_>>()
         .unwrap();

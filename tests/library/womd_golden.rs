@@ -12,7 +12,7 @@ const TOLERANCE: f32 = 1e-4;
 
 fn scenario() -> Option<ScenarioInput> {
     let path = common::fixture("womd/womd_scenario_input.tfrecord")?;
-    let mut scenarios: Vec<_> = jam::womd::read_scenarios(&path)
+    let mut scenarios: Vec<_> = jam::sources::womd::read_scenarios(&path)
         .expect("open")
         .collect::<jam::Result<_>>()
         .expect("decode");

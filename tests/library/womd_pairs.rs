@@ -8,7 +8,7 @@ use jam::scene::{PairMode, select_pairs};
 
 fn scenario() -> Option<ScenarioInput> {
     let path = common::fixture("womd/womd_scenario_input.tfrecord")?;
-    jam::womd::read_scenarios(path)
+    jam::sources::womd::read_scenarios(path)
         .unwrap()
         .next()
         .map(|s| s.unwrap())

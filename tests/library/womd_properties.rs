@@ -11,8 +11,8 @@ use jam::scene::input::{
     TrackState, TrafficSignal,
 };
 use jam::scene::{PairMode, SceneBuilder};
-use jam::womd::proto;
-use jam::womd::tfrecord::encode_record;
+use jam::sources::womd::proto;
+use jam::sources::womd::tfrecord::encode_record;
 use jam::{Predictor, Scene};
 use proptest::prelude::*;
 use prost::Message;
@@ -200,7 +200,7 @@ fn rich_bytes() -> &'static [u8] {
 #[test]
 fn the_rich_scenario_is_valid_and_builds() {
     // The mutation base must itself get through every stage, or the mutations test little.
-    let input = jam::womd::decode_scenario(rich_bytes(), "rich").unwrap();
+    let input = jam::sources::womd::decode_scenario(rich_bytes(), "rich").unwrap();
     assert!(input.warnings().is_empty());
     let builder = SceneBuilder::new(&input).unwrap();
     let pairs = builder.pairs(PairMode::Training).unwrap();

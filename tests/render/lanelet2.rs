@@ -1,4 +1,4 @@
-//! Lanelet2 maps and INTERACTION tracks (`jam::map`) on the files under `tests/data/lanelet2/`:
+//! Lanelet2 maps and INTERACTION tracks (`jam::sources`) on the files under `tests/data/lanelet2/`:
 //! Lanelet2's example map of Karlsruhe and the INTERACTION dataset's test map and track file.
 //!
 //! Expected values come from elsewhere than the converter: the file's tags counted here with
@@ -8,10 +8,10 @@
 
 use crate::fuzz_lanelet2;
 
-use jam::map::interaction;
-use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam::scene::input::{Lane, MapPoint, ScenarioInput, Track, TrackState, lane_type};
 use jam::scene::{AgentPair, PairMode, SceneBuilder};
+use jam::sources::interaction;
+use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
 use std::collections::{HashMap, HashSet};
 use std::path::PathBuf;
 use std::sync::OnceLock;

@@ -3,7 +3,7 @@
 use crate::render_support;
 
 use glam::Vec2;
-use jam::render::{
+use jam::sinks::render::{
     AgentKind, AgentRole, FeatureKind, RenderInput, RoadEdgeKind, RoadLineKind, SignalState,
 };
 use render_support::{AGENT_1_AT, MODES, NEIGHBOUR_AT, prediction, scene};

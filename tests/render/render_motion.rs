@@ -1,4 +1,4 @@
-//! Animations (`jam::render::motion`): GIFs read back with the `gif` crate's decoder (frames
+//! Animations (`jam::sinks::render::motion`): GIFs read back with the `gif` crate's decoder (frames
 //! composited here), the HTML viewer's file checked as text and run in headless Chromium
 //! (screenshots at URL fragments, and a harness script that drives the slider, the toggles,
 //! play and hover). Pixels are checked where the test's own transform puts the points:
@@ -7,12 +7,12 @@
 use crate::common;
 use crate::render_support;
 
-use jam::render::motion::{
-    self, AnimationOptions, PredictionSource, ReplayBuilder, ReplayMode, ReplayPrediction, Timeline,
-};
-use jam::render::{AGENT_0, AGENT_1, RenderOptions, Vec2, mode_colour};
 use jam::scene::HdMap;
 use jam::session::{Frame, Object};
+use jam::sinks::render::motion::{
+    self, AnimationOptions, PredictionSource, ReplayBuilder, ReplayMode, ReplayPrediction, Timeline,
+};
+use jam::sinks::render::{AGENT_0, AGENT_1, RenderOptions, Vec2, mode_colour};
 use plotters::style::RGBColor;
 
 type Rgb = [u8; 3];
@@ -291,7 +291,7 @@ fn a_replay_shows_each_frames_prediction_from_that_frame() {
     assert_eq!(timeline.frames.len(), 20);
     assert_eq!(timeline.tracks.len(), 3);
     let roles: Vec<_> = timeline.tracks.iter().map(|t| (t.id, t.role)).collect();
-    use jam::render::AgentRole::*;
+    use jam::sinks::render::AgentRole::*;
     assert_eq!(
         roles,
         [(Some(1), Target0), (Some(2), Target1), (Some(3), Other)]
@@ -582,12 +582,12 @@ fn womd() -> (
     Timeline,
 ) {
     let path = common::fixture("womd/womd_scenario_input.tfrecord").unwrap();
-    let scenario = jam::womd::read_scenarios(&path)
+    let scenario = jam::sources::womd::read_scenarios(&path)
         .unwrap()
         .next()
         .unwrap()
         .unwrap();
-    let pair = jam::pipeline::scenario_pairs(&scenario, jam::scene::PairMode::Test)
+    let pair = jam::scene::scenario_pairs(&scenario, jam::scene::PairMode::Test)
         .unwrap()
         .remove(0);
     let scene = pair.scene.unwrap();

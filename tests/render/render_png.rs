@@ -3,7 +3,7 @@
 use crate::render_support;
 
 use glam::Vec2;
-use jam::render::{self, AGENT_0, AGENT_1, RenderInput, RenderOptions};
+use jam::sinks::render::{self, AGENT_0, AGENT_1, RenderInput, RenderOptions};
 use render_support::{AGENT_1_AT, prediction, scene};
 
 /// Decodes a PNG into (width, height, RGB bytes).

@@ -10,13 +10,13 @@ use crate::render_support;
 use render_support::texts;
 
 use glam::Vec2;
-use jam::pipeline::scenario_pairs;
-use jam::render::{
+use jam::scene::input::{ScenarioInput, Track, TrackState};
+use jam::scene::scenario_pairs;
+use jam::scene::{FUTURE, PairMode, Pose};
+use jam::sinks::render::{
     self, AGENT_0, AGENT_1, AgentRole, CROSSWALK, FeatureKind, MAP_RADIUS, RenderInput,
     RenderOptions, RoadEdgeKind, RoadLineKind, STOP_SIGN, SignalState, signal_colour,
 };
-use jam::scene::input::{ScenarioInput, Track, TrackState};
-use jam::scene::{FUTURE, PairMode, Pose};
 use jam::{Predictor, Scene};
 use plotters::style::RGBColor;
 
@@ -26,7 +26,7 @@ const F637: &str = "womd/motion_data_one_scenario.tfrecord";
 /// The one scenario of fixture `rel`, or `None` when the fixture is absent.
 fn scenario(rel: &str) -> Option<ScenarioInput> {
     let path = common::fixture(rel)?;
-    let mut scenarios = jam::womd::read_scenarios(&path).unwrap();
+    let mut scenarios = jam::sources::womd::read_scenarios(&path).unwrap();
     Some(scenarios.next().expect("one scenario").unwrap())
 }
 

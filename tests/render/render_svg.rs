@@ -2,7 +2,7 @@
 
 use crate::render_support;
 
-use jam::render::{self, RenderInput, RenderOptions};
+use jam::sinks::render::{self, RenderInput, RenderOptions};
 use render_support::{MODES, prediction, scene, texts};
 
 #[test]

@@ -4,7 +4,7 @@
 use crate::common;
 
 use glam::Vec2;
-use jam::render::{self, AGENT_0, AGENT_1, AgentRole, RenderInput, RenderOptions};
+use jam::sinks::render::{self, AGENT_0, AGENT_1, AgentRole, RenderInput, RenderOptions};
 use jam::{JointModes, RawOutputs, Scene};
 
 fn flat(

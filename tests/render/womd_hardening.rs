@@ -10,8 +10,8 @@ use jam::ScenarioInput;
 use jam::scene::input::{Boundary, Lane, MapPoint, RoadLine, Track, TrackState};
 use jam::scene::map_index::MapIndex;
 use jam::scene::{PairMode, SceneBuilder};
-use jam::womd::proto;
-use jam::womd::tfrecord::{TfRecordReader, encode_record, masked_crc32c};
+use jam::sources::womd::proto;
+use jam::sources::womd::tfrecord::{TfRecordReader, encode_record, masked_crc32c};
 use prost::Message;
 use std::io::{Cursor, Read};
 use std::time::{Duration, Instant};
@@ -120,7 +120,7 @@ fn proto_tracks(input: &ScenarioInput) -> proto::Scenario {
         tracks_to_predict: input.tracks_to_predict.clone(),
         ..ScenarioInput::default()
     };
-    jam::womd::write::scenario_proto(&tracks_only, &Default::default())
+    jam::sinks::womd::scenario_proto(&tracks_only, &Default::default())
         .expect("the test scenario encodes")
 }
 
@@ -138,7 +138,10 @@ fn a_hundred_thousand_tracks_to_predict_are_refused_before_decoding() {
     ];
     let bytes = scenario.encode_to_vec();
     let e = quickly(2, || {
-        err(jam::womd::decode_scenario(&bytes, "t.tfrecord: record 0"))
+        err(jam::sources::womd::decode_scenario(
+            &bytes,
+            "t.tfrecord: record 0",
+        ))
     });
     let msg = limit(e, "MAX_TRACKS_TO_PREDICT");
     assert!(
@@ -181,7 +184,7 @@ fn a_track_claiming_ten_million_states_is_refused_without_decoding_them() {
     // ObjectStates: 20 MB on the wire, 560 MB once decoded.
     let bytes = len_field(2, &[0x1a, 0x00].repeat(10_000_000));
     let e = quickly(5, || {
-        err(jam::womd::decode_scenario(&bytes, "big: record 0"))
+        err(jam::sources::womd::decode_scenario(&bytes, "big: record 0"))
     });
     let msg = limit(e, "MAX_TRACK_STATES");
     assert!(
@@ -210,7 +213,10 @@ fn empty_sub_messages_are_bounded_by_the_element_limit() {
     let step = [0x0a, 0x00].repeat(10_000);
     let bytes = len_field(7, &step).repeat(400);
     let e = quickly(5, || {
-        err(jam::womd::decode_scenario(&bytes, "signals: record 0"))
+        err(jam::sources::womd::decode_scenario(
+            &bytes,
+            "signals: record 0",
+        ))
     });
     limit(e, "MAX_SCENARIO_ELEMENTS");
 }
@@ -235,7 +241,10 @@ fn a_polyline_over_the_point_limit_is_refused() {
     }];
     let bytes = scenario.encode_to_vec();
     let e = quickly(2, || {
-        err(jam::womd::decode_scenario(&bytes, "line: record 0"))
+        err(jam::sources::womd::decode_scenario(
+            &bytes,
+            "line: record 0",
+        ))
     });
     let msg = limit(e, "MAX_POLYLINE_POINTS");
     assert!(msg.contains("map feature index 0"), "{msg}");
@@ -277,7 +286,7 @@ fn a_bad_data_checksum_skips_that_record_and_reading_goes_on() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("crc.tfrecord");
     std::fs::write(&path, [good.clone(), bad, good.clone()].concat()).unwrap();
-    let all: Vec<_> = jam::womd::read_scenarios(&path).unwrap().collect();
+    let all: Vec<_> = jam::sources::womd::read_scenarios(&path).unwrap().collect();
     assert_eq!(all.len(), 3);
     assert_eq!(all[0].as_ref().unwrap().scenario_id, "hostile");
     let msg = error_of(&all[1]).to_string();
@@ -441,7 +450,7 @@ fn boundary_matching_on_the_shared_maps_equals_the_brute_force() {
         let Some(path) = common::fixture(file) else {
             return;
         };
-        let input = jam::womd::read_scenarios(path)
+        let input = jam::sources::womd::read_scenarios(path)
             .unwrap()
             .next()
             .unwrap()
@@ -668,7 +677,7 @@ fn preprocess_and_predict_warn_and_go_on() {
         preds.as_ref(),
     ]);
     assert!(!ok, "{stderr}");
-    let file: jam::pipeline::PredictionFile =
+    let file: jam::sinks::predictions::PredictionFile =
         serde_json::from_str(&std::fs::read_to_string(&preds).unwrap()).unwrap();
     assert_eq!(file.predictions.len(), 2);
     assert_eq!(file.errors.len(), 1);

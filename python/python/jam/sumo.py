@@ -10,7 +10,7 @@ for frame in tracks.frames():
     session.observe(frame["time"], frame["objects"], frame["signals"])
 ```
 
-The conversion is the Rust crate's (`jam::map::sumo`): the network's own coordinates; every
+The conversion is the Rust crate's (`jam::sources::sumo`): the network's own coordinates; every
 lane of a normal or internal edge that a road vehicle may use is a map lane (sidewalks,
 walking areas and rail are not), pedestrian crossings are crosswalks; an FCD row's position
 (SUMO's front bumper) becomes the box centre half a length behind it along the heading, and

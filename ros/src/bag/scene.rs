@@ -22,10 +22,10 @@ use crate::msg::{
     Quaternion, SceneEntity, SceneEntityDeletion, SceneUpdate, Shape,
 };
 use crate::node::{Cycle, PathSource, uuid_hex};
-use jam::render::motion::FALLBACK;
-use jam::render::{AGENT_0, AGENT_1, AGENT_OTHER, mode_colour};
 use jam::scene::HdMap;
 use jam::scene::input::MapPoint;
+use jam::sinks::render::motion::FALLBACK;
+use jam::sinks::render::{AGENT_0, AGENT_1, AGENT_OTHER, mode_colour};
 use std::collections::BTreeSet;
 
 /// The scene's topic in a replay's output bag.

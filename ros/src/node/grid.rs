@@ -8,7 +8,7 @@
 //! frames around a step, the heading along the shorter arc; an object not in both is
 //! unobserved at that step) before the frame itself is taken. The node never stalls.
 
-use jam::session::{Frame, GRID_TOLERANCE, Object, STEP};
+use jam::scene::{Frame, GRID_TOLERANCE, Object, STEP_SECONDS};
 use std::collections::VecDeque;
 
 /// How far back the frames are kept for resampling (s): the model's 1.0 s window and the
@@ -20,11 +20,11 @@ pub const MAX_INTERPOLATION_GAP: f64 = 0.35;
 
 /// The step of `time` on the grid through `origin`, or `None` off it (the session's rule).
 pub fn grid_step(origin: f64, time: f64) -> Option<i64> {
-    let k = ((time - origin) / STEP).round();
+    let k = ((time - origin) / STEP_SECONDS).round();
     if !k.is_finite() {
         return None;
     }
-    ((time - (origin + k * STEP)).abs() <= GRID_TOLERANCE + 1e-9).then_some(k as i64)
+    ((time - (origin + k * STEP_SECONDS)).abs() <= GRID_TOLERANCE + 1e-9).then_some(k as i64)
 }
 
 /// The frames of the last [`RAW_HISTORY`] seconds, as taken (before resampling).
@@ -60,7 +60,7 @@ impl RawFrames {
         let steps = jam::scene::HISTORY as i64 - 1;
         (1..=steps)
             .rev()
-            .map(|k| now - k as f64 * STEP)
+            .map(|k| now - k as f64 * STEP_SECONDS)
             .filter_map(|t| self.at(t))
             .filter(|f| !f.objects.is_empty())
             .collect()

@@ -27,8 +27,8 @@ fn rss_kb() -> u64 {
 fn map() -> HdMap {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../tests/data/lanelet2/interaction_test_map.osm");
-    let origin = jam::map::lanelet2::GeoOrigin::parse("0,0").unwrap();
-    jam::map::lanelet2::Lanelet2Map::read(&path, Some(origin))
+    let origin = jam::sources::lanelet2::GeoOrigin::parse("0,0").unwrap();
+    jam::sources::lanelet2::Lanelet2Map::read(&path, Some(origin))
         .unwrap()
         .map
 }

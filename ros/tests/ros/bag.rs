@@ -289,11 +289,11 @@ fn check_replay(report: &Value, out: &Path) {
                         .and_then(|s| s.rsplit_once("agent "))
                         .map(|(_, a)| a.parse::<usize>().unwrap())
                     {
-                        let c = jam::render::mode_colour(k, agent);
+                        let c = jam::sinks::render::mode_colour(k, agent);
                         [c.0, c.1, c.2]
                     } else {
                         assert!(source.starts_with("constant velocity"), "{source}");
-                        let c = jam::render::motion::FALLBACK;
+                        let c = jam::sinks::render::motion::FALLBACK;
                         [c.0, c.1, c.2]
                     };
                     for (i, v) in rgb.iter().enumerate() {

@@ -13,10 +13,10 @@
 //! interface without multicast.
 
 use super::oracle;
-use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam::session::{
     AroundPolicy, Frame, Object, PairOutcome, Session, SessionOptions, constant_velocity,
 };
+use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam_ros::node::NodeOptions;
 use serde_json::Value;
 use std::collections::{BTreeMap, HashMap};

@@ -2,11 +2,11 @@
 //! conventions (written here), and the node's answers compared with a `Session` fed those
 //! frames.
 
-use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam::scene::map_index::MapIndex;
 use jam::session::{
     AroundPolicy, Frame, FramePrediction, Object, PairOutcome, Session, SessionOptions,
 };
+use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam_ros::msg::*;
 use jam_ros::node::{Cycle, EGO_ID, Node, NodeOptions, PathSource, SESSION_NAME};
 use std::collections::HashMap;
@@ -41,7 +41,7 @@ pub fn map_index() -> Arc<MapIndex> {
 /// The INTERACTION test tracks (two cars, 10 Hz, 10 s; car 2 from 3.1 s on).
 pub fn frames() -> Vec<Frame> {
     let path = root().join("tests/data/lanelet2/interaction_test_vehicle_tracks_000.csv");
-    jam::map::interaction::read_tracks(&[path]).expect("test tracks")
+    jam::sources::interaction::read_tracks(&[path]).expect("test tracks")
 }
 
 const T0: i64 = 1_700_000_000;
@@ -319,7 +319,7 @@ fn node_equals_session(times: &[f64], ego: Option<i64>, k: usize) -> usize {
                     })
                     .map(|(id, _, s)| (id, [s.x, s.y]))
                     .collect();
-                let pairs = jam::map::interaction::nearest_pairs(&full);
+                let pairs = jam::sources::interaction::nearest_pairs(&full);
                 session.predict(&pairs[..pairs.len().min(k)]).unwrap()
             }
         };

@@ -214,8 +214,8 @@ fn load_inputs(path: &Path, batch: usize) -> Result<Inputs> {
         "json" => scene_inputs(vec![Scene::from_json(path)?], batch),
         "tfrecord" => {
             let mut scenes = Vec::new();
-            for scenario in jam::womd::read_scenarios(path)? {
-                for pair in jam::pipeline::scenario_pairs(&scenario?, PairMode::Test)? {
+            for scenario in jam::sources::womd::read_scenarios(path)? {
+                for pair in jam::scene::scenario_pairs(&scenario?, PairMode::Test)? {
                     scenes.push(pair.scene?);
                 }
             }
@@ -233,7 +233,7 @@ fn scene_inputs(scenes: Vec<Scene>, batch: usize) -> Result<Inputs> {
         return Err(Error::Invalid("the input holds no scene".into()));
     }
     let rows: Vec<Scene> = scenes.iter().cycle().take(batch).cloned().collect();
-    jam::batch::inputs(&rows, &candle_core::Device::Cpu)
+    jam::predictor::batch::inputs(&rows, &candle_core::Device::Cpu)
 }
 
 /// The rows of a safetensors file with the reference input names, each validated as a

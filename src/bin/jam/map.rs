@@ -2,10 +2,10 @@
 //! it became. Also the helpers the other commands use to read a Lanelet2 map and INTERACTION
 //! tracks, or a SUMO network with its floating-car data.
 
-use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
-use jam::map::sumo::SumoMap;
 use jam::scene::HdMap;
 use jam::scene::input::{lane_type, road_line_type};
+use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
+use jam::sources::sumo::SumoMap;
 use jam::{Error, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -57,7 +57,7 @@ pub fn sumo_frames(
     tls: Option<&Path>,
     types: &[PathBuf],
 ) -> Result<Vec<jam::session::Frame>> {
-    use jam::map::sumo::{TlsStates, VehicleTypes, read_fcd};
+    use jam::sources::sumo::{TlsStates, VehicleTypes, read_fcd};
     let types = VehicleTypes::read(types)?;
     let mut tracks = read_fcd(fcd, &types)?;
     for w in types.warnings.iter().chain(&tracks.warnings) {
@@ -80,7 +80,7 @@ pub fn sumo_scenario_at(
     types: &[PathBuf],
     at_ms: i64,
 ) -> Result<(jam::scene::ScenarioInput, Vec<[usize; 2]>)> {
-    use jam::map::interaction;
+    use jam::sources::interaction;
     let sumo = load_sumo(net)?;
     let frames = sumo_frames(&sumo, fcd, tls, types)?;
     let id = format!("{}_{at_ms}ms", sumo_stem(net));
@@ -117,7 +117,7 @@ pub fn is_sumo_net(path: &Path) -> bool {
 }
 
 /// The scenario of the Lanelet2 map `path` with the INTERACTION `tracks` at `at_ms` (named
-/// `<map stem>_<t>ms`) and its pairs ([`jam::map::interaction::full_history_pairs`]); an error
+/// `<map stem>_<t>ms`) and its pairs ([`jam::sources::interaction::full_history_pairs`]); an error
 /// when no two agents have the 11 steps of history.
 pub fn lanelet2_scenario_at(
     path: &Path,
@@ -125,7 +125,7 @@ pub fn lanelet2_scenario_at(
     tracks: &[std::path::PathBuf],
     at_ms: i64,
 ) -> Result<(jam::scene::ScenarioInput, Vec<[usize; 2]>)> {
-    use jam::map::interaction;
+    use jam::sources::interaction;
     let l2 = load(path, origin)?;
     let frames = interaction::read_tracks(tracks)?;
     let stem = path

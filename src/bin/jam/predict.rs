@@ -1,9 +1,7 @@
 //! `jam predict`: scenario TFRecords or reference `.npz` pair files → joint modes.
 
-use jam::pipeline::{
-    PairFailure, PairPrediction, PredictionFile, scenario_pairs, write_raw_outputs,
-};
-use jam::scene::PairMode;
+use jam::scene::{PairMode, scenario_pairs};
+use jam::sinks::predictions::{PairFailure, PairPrediction, PredictionFile, write_raw_outputs};
 use jam::{Error, JointModes, Predictor, Result, Scene};
 use std::path::PathBuf;
 
@@ -40,7 +38,7 @@ pub struct Args {
     pub lanelet2: Option<PathBuf>,
     /// With --lanelet2: the map's origin LAT,LON for nodes without local_x/local_y.
     #[arg(long, requires = "lanelet2", value_parser = crate::map::parse_origin)]
-    pub origin: Option<jam::map::lanelet2::GeoOrigin>,
+    pub origin: Option<jam::sources::lanelet2::GeoOrigin>,
     /// With --lanelet2: INTERACTION track files (vehicle and/or pedestrian format).
     #[arg(long, num_args = 1.., requires = "lanelet2")]
     pub tracks: Vec<PathBuf>,
@@ -92,7 +90,7 @@ fn predict_all(
 }
 
 /// The scenes of `jam predict --lanelet2`: the scenario at `--at-ms` on the map, one scene per
-/// pair of [`jam::map::interaction::full_history_pairs`] (named `<map>_<t>ms_<id a>_<id b>`).
+/// pair of [`jam::sources::interaction::full_history_pairs`] (named `<map>_<t>ms_<id a>_<id b>`).
 fn lanelet2_scenes(
     args: &Args,
     map: &std::path::Path,
@@ -134,7 +132,7 @@ pub fn run(args: Args) -> Result<()> {
         } else {
             PairMode::Training
         };
-        for scenario in jam::womd::read_scenarios(path)? {
+        for scenario in jam::sources::womd::read_scenarios(path)? {
             let pairs = scenario.and_then(|s| {
                 file.warnings.extend(s.warnings());
                 scenario_pairs(&s, mode)

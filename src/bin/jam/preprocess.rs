@@ -30,7 +30,7 @@ pub fn run(args: Args) -> Result<()> {
     };
     std::fs::create_dir_all(&args.out).map_err(|e| Error::io(&args.out, e))?;
     let (mut written, mut failed) = (0usize, 0usize);
-    for scenario in jam::womd::read_scenarios(&args.scenario)? {
+    for scenario in jam::sources::womd::read_scenarios(&args.scenario)? {
         let scenario = match scenario {
             Ok(s) => {
                 for warning in s.warnings() {

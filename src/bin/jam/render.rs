@@ -7,10 +7,10 @@
 use crate::predict::DEFAULT_WEIGHTS;
 use candle_core::Device;
 use clap::ValueEnum;
-use jam::pipeline::scenario_pairs;
-use jam::render::motion::{self, AnimationOptions, Timeline};
-use jam::render::{self, RenderInput, RenderOptions};
+use jam::scene::scenario_pairs;
 use jam::scene::{PairMode, ScenarioInput};
+use jam::sinks::render::motion::{self, AnimationOptions, Timeline};
+use jam::sinks::render::{self, RenderInput, RenderOptions};
 use jam::{Error, Predictor, Result, Scene};
 use std::path::{Path, PathBuf};
 
@@ -39,7 +39,7 @@ pub struct Args {
     lanelet2: Option<PathBuf>,
     /// With --lanelet2: the map's origin LAT,LON for nodes without local_x/local_y.
     #[arg(long, requires = "lanelet2", value_parser = crate::map::parse_origin)]
-    origin: Option<jam::map::lanelet2::GeoOrigin>,
+    origin: Option<jam::sources::lanelet2::GeoOrigin>,
     /// With --lanelet2: INTERACTION track files (vehicle and/or pedestrian format).
     #[arg(long, num_args = 1.., requires = "lanelet2")]
     tracks: Vec<PathBuf>,
@@ -185,7 +185,7 @@ impl Painter {
 
     /// One picture per pair of every scenario in the TFRecord `path`.
     fn scenario_file(&mut self, path: &Path, mode: PairMode) {
-        let scenarios = match jam::womd::read_scenarios(path) {
+        let scenarios = match jam::sources::womd::read_scenarios(path) {
             Ok(s) => s,
             Err(e) => return self.fail(None, &e),
         };
@@ -228,7 +228,7 @@ impl Painter {
     fn lanelet2(
         &mut self,
         path: &Path,
-        origin: Option<jam::map::lanelet2::GeoOrigin>,
+        origin: Option<jam::sources::lanelet2::GeoOrigin>,
         tracks: &[PathBuf],
         at_ms: i64,
     ) {

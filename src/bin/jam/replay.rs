@@ -3,7 +3,8 @@
 //! INTERACTION track files, or a SUMO network with its floating-car data.
 
 use jam::scene::{HdMap, PairMode, ScenarioInput, SceneBuilder};
-use jam::session::{AroundPolicy, Frame, FrameRecord, Session, SessionOptions, scenario_frames};
+use jam::session::{AroundPolicy, Frame, Session, SessionOptions, scenario_frames};
+use jam::sinks::replay::FrameRecord;
 use jam::{Error, Predictor, Result};
 use std::io::Write;
 use std::path::PathBuf;
@@ -21,7 +22,7 @@ pub struct Args {
     pub lanelet2: Option<PathBuf>,
     /// With --lanelet2: the map's origin LAT,LON for nodes without local_x/local_y.
     #[arg(long, requires = "lanelet2", value_parser = crate::map::parse_origin)]
-    pub origin: Option<jam::map::lanelet2::GeoOrigin>,
+    pub origin: Option<jam::sources::lanelet2::GeoOrigin>,
     /// With --lanelet2: INTERACTION track files (vehicle and/or pedestrian format).
     #[arg(long, num_args = 1.., requires = "lanelet2")]
     pub tracks: Vec<PathBuf>,
@@ -165,7 +166,7 @@ fn sources(args: &Args) -> Result<Vec<Result<Source>>> {
     }
     if let Some(path) = &args.lanelet2 {
         let l2 = crate::map::load(path, args.origin)?;
-        let frames = jam::map::interaction::read_tracks(&args.tracks)?;
+        let frames = jam::sources::interaction::read_tracks(&args.tracks)?;
         let id = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
@@ -184,7 +185,7 @@ fn sources(args: &Args) -> Result<Vec<Result<Source>>> {
     };
     let mut out = Vec::new();
     for path in &args.scenarios {
-        for scenario in jam::womd::read_scenarios(path)? {
+        for scenario in jam::sources::womd::read_scenarios(path)? {
             out.push(scenario.and_then(|input| {
                 for w in input.warnings() {
                     eprintln!("warning: {w}");
@@ -342,7 +343,7 @@ fn replay(
 /// frame. Without the `render` feature there are none, and asking for them is an error.
 struct Pictures {
     #[cfg(feature = "render")]
-    builder: Option<jam::render::motion::ReplayBuilder>,
+    builder: Option<jam::sinks::render::motion::ReplayBuilder>,
 }
 
 #[cfg(feature = "render")]
@@ -350,8 +351,9 @@ impl Pictures {
     fn new(args: &Args, map: &HdMap, id: &str) -> Result<Self> {
         let drawing = args.html.is_some() || args.gif.is_some();
         Ok(Pictures {
-            builder: drawing
-                .then(|| jam::render::motion::ReplayBuilder::new(map.clone(), Some(id.into()))),
+            builder: drawing.then(|| {
+                jam::sinks::render::motion::ReplayBuilder::new(map.clone(), Some(id.into()))
+            }),
         })
     }
 
@@ -360,7 +362,7 @@ impl Pictures {
     /// happened.
     fn push(&mut self, frame: &Frame, pairs: &[jam::session::PairResult]) -> Result<()> {
         if let Some(b) = self.builder.as_mut() {
-            let (shown, _) = jam::render::motion::ReplayPrediction::of_frame(frame, pairs)?;
+            let (shown, _) = jam::sinks::render::motion::ReplayPrediction::of_frame(frame, pairs)?;
             b.push(frame, shown)?;
         }
         Ok(())
@@ -371,10 +373,10 @@ impl Pictures {
             return Ok(());
         };
         let timeline = b.finish()?;
-        let options = jam::render::motion::AnimationOptions::default();
+        let options = jam::sinks::render::motion::AnimationOptions::default();
         for path in [&args.html, &args.gif].into_iter().flatten() {
             let file = output_path(path, id, several);
-            jam::render::motion::save(&timeline, &options, &file)?;
+            jam::sinks::render::motion::save(&timeline, &options, &file)?;
             eprintln!("replay of {id}: {}", file.display());
         }
         Ok(())
@@ -464,10 +466,10 @@ pub fn run(args: Args) -> Result<()> {
 #[cfg(feature = "render")]
 mod tests {
     use super::*;
-    use jam::render::motion::{ReplayBuilder, ReplayPrediction};
     use jam::session::{
         FallbackReason, FramePrediction, Object, PairOutcome, PairResult, PredictTiming,
     };
+    use jam::sinks::render::motion::{ReplayBuilder, ReplayPrediction};
 
     /// A pair whose agent is held but not in the frame (`no_current_state`) has nowhere to be
     /// drawn: the picture leaves it out, keeps the others, and the frame is still accepted

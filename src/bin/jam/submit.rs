@@ -3,7 +3,7 @@
 
 use crate::predict::DEFAULT_WEIGHTS;
 use jam::limits::SUBMISSION_SHARD_BYTES;
-use jam::submit::{
+use jam::sinks::submit::{
     SubmissionMetadata, SubmitOptions, check_archive, expected_scenarios, parameter_count,
     write_submission,
 };

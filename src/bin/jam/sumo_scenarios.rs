@@ -2,8 +2,8 @@
 //! `Scenario`s (9.1 s windows, each with its interacting pair), for every other command.
 
 use jam::Result;
-use jam::map::sumo::scenarios::{CutOptions, cut_window, window_starts};
-use jam::womd::write::ScenarioWriter;
+use jam::sinks::womd::ScenarioWriter;
+use jam::sources::sumo::scenarios::{CutOptions, cut_window, window_starts};
 use std::path::PathBuf;
 
 /// Arguments of `jam sumo-scenarios`.

@@ -3,7 +3,7 @@
 
 use crate::stage::{self, StageArgs};
 use jam::Result;
-use jam::render::motion::{self, AnimationOptions};
+use jam::sinks::render::motion::{self, AnimationOptions};
 use jam_ros::bag::{self, ReplayOptions};
 use std::path::PathBuf;
 

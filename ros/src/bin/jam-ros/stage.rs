@@ -1,7 +1,7 @@
 //! What both commands start from: the Lanelet2 map, the weights and the node's options.
 
-use jam::map::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam::session::Session;
+use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam::{Predictor, Result};
 use jam_ros::node::{Node, NodeOptions};
 use std::path::PathBuf;

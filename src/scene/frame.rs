@@ -1,0 +1,85 @@
+//! What a tracker hands over every cycle: a [`Frame`] of [`Object`]s and signal states.
+
+use crate::scene::input::{TrackState, TrafficSignal};
+use serde::{Deserialize, Serialize};
+
+/// How far (s) a frame's time may lie from its step on the 10 Hz grid
+/// ([`STEP_SECONDS`](crate::scene::STEP_SECONDS)): ±20 ms.
+pub const GRID_TOLERANCE: f64 = 0.02;
+
+/// One tracked object as the tracker sees it now, in the map's frame.
+///
+/// The precision is WOMD's: positions `f64`, the rest `f32`, so that a replayed WOMD scenario
+/// gives the same numbers as the batch path.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Object {
+    /// Track id, stable across frames.
+    pub id: i64,
+    /// WOMD object type (`jam::scene::input::object_type`): 0 unset, 1 vehicle,
+    /// 2 pedestrian, 3 cyclist, 4 other.
+    pub object_type: i32,
+    /// Box centre x (m).
+    pub x: f64,
+    /// Box centre y (m).
+    pub y: f64,
+    /// Box centre z (m).
+    pub z: f64,
+    /// Heading (rad, from +x).
+    pub heading: f32,
+    /// Velocity x (m/s).
+    pub vx: f32,
+    /// Velocity y (m/s).
+    pub vy: f32,
+    /// Box length (m).
+    pub length: f32,
+    /// Box width (m).
+    pub width: f32,
+    /// Box height (m).
+    pub height: f32,
+}
+
+impl Object {
+    /// The observation as an (observed) track state.
+    pub fn state(&self) -> TrackState {
+        TrackState {
+            x: self.x,
+            y: self.y,
+            z: self.z,
+            heading: self.heading,
+            vx: self.vx,
+            vy: self.vy,
+            length: self.length,
+            width: self.width,
+            height: self.height,
+            valid: true,
+        }
+    }
+
+    /// Track `id` of `object_type` in state `s` (its validity aside).
+    pub fn from_state(id: i64, object_type: i32, s: &TrackState) -> Object {
+        Object {
+            id,
+            object_type,
+            x: s.x,
+            y: s.y,
+            z: s.z,
+            heading: s.heading,
+            vx: s.vx,
+            vy: s.vy,
+            length: s.length,
+            width: s.width,
+            height: s.height,
+        }
+    }
+}
+
+/// Everything observed at one instant.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Frame {
+    /// Time of the observation (s, any epoch; strictly increasing across frames).
+    pub time: f64,
+    /// The objects seen now (each id once).
+    pub objects: Vec<Object>,
+    /// The traffic-signal states now (lane, state, stop point), as WOMD gives them per step.
+    pub signals: Vec<TrafficSignal>,
+}

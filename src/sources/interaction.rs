@@ -1,0 +1,425 @@
+//! INTERACTION-dataset track files (CSV) → [`Frame`]s, and frames → a [`ScenarioInput`] at a
+//! chosen time.
+//!
+//! Two formats, told apart by their header (columns are found by name):
+//! - `vehicle_tracks_*.csv`: `track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width`;
+//! - `pedestrian_tracks_*.csv`: `track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy`.
+//!
+//! Mapping decisions:
+//! - **Time**: `timestamp_ms / 1000` seconds; one frame per timestamp (all files merged).
+//! - **Ids**: numeric track ids as they are; the pedestrian files' `P<n>` ids become `-n`, so
+//!   they never collide with vehicle ids.
+//! - **Types**: `car`, `truck`, `bus`, `vehicle` → vehicle; `bicycle`, `cyclist` → cyclist;
+//!   `pedestrian` and the dataset's combined `pedestrian/bicycle` → pedestrian (the dataset
+//!   does not tell them apart, and the pedestrian lane search is the cautious choice);
+//!   anything else → other.
+//! - **Heading** when the file has no `psi_rad`: the direction of the velocity,
+//!   `atan2(vy, vx)`, while the speed is at least [`HEADING_MIN_SPEED`]; below it the heading
+//!   seen last on the track is kept (before the first such row, the first heading the track
+//!   gets; 0 for a track that never moves that fast).
+//! - **Box** when the file has none: 0.8 m × 0.8 m for pedestrians, 1.8 m × 0.8 m for
+//!   cyclists. Heights (INTERACTION has none): vehicles 1.5 m, others 1.75 m. z = 0.
+
+use crate::error::{Error, Result};
+use crate::limits::{INTERACTION_MAX_FILE_BYTES, INTERACTION_MAX_ROWS, check};
+use crate::scene::HdMap;
+use crate::scene::input::{ScenarioInput, Track, TrackState, object_type};
+use crate::scene::{Frame, Object, STEP_SECONDS};
+use std::collections::{BTreeMap, HashMap};
+use std::path::Path;
+
+/// Speed (m/s) from which a heading is taken from the velocity.
+pub const HEADING_MIN_SPEED: f64 = 0.2;
+
+/// Steps of history (10 Hz) a scenario is built with: 11, the reference's.
+const HISTORY: usize = crate::scene::HISTORY;
+
+/// The WOMD object type of an INTERACTION `agent_type`.
+pub fn object_type_of(agent_type: &str) -> i32 {
+    match agent_type.trim().to_ascii_lowercase().as_str() {
+        "car" | "truck" | "bus" | "vehicle" => object_type::VEHICLE,
+        "bicycle" | "cyclist" => object_type::CYCLIST,
+        "pedestrian" | "pedestrian/bicycle" => object_type::PEDESTRIAN,
+        _ => object_type::OTHER,
+    }
+}
+
+/// A track id: an integer, or `P<n>` (pedestrian files) → `-n`.
+fn track_id(text: &str) -> Option<i64> {
+    let t = text.trim();
+    match t.strip_prefix('P').or_else(|| t.strip_prefix('p')) {
+        Some(n) => n.parse::<i64>().ok().and_then(i64::checked_neg),
+        None => t.parse().ok(),
+    }
+}
+
+/// One row, in file order.
+struct Row {
+    id: i64,
+    time_ms: i64,
+    object: Object,
+    heading_known: bool,
+}
+
+/// Reads one track file into rows (`name` names it in errors).
+fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines
+        .next()
+        .ok_or_else(|| Error::format(name, "empty file (no header)"))?
+        .split(',')
+        .map(str::trim)
+        .collect();
+    let col = |key: &str| header.iter().position(|h| *h == key);
+    let need = |key: &str| {
+        col(key).ok_or_else(|| Error::format(name, format!("header has no `{key}` column")))
+    };
+    let (c_id, c_ts, c_type) = (
+        need("track_id")?,
+        need("timestamp_ms")?,
+        need("agent_type")?,
+    );
+    let (c_x, c_y, c_vx, c_vy) = (need("x")?, need("y")?, need("vx")?, need("vy")?);
+    let (c_psi, c_len, c_wid) = (col("psi_rad"), col("length"), col("width"));
+    let mut rows = Vec::new();
+    for (i, line) in lines.enumerate() {
+        if line.trim().is_empty() {
+            continue;
+        }
+        check(
+            "INTERACTION_MAX_ROWS",
+            INTERACTION_MAX_ROWS,
+            "rows",
+            name,
+            rows.len() as u64 + 1,
+        )?;
+        let line_no = i + 2;
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        let field = |c: usize| {
+            fields
+                .get(c)
+                .copied()
+                .ok_or_else(|| Error::format(name, format!("line {line_no}: too few columns")))
+        };
+        let number = |c: usize| -> Result<f64> {
+            let f = field(c)?;
+            f.parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    Error::format(
+                        name,
+                        format!(
+                            "line {line_no}: `{f}` in column `{}` is not a finite number",
+                            header[c]
+                        ),
+                    )
+                })
+        };
+        let id = track_id(field(c_id)?).ok_or_else(|| {
+            Error::format(
+                name,
+                format!(
+                    "line {line_no}: track id `{}` is not an integer or P<n>",
+                    fields[c_id]
+                ),
+            )
+        })?;
+        let ts = number(c_ts)?;
+        if ts.fract() != 0.0 || ts.abs() > 1e15 {
+            return Err(Error::format(
+                name,
+                format!("line {line_no}: timestamp_ms `{ts}` is not a whole number of ms"),
+            ));
+        }
+        let kind = object_type_of(field(c_type)?);
+        let (vx, vy) = (number(c_vx)?, number(c_vy)?);
+        let optional = |c: Option<usize>| c.map(number).transpose();
+        let psi = optional(c_psi)?;
+        let (default_len, default_wid) = match kind {
+            object_type::PEDESTRIAN => (0.8, 0.8),
+            object_type::CYCLIST => (1.8, 0.8),
+            _ => (4.5, 1.8),
+        };
+        let length = optional(c_len)?.unwrap_or(default_len);
+        let width = optional(c_wid)?.unwrap_or(default_wid);
+        let (heading, heading_known) = match psi {
+            Some(p) => (p, true),
+            None if vx.hypot(vy) >= HEADING_MIN_SPEED => (vy.atan2(vx), true),
+            None => (0.0, false),
+        };
+        rows.push(Row {
+            id,
+            time_ms: ts as i64,
+            heading_known,
+            object: Object {
+                id,
+                object_type: kind,
+                x: number(c_x)?,
+                y: number(c_y)?,
+                z: 0.0,
+                heading: heading as f32,
+                vx: vx as f32,
+                vy: vy as f32,
+                length: length as f32,
+                width: width as f32,
+                height: if kind == object_type::VEHICLE {
+                    1.5
+                } else {
+                    1.75
+                },
+            },
+        });
+    }
+    Ok(rows)
+}
+
+/// Fills the headings a row could not take from its velocity (see the module docs).
+fn fill_headings(rows: &mut [Row]) {
+    let mut by_track: HashMap<i64, Vec<usize>> = HashMap::new();
+    for (i, r) in rows.iter().enumerate() {
+        by_track.entry(r.id).or_default().push(i);
+    }
+    for mut idx in by_track.into_values() {
+        idx.sort_by_key(|&i| rows[i].time_ms);
+        let first = idx
+            .iter()
+            .find(|&&i| rows[i].heading_known)
+            .map(|&i| rows[i].object.heading)
+            .unwrap_or(0.0);
+        let mut last = first;
+        for i in idx {
+            if rows[i].heading_known {
+                last = rows[i].object.heading;
+            } else {
+                rows[i].object.heading = last;
+            }
+        }
+    }
+}
+
+/// Reads INTERACTION track files (vehicle and/or pedestrian format) into frames sorted by
+/// time, one per timestamp. A track id seen twice at one timestamp is an error.
+pub fn read_tracks<P: AsRef<Path>>(paths: &[P]) -> Result<Vec<Frame>> {
+    let mut frames: BTreeMap<i64, Vec<Object>> = BTreeMap::new();
+    for path in paths {
+        let path = path.as_ref();
+        let name = path.display().to_string();
+        let len = std::fs::metadata(path)
+            .map_err(|e| Error::io(path, e))?
+            .len();
+        check(
+            "INTERACTION_MAX_FILE_BYTES",
+            INTERACTION_MAX_FILE_BYTES,
+            "file size",
+            &name,
+            len,
+        )?;
+        let bytes = std::fs::read(path).map_err(|e| Error::io(path, e))?;
+        let text = std::str::from_utf8(&bytes)
+            .map_err(|e| Error::format(path, format!("not UTF-8: {e}")))?;
+        add_rows(&mut frames, text, &name)?;
+    }
+    finish(frames)
+}
+
+/// Reads one track file's text (as [`read_tracks`] does for a file).
+pub fn parse_tracks(text: &str, name: &str) -> Result<Vec<Frame>> {
+    check(
+        "INTERACTION_MAX_FILE_BYTES",
+        INTERACTION_MAX_FILE_BYTES,
+        "file size",
+        name,
+        text.len() as u64,
+    )?;
+    let mut frames = BTreeMap::new();
+    add_rows(&mut frames, text, name)?;
+    finish(frames)
+}
+
+fn add_rows(frames: &mut BTreeMap<i64, Vec<Object>>, text: &str, name: &str) -> Result<()> {
+    let mut rows = parse(text, name)?;
+    fill_headings(&mut rows);
+    for r in rows {
+        frames.entry(r.time_ms).or_default().push(r.object);
+    }
+    Ok(())
+}
+
+fn finish(frames: BTreeMap<i64, Vec<Object>>) -> Result<Vec<Frame>> {
+    let mut out = Vec::with_capacity(frames.len());
+    for (ms, objects) in frames {
+        let mut seen = std::collections::HashSet::new();
+        if let Some(o) = objects.iter().find(|o| !seen.insert(o.id)) {
+            return Err(Error::Invalid(format!(
+                "track {} appears twice at timestamp {ms} ms",
+                o.id
+            )));
+        }
+        out.push(Frame {
+            time: ms as f64 / 1000.0,
+            objects,
+            signals: Vec::new(),
+        });
+    }
+    Ok(out)
+}
+
+/// A scenario at time `at` (s): `map`, the 11 steps of history at 10 Hz ending at `at`
+/// (current_time_index 10), one track per object seen in them (in order of first
+/// appearance), a step valid where a frame lies within 50 ms of it and holds the object, the
+/// signals of the current step's frame, and as `tracks_to_predict` the tracks with a valid
+/// current state. No future: ground truth is all invalid.
+pub fn scenario_at(map: &HdMap, frames: &[Frame], at: f64, id: &str) -> Result<ScenarioInput> {
+    if !at.is_finite() {
+        return Err(Error::Invalid(format!("time {at} is not finite")));
+    }
+    let step_frames: Vec<Option<&Frame>> = (0..HISTORY)
+        .map(|k| {
+            let t = at - (HISTORY - 1 - k) as f64 * STEP_SECONDS;
+            // Frames are sorted by time: binary search, then the nearer neighbour.
+            let i = frames.partition_point(|f| f.time < t);
+            [i.checked_sub(1), Some(i)]
+                .into_iter()
+                .flatten()
+                .filter_map(|j| frames.get(j))
+                .filter(|f| (f.time - t).abs() < 0.05)
+                .min_by(|a, b| (a.time - t).abs().total_cmp(&(b.time - t).abs()))
+        })
+        .collect();
+    let mut tracks: Vec<Track> = Vec::new();
+    let mut index: HashMap<i64, usize> = HashMap::new();
+    for (k, frame) in step_frames.iter().enumerate() {
+        let Some(frame) = frame else { continue };
+        for o in &frame.objects {
+            let i = *index.entry(o.id).or_insert_with(|| {
+                tracks.push(Track {
+                    id: o.id,
+                    object_type: o.object_type,
+                    states: vec![TrackState::default(); HISTORY],
+                });
+                tracks.len() - 1
+            });
+            tracks[i].states[k] = o.state();
+        }
+    }
+    let tracks_to_predict = (0..tracks.len())
+        .filter(|&i| tracks[i].states[HISTORY - 1].valid)
+        .collect();
+    let mut signals = vec![Vec::new(); HISTORY];
+    if let Some(f) = step_frames[HISTORY - 1] {
+        signals[HISTORY - 1] = f.signals.clone();
+    }
+    let mut scenario = map.clone().into_scenario(id);
+    scenario.tracks = tracks;
+    scenario.tracks_to_predict = tracks_to_predict;
+    scenario.traffic_signals = signals;
+    Ok(scenario)
+}
+
+/// The pairs `jam predict --lanelet2` predicts in a scenario from [`scenario_at`]: every
+/// track whose 11 steps up to the current one are valid, in track order, as agent 0 with its nearest other
+/// such track (at the current step) as agent 1; a pair already taken the other way round is
+/// not repeated.
+pub fn full_history_pairs(scenario: &ScenarioInput) -> Vec<[usize; 2]> {
+    let current = scenario.current_time_index;
+    let full: Vec<usize> = (0..scenario.tracks.len())
+        .filter(|&i| {
+            let states = &scenario.tracks[i].states;
+            states.len() > current
+                && current + 1 >= HISTORY
+                && states[current + 1 - HISTORY..=current]
+                    .iter()
+                    .all(|s| s.valid)
+        })
+        .collect();
+    let now = |i: usize| scenario.tracks[i].states[current];
+    let agents: Vec<(usize, [f64; 2])> = full.iter().map(|&i| (i, [now(i).x, now(i).y])).collect();
+    nearest_pairs(&agents)
+        .into_iter()
+        .map(|(a, b)| [a, b])
+        .collect()
+}
+
+/// The rule of [`full_history_pairs`] on `agents` (key, position now); it lives with the
+/// scene's other pair rules.
+pub use crate::scene::nearest_pairs;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn vehicle_and_pedestrian_files() {
+        let veh = "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width\n\
+                   1,1,100,car,1,2.5,10,0,0.1,4,1.8\n1,2,200,truck,2,2.5,10,0,0.2,4,1.8\n";
+        let f = parse_tracks(veh, "v").unwrap();
+        assert_eq!(f.len(), 2);
+        assert!((f[1].time - 0.2).abs() < 1e-12);
+        let o = f[0].objects[0];
+        assert_eq!((o.id, o.object_type, o.length, o.width), (1, 1, 4.0, 1.8));
+        assert!((o.heading - 0.1).abs() < 1e-7);
+        let ped = "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy\n\
+                   P3,1,100,pedestrian/bicycle,0,0,0.0,0.1\n\
+                   P3,2,200,pedestrian/bicycle,0,0,0,1\n\
+                   P3,3,300,pedestrian/bicycle,0,0,0.05,0\n\
+                   P3,4,400,pedestrian/bicycle,0,0,-1,0\n";
+        let f = parse_tracks(ped, "p").unwrap();
+        let h: Vec<f32> = f.iter().map(|fr| fr.objects[0].heading).collect();
+        let half_pi = std::f32::consts::FRAC_PI_2;
+        // Too slow at 100 ms: the first heading the track gets (north); kept at 300 ms.
+        assert_eq!(h, vec![half_pi, half_pi, half_pi, std::f32::consts::PI]);
+        assert_eq!(f[0].objects[0].id, -3);
+        assert_eq!(f[0].objects[0].object_type, object_type::PEDESTRIAN);
+    }
+
+    #[test]
+    fn bad_rows_are_named_errors() {
+        let head = "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy\n";
+        for (body, what) in [
+            ("1,1,100,car,nan,0,0,0\n", "not a finite number"),
+            ("1,1,100,car,0\n", "too few columns"),
+            ("x,1,100,car,0,0,0,0\n", "track id"),
+            ("1,1,100.5,car,0,0,0,0\n", "whole number"),
+            ("1,1,100,car,0,0,0,0\n1,1,100,car,0,0,0,0\n", "twice"),
+        ] {
+            let err = parse_tracks(&format!("{head}{body}"), "bad").unwrap_err();
+            assert!(err.to_string().contains(what), "{body}: {err}");
+        }
+        assert!(
+            parse_tracks("a,b\n", "h")
+                .unwrap_err()
+                .to_string()
+                .contains("track_id")
+        );
+        assert!(parse_tracks("", "e").is_err());
+    }
+
+    #[test]
+    fn scenario_steps_and_pairs() {
+        let mut text = String::from("track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy\n");
+        for k in 1..=20 {
+            text += &format!("1,{k},{},car,{k},0,10,0\n", k * 100);
+            if k >= 5 {
+                text += &format!("2,{k},{},car,{k},5,10,0\n", k * 100);
+            }
+            if k >= 15 {
+                text += &format!("3,{k},{},car,{k},9,10,0\n", k * 100);
+            }
+        }
+        let frames = parse_tracks(&text, "t").unwrap();
+        let s = scenario_at(&HdMap::default(), &frames, 1.5, "s").unwrap();
+        // Steps 0.5 s … 1.5 s: tracks 1 and 2 in all 11; track 3 only at 1.5 s.
+        assert_eq!(s.current_time_index, 10);
+        assert_eq!(s.tracks.len(), 3);
+        assert!(s.tracks[0].states.iter().all(|st| st.valid));
+        assert_eq!(s.tracks[0].states[0].x, 5.0);
+        assert_eq!(s.tracks[2].states.iter().filter(|st| st.valid).count(), 1);
+        assert_eq!(s.tracks_to_predict, vec![0, 1, 2]);
+        assert_eq!(full_history_pairs(&s), vec![[0, 1]]);
+        // Tracks shorter than the current step are not paired (and do not panic).
+        let mut short = s.clone();
+        short.tracks[1].states.truncate(5);
+        assert!(full_history_pairs(&short).is_empty());
+    }
+}
