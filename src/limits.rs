@@ -216,7 +216,7 @@ pub const MAX_SESSION_PAIRS: u64 = MAX_SCENARIO_PAIRS;
 /// 10^7, a large city (a WOMD crop holds a few thousand).
 pub const MAX_HD_MAP_FEATURES: u64 = 10_000_000;
 
-/// Largest HD-map JSON file ([`crate::scene::HdMap::read`]: the `ScenarioInput` JSON of a
+/// Largest HD-map JSON file ([`crate::sources::map::MapFile::read`]: the `ScenarioInput` JSON of a
 /// map, or an `HdMap`'s): 4 GiB, a city-sized map. Parsed, it takes about as much memory as its
 /// text.
 pub const HD_MAP_JSON_MAX_BYTES: u64 = 4 << 30;

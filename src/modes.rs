@@ -5,7 +5,7 @@
 //! frame the scene pose ([`crate::scene::Pose`]) is given in (for WOMD: the scenario's
 //! world frame); global outputs exist only when the scene has a pose.
 
-use crate::scene::{HISTORY, Pose, STATE_DIM, Scene};
+use crate::scene::{HISTORY, Pose, STATE_DIM, Scene, wrap_to_pi_f64};
 use serde::{Deserialize, Serialize};
 
 /// Time between two predicted steps (s): [`crate::scene::STEP_SECONDS`] in `f32`.
@@ -140,18 +140,27 @@ fn to_global(points: &[TrajectoryPoint], pose: &Pose) -> Vec<TrajectoryPoint> {
     points
         .iter()
         .map(|p| {
-            let (x, y) = pose.to_global(p.x as f64, p.y as f64);
-            let heading = (p.heading as f64 + pose.heading + std::f64::consts::PI)
-                .rem_euclid(2.0 * std::f64::consts::PI)
-                - std::f64::consts::PI;
+            let (x, y, heading) = p.global(pose);
             TrajectoryPoint {
                 x: x as f32,
                 y: y as f32,
-                heading: heading as f32,
+                heading,
                 ..*p
             }
         })
         .collect()
+}
+
+impl TrajectoryPoint {
+    /// This scene-frame point's position (m, in `f64`, so that large map coordinates keep
+    /// their precision) and heading (rad, wrapped to [−π, π)) in the global frame that `pose`
+    /// places the scene in. [`AgentTrajectory::global`] holds the same values rounded to
+    /// `f32`; the C and Python front ends report these.
+    pub fn global(&self, pose: &Pose) -> (f64, f64, f32) {
+        let (x, y) = pose.to_global(f64::from(self.x), f64::from(self.y));
+        let heading = wrap_to_pi_f64(f64::from(self.heading) + pose.heading) as f32;
+        (x, y, heading)
+    }
 }
 
 /// Current (x, y, heading) of target agents 0 and 1.
@@ -255,6 +264,33 @@ impl AgentTrajectory {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A point's global position keeps f64 (a large map coordinate plus a small offset is
+    /// exact), and its heading wraps into [−π, π): values worked out by hand.
+    #[test]
+    fn global_points_keep_f64_positions_and_wrap_headings() {
+        use std::f64::consts::{FRAC_PI_2, PI};
+        let pose = Pose {
+            x: 4_000_000.25,
+            y: -21.0,
+            heading: FRAC_PI_2,
+        };
+        let p = |heading: f32| TrajectoryPoint {
+            x: 1.0,
+            y: 0.5,
+            std_x: 1.0,
+            std_y: 1.0,
+            heading,
+            speed: 0.0,
+        };
+        // Rotated by +90°: (1, 0.5) → (−0.5, 1).
+        let (x, y, h) = p(0.0).global(&pose);
+        assert_eq!((x, y), (4_000_000.25 - 0.5, -20.0));
+        assert!((f64::from(h) - FRAC_PI_2).abs() < 1e-6);
+        // π/2 + π/2 = π wraps to −π; 3π/2 − … wraps to −π/2.
+        assert!((f64::from(p(FRAC_PI_2 as f32).global(&pose).2) + PI).abs() < 1e-6);
+        assert!((f64::from(p(PI as f32).global(&pose).2) + FRAC_PI_2).abs() < 1e-6);
+    }
 
     /// Worked by hand: from (0, 0) heading 0.3, steps (1, 0), (1, 0) (standing), (1, 1):
     /// speeds 10, 0, 10 m/s; headings 0, 0 (kept), π/2; std = exp(clamp(raw, 0, 5)).

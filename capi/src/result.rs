@@ -137,21 +137,11 @@ pub struct JamResult {
     raw: RawOutputs,
 }
 
-/// `a` wrapped into [-pi, pi), as the core's global-frame headings.
-fn wrap_angle(a: f64) -> f64 {
-    use std::f64::consts::PI;
-    (a + PI).rem_euclid(2.0 * PI) - PI
-}
-
 /// A scene-frame point in the frame the result reports: global (positions in f64, so that
 /// large map coordinates keep their precision) when the pose is known.
 fn point(p: &TrajectoryPoint, pose: Option<&Pose>) -> JamPoint {
     let (x, y, heading) = match pose {
-        Some(pose) => {
-            let (x, y) = pose.to_global(f64::from(p.x), f64::from(p.y));
-            let heading = wrap_angle(f64::from(p.heading) + pose.heading) as f32;
-            (x, y, heading)
-        }
+        Some(pose) => p.global(pose),
         None => (f64::from(p.x), f64::from(p.y), p.heading),
     };
     JamPoint {
@@ -366,7 +356,7 @@ mod tests {
     /// pi/2; 3pi/2 wraps to -pi/2, pi to -pi, and -3 stays.
     #[test]
     fn global_points() {
-        use std::f64::consts::{FRAC_PI_2, PI};
+        use std::f64::consts::FRAC_PI_2;
         let pose = Pose {
             x: 10.0,
             y: 20.0,
@@ -386,8 +376,5 @@ mod tests {
         assert_eq!((g.speed, g.sigma_x, g.sigma_y), (3.0, 1.5, 2.5));
         let scene = point(&p, None);
         assert_eq!((scene.x, scene.y, scene.heading), (1.0, 0.0, 0.0));
-        assert!((wrap_angle(PI + FRAC_PI_2) + FRAC_PI_2).abs() < 1e-12);
-        assert!((wrap_angle(PI) + PI).abs() < 1e-12);
-        assert!((wrap_angle(-3.0) + 3.0).abs() < 1e-12);
     }
 }

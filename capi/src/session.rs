@@ -12,6 +12,7 @@ use jam_core::session::{
     AroundPolicy, FallbackReason, Frame, FramePrediction, Object, PairOutcome, Session,
     SessionOptions,
 };
+use jam_core::sources::map::{MapFile, MapOptions};
 use std::ffi::{CString, c_char};
 use std::time::Duration;
 
@@ -399,7 +400,9 @@ pub unsafe extern "C" fn jam_session_new_from_map_file(
         // SAFETY: the caller's contract for `options` (see the function's docs).
         let options = unsafe { opt_arg(options, "options") }?;
         let out = Out::new(out, "out")?;
-        let map = HdMap::read(&path).map_err(Failure::predict)?;
+        let map = MapFile::read(&path, &MapOptions::default())
+            .map(MapFile::into_hd_map)
+            .map_err(Failure::predict)?;
         let session = new_session(predictor, &map, options)?;
         // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
         unsafe { out.write(into_handle(session)) };

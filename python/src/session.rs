@@ -14,6 +14,7 @@ use jam::session::{
     AroundPolicy, FallbackReason, Frame, FramePrediction, Object, PairOutcome, PairResult, Session,
     SessionOptions,
 };
+use jam::sources::map::{MapFile, MapOptions};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::path::PathBuf;
@@ -252,12 +253,6 @@ pub(crate) fn frame_dict<'py>(py: Python<'py>, f: &Frame) -> PyResult<Bound<'py,
     Ok(d)
 }
 
-/// `a` wrapped into [-pi, pi), as the C API's global-frame headings.
-fn wrap_angle(a: f64) -> f64 {
-    use std::f64::consts::PI;
-    (a + PI).rem_euclid(2.0 * PI) - PI
-}
-
 /// One pair's result as a dict (see `PySession::predict`). The raw tensors move into the
 /// dict's arrays; what is left of `p` is what its picture draws.
 fn pair_dict<'py>(py: Python<'py>, p: &mut PairResult) -> PyResult<Bound<'py, PyDict>> {
@@ -272,10 +267,7 @@ fn pair_dict<'py>(py: Python<'py>, p: &mut PairResult) -> PyResult<Bound<'py, Py
                 for agent in &mode.agents {
                     for q in &agent.scene {
                         let (x, y, heading) = match &pose {
-                            Some(pose) => {
-                                let (x, y) = pose.to_global(f64::from(q.x), f64::from(q.y));
-                                (x, y, wrap_angle(f64::from(q.heading) + pose.heading) as f32)
-                            }
+                            Some(pose) => q.global(pose),
                             None => (f64::from(q.x), f64::from(q.y), q.heading),
                         };
                         trajectories.extend([
@@ -416,7 +408,7 @@ impl PySession {
             .detach(move || {
                 let map = match map_source {
                     Ok(map) => map,
-                    Err(path) => HdMap::read(path)?,
+                    Err(path) => MapFile::read(path, &MapOptions::default())?.into_hd_map(),
                 };
                 Ok((Session::new(predictor, &map, options)?, map))
             })

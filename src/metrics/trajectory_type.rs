@@ -45,8 +45,7 @@ const MAX_ABS_HEADING_DIFF_FOR_STRAIGHT: f32 = (std::f64::consts::PI / 6.0) as f
 
 /// Wraps an angle to [-π, π) in single precision.
 fn normalize_angle(rad: f32) -> f32 {
-    let pi = std::f64::consts::PI as f32;
-    (rad + pi).rem_euclid(2.0 * pi) - pi
+    crate::scene::wrap_to_pi_f32(rad)
 }
 
 /// Classifies a track from its state at `current` to its last valid state after it. `None`

@@ -1,5 +1,6 @@
 //! What a tracker hands over every cycle: a [`Frame`] of [`Object`]s and signal states.
 
+use crate::scene::STEP_SECONDS;
 use crate::scene::input::{TrackState, TrafficSignal};
 use serde::{Deserialize, Serialize};
 
@@ -82,4 +83,32 @@ pub struct Frame {
     pub objects: Vec<Object>,
     /// The traffic-signal states now (lane, state, stop point), as WOMD gives them per step.
     pub signals: Vec<TrafficSignal>,
+}
+
+/// The step of a frame at `time` on the 10 Hz grid starting at `origin`, or `None` when the
+/// time lies more than [`GRID_TOLERANCE`] from every step (or is not finite).
+pub fn grid_step(origin: f64, time: f64) -> Option<i64> {
+    let steps = (time - origin) / STEP_SECONDS;
+    let k = steps.round();
+    if !k.is_finite() || k.abs() > (1u64 << 52) as f64 {
+        return None;
+    }
+    ((time - (origin + k * STEP_SECONDS)).abs() <= GRID_TOLERANCE + 1e-9).then_some(k as i64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn grid_steps_within_the_tolerance() {
+        assert_eq!(grid_step(5.0, 5.0), Some(0));
+        assert_eq!(grid_step(5.0, 5.1), Some(1));
+        assert_eq!(grid_step(5.0, 5.119), Some(1));
+        assert_eq!(grid_step(5.0, 5.081), Some(1));
+        assert_eq!(grid_step(5.0, 5.13), None);
+        assert_eq!(grid_step(5.0, 5.05), None);
+        assert_eq!(grid_step(0.0, 1000.02), Some(10_000));
+        assert_eq!(grid_step(0.0, f64::NAN), None);
+    }
 }

@@ -42,7 +42,8 @@ pub mod spatial;
 pub(crate) mod validate;
 
 pub use builder::{AgentMapCache, NpzArray, NpzData, PairArrays, SceneBuilder};
-pub use frame::{Frame, GRID_TOLERANCE, Object};
+pub use frame::{Frame, GRID_TOLERANCE, Object, grid_step};
+pub use geometry::{wrap_to_pi_f32, wrap_to_pi_f64};
 pub use input::ScenarioInput;
 pub use map::HdMap;
 pub use pairs::{

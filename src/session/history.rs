@@ -1,8 +1,8 @@
 //! Each agent's last 11 states on the 10 Hz grid, and the frame-to-grid rule.
 
+use crate::scene::HISTORY;
 use crate::scene::Object;
 use crate::scene::input::TrackState;
-use crate::scene::{GRID_TOLERANCE, HISTORY, STEP_SECONDS};
 
 /// One agent's states over the history window, by grid step.
 #[derive(Clone, Debug)]
@@ -64,32 +64,9 @@ fn slot(step: i64) -> usize {
     step.rem_euclid(HISTORY as i64) as usize
 }
 
-/// The grid step of a frame at `time` on the grid starting at `origin`, or `None` when the
-/// time lies more than [`GRID_TOLERANCE`] from every step.
-pub(crate) fn grid_step(origin: f64, time: f64) -> Option<i64> {
-    let steps = (time - origin) / STEP_SECONDS;
-    let k = steps.round();
-    if !k.is_finite() || k.abs() > (1u64 << 52) as f64 {
-        return None;
-    }
-    ((time - (origin + k * STEP_SECONDS)).abs() <= GRID_TOLERANCE + 1e-9).then_some(k as i64)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn grid_steps_within_the_tolerance() {
-        assert_eq!(grid_step(5.0, 5.0), Some(0));
-        assert_eq!(grid_step(5.0, 5.1), Some(1));
-        assert_eq!(grid_step(5.0, 5.119), Some(1));
-        assert_eq!(grid_step(5.0, 5.081), Some(1));
-        assert_eq!(grid_step(5.0, 5.13), None);
-        assert_eq!(grid_step(5.0, 5.05), None);
-        assert_eq!(grid_step(0.0, 1000.02), Some(10_000));
-        assert_eq!(grid_step(0.0, f64::NAN), None);
-    }
 
     #[test]
     fn the_window_holds_only_the_last_eleven_steps() {

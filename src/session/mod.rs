@@ -85,6 +85,7 @@ use crate::limits::{
 };
 use crate::modes::{JointModes, TrajectoryPoint};
 use crate::predictor::Predictor;
+use crate::scene::grid_step;
 use crate::scene::input::{Track, TrackState, TrafficSignal};
 use crate::scene::map_index::{MapIndex, MapParts};
 use crate::scene::validate::check_map_limits;
@@ -92,7 +93,7 @@ use crate::scene::{
     AgentMapCache, AgentPair, FUTURE, HISTORY, HdMap, PairMode, ScenarioInput, Scene, SceneArrays,
     SceneBuilder, SceneMeta,
 };
-use history::{AgentHistory, grid_step};
+use history::AgentHistory;
 use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 use std::time::{Duration, Instant};

@@ -17,6 +17,9 @@ use jam::session::{
     AroundPolicy, FallbackReason, Frame, PairOutcome, Session, SessionOptions, constant_velocity,
     scenario_frames,
 };
+use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
+use jam::sources::map::{MapFile, MapFormat, MapOptions};
+use jam::sources::sumo::SumoMap;
 use jam::{Predictor, Scene};
 use std::sync::{Arc, OnceLock};
 use std::time::Duration;
@@ -975,26 +978,47 @@ fn a_bad_around_policy_is_an_error_not_a_panic() {
 }
 
 #[test]
-fn hd_map_files_are_read_by_extension() {
+fn map_files_are_read_by_extension() {
+    let read = |path: &std::path::Path| MapFile::read(path, &MapOptions::default());
     let input = synthetic();
     let map = HdMap::from_scenario(&input);
     let dir = tempfile::tempdir().unwrap();
     // ScenarioInput JSON (tracks and all; only the map is read) and HdMap JSON.
     let scenario_json = dir.path().join("scenario.json");
     std::fs::write(&scenario_json, serde_json::to_string(&input).unwrap()).unwrap();
-    assert_eq!(HdMap::read(&scenario_json).unwrap(), map);
+    let file = read(&scenario_json).unwrap();
+    assert_eq!(file.format(), MapFormat::Json);
+    assert_eq!(file.into_hd_map(), map);
     let map_json = dir.path().join("map.json");
     std::fs::write(&map_json, serde_json::to_string(&map).unwrap()).unwrap();
-    assert_eq!(HdMap::read(&map_json).unwrap(), map);
-    let e = HdMap::read(dir.path().join("map.osm"))
-        .unwrap_err()
-        .to_string();
+    assert_eq!(read(&map_json).unwrap().into_hd_map(), map);
+    // Lanelet2 and SUMO: what their own readers give, warnings included.
+    let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    let osm = data.join("lanelet2/mapping_example.osm");
+    let file = read(&osm).unwrap();
+    let l2 = Lanelet2Map::read(&osm, None).unwrap();
+    assert_eq!(file.format(), MapFormat::Lanelet2);
+    assert_eq!(file.warnings(), l2.warnings.as_slice());
+    assert_eq!(file.hd_map(), &l2.map);
+    assert!(!l2.map.lanes.is_empty());
+    let net = data.join("sumo/jam.net.xml");
+    let file = read(&net).unwrap();
+    assert_eq!(file.format(), MapFormat::Sumo);
+    assert_eq!(file.into_hd_map(), SumoMap::read(&net).unwrap().map);
+    // An origin is a Lanelet2 option: refused for another format, not ignored.
+    let origin = Some(GeoOrigin {
+        lat: 49.0,
+        lon: 8.4,
+    });
+    let e = MapFile::read(&map_json, &MapOptions { origin }).unwrap_err();
+    assert!(e.to_string().contains("Lanelet2 maps (.osm) only"), "{e}");
+    let e = read(&dir.path().join("map.txt")).unwrap_err().to_string();
     assert!(e.contains("a map file is"), "{e}");
-    let e = HdMap::read(dir.path().join("missing.json")).unwrap_err();
+    let e = read(&dir.path().join("missing.json")).unwrap_err();
     assert!(matches!(e, jam::Error::Io { .. }), "{e}");
     let broken = dir.path().join("broken.json");
     std::fs::write(&broken, "{\"lanes\": [").unwrap();
-    assert!(HdMap::read(&broken).is_err());
+    assert!(read(&broken).is_err());
 }
 
 #[test]
@@ -1009,5 +1033,7 @@ fn a_womd_tfrecord_map_is_its_first_scenarios() {
         .next()
         .unwrap()
         .unwrap();
-    assert_eq!(HdMap::read(&path).unwrap(), HdMap::from_scenario(&first));
+    let file = MapFile::read(&path, &MapOptions::default()).unwrap();
+    assert_eq!(file.format(), MapFormat::Womd);
+    assert_eq!(file.into_hd_map(), HdMap::from_scenario(&first));
 }

@@ -8,7 +8,7 @@
 //! frames around a step, the heading along the shorter arc; an object not in both is
 //! unobserved at that step) before the frame itself is taken. The node never stalls.
 
-use jam::scene::{Frame, GRID_TOLERANCE, Object, STEP_SECONDS};
+use jam::scene::{Frame, Object, STEP_SECONDS, wrap_to_pi_f64};
 use std::collections::VecDeque;
 
 /// How far back the frames are kept for resampling (s): the model's 1.0 s window and the
@@ -19,13 +19,7 @@ pub const RAW_HISTORY: f64 = 1.0 + MAX_INTERPOLATION_GAP;
 pub const MAX_INTERPOLATION_GAP: f64 = 0.35;
 
 /// The step of `time` on the grid through `origin`, or `None` off it (the session's rule).
-pub fn grid_step(origin: f64, time: f64) -> Option<i64> {
-    let k = ((time - origin) / STEP_SECONDS).round();
-    if !k.is_finite() {
-        return None;
-    }
-    ((time - (origin + k * STEP_SECONDS)).abs() <= GRID_TOLERANCE + 1e-9).then_some(k as i64)
-}
+pub use jam::scene::grid_step;
 
 /// The frames of the last [`RAW_HISTORY`] seconds, as taken (before resampling).
 #[derive(Clone, Debug, Default)]
@@ -106,23 +100,17 @@ impl RawFrames {
 pub(crate) fn interpolate(a: &Object, b: &Object, w: f64) -> Object {
     let lerp = |x: f64, y: f64| x + (y - x) * w;
     let lerp32 = |x: f32, y: f32| lerp(x as f64, y as f64) as f32;
-    let dh = wrap(b.heading as f64 - a.heading as f64);
+    let dh = wrap_to_pi_f64(b.heading as f64 - a.heading as f64);
     let near = if w < 0.5 { a } else { b };
     Object {
         x: lerp(a.x, b.x),
         y: lerp(a.y, b.y),
         z: lerp(a.z, b.z),
-        heading: wrap(a.heading as f64 + dh * w) as f32,
+        heading: wrap_to_pi_f64(a.heading as f64 + dh * w) as f32,
         vx: lerp32(a.vx, b.vx),
         vy: lerp32(a.vy, b.vy),
         ..*near
     }
-}
-
-/// `a` wrapped into [−π, π).
-fn wrap(a: f64) -> f64 {
-    use std::f64::consts::PI;
-    (a + PI).rem_euclid(2.0 * PI) - PI
 }
 
 #[cfg(test)]

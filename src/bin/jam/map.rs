@@ -5,6 +5,7 @@
 use jam::scene::HdMap;
 use jam::scene::input::{lane_type, road_line_type};
 use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
+use jam::sources::map::{MapFile, MapFormat, MapOptions};
 use jam::sources::sumo::SumoMap;
 use jam::{Error, Result};
 use std::collections::BTreeMap;
@@ -13,7 +14,8 @@ use std::path::{Path, PathBuf};
 /// Arguments of `jam map`.
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// The Lanelet2 map (.osm), or a SUMO network (.net.xml).
+    /// The map: a Lanelet2 map (.osm), a SUMO network (.net.xml), a WOMD file (.tfrecord) or
+    /// map JSON (.json).
     pub map: PathBuf,
     /// Origin LAT,LON (degrees) for nodes without local_x/local_y tags (Lanelet2's
     /// `UtmProjector(Origin(lat, lon))`).
@@ -30,22 +32,41 @@ pub fn parse_origin(text: &str) -> std::result::Result<GeoOrigin, String> {
     GeoOrigin::parse(text).map_err(|e| e.to_string())
 }
 
-/// Reads a Lanelet2 map, printing its warnings on stderr.
-pub fn load(path: &Path, origin: Option<GeoOrigin>) -> Result<Lanelet2Map> {
-    let map = Lanelet2Map::read(path, origin)?;
-    for w in &map.warnings {
+/// Reads a map file ([`MapFile::read`]: the one loader of every front end), printing its
+/// warnings on stderr.
+pub fn read(path: &Path, origin: Option<GeoOrigin>) -> Result<MapFile> {
+    let file = MapFile::read(path, &MapOptions { origin })?;
+    for w in file.warnings() {
         eprintln!("warning: {w}");
     }
-    Ok(map)
+    Ok(file)
+}
+
+/// Reads a Lanelet2 map, printing its warnings on stderr.
+pub fn load(path: &Path, origin: Option<GeoOrigin>) -> Result<Lanelet2Map> {
+    match read(path, origin)? {
+        MapFile::Lanelet2(l2) => Ok(l2),
+        other => Err(wrong_format(path, "a Lanelet2 map (.osm)", other.format())),
+    }
 }
 
 /// Reads a SUMO network, printing its warnings on stderr.
 pub fn load_sumo(path: &Path) -> Result<SumoMap> {
-    let map = SumoMap::read(path)?;
-    for w in &map.warnings {
-        eprintln!("warning: {w}");
+    match read(path, None)? {
+        MapFile::Sumo(sumo) => Ok(sumo),
+        other => Err(wrong_format(
+            path,
+            "a SUMO network (.net.xml)",
+            other.format(),
+        )),
     }
-    Ok(map)
+}
+
+fn wrong_format(path: &Path, wanted: &str, got: MapFormat) -> Error {
+    Error::Invalid(format!(
+        "{}: expected {wanted}, not a {got:?} map",
+        path.display()
+    ))
 }
 
 /// The frames of the SUMO FCD file `fcd` (vehicle types from `types`), with the signals of
@@ -109,11 +130,11 @@ pub fn sumo_stem(path: &Path) -> String {
     }
 }
 
-/// Whether `path` names a SUMO network (`*.net.xml`).
-pub fn is_sumo_net(path: &Path) -> bool {
-    path.file_name()
-        .and_then(|n| n.to_str())
-        .is_some_and(|n| n.ends_with(".net.xml"))
+/// A file's name without its extension, or "map".
+fn file_stem(path: &Path) -> String {
+    path.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "map".into())
 }
 
 /// The scenario of the Lanelet2 map `path` with the INTERACTION `tracks` at `at_ms` (named
@@ -128,11 +149,7 @@ pub fn lanelet2_scenario_at(
     use jam::sources::interaction;
     let l2 = load(path, origin)?;
     let frames = interaction::read_tracks(tracks)?;
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "map".into());
-    let id = format!("{stem}_{at_ms}ms");
+    let id = format!("{}_{at_ms}ms", file_stem(path));
     let scenario = interaction::scenario_at(&l2.map, &frames, at_ms as f64 / 1000.0, &id)?;
     let pairs = interaction::full_history_pairs(&scenario);
     if pairs.is_empty() {
@@ -257,19 +274,27 @@ pub fn summary(m: &Lanelet2Map) -> String {
 
 /// Runs `jam map`.
 pub fn run(args: Args) -> Result<()> {
-    let (map, summary, id) = if is_sumo_net(&args.map) {
-        let m = load_sumo(&args.map)?;
-        let summary = sumo_summary(&m);
-        (m.map, summary, sumo_stem(&args.map))
-    } else {
-        let m = load(&args.map, args.origin)?;
-        let summary = summary(&m);
-        let id = args
-            .map
-            .file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "map".into());
-        (m.map, summary, id)
+    let (map, summary, id) = match read(&args.map, args.origin)? {
+        MapFile::Sumo(m) => {
+            let summary = sumo_summary(&m);
+            (m.map, summary, sumo_stem(&args.map))
+        }
+        MapFile::Lanelet2(m) => {
+            let summary = summary(&m);
+            (m.map, summary, file_stem(&args.map))
+        }
+        MapFile::Json(map) | MapFile::Womd(map) => {
+            let skipped = BTreeMap::new();
+            let extras = MapExtras {
+                lanes: "read as it is".into(),
+                traffic_lights: 0,
+                controlled_lanes: 0,
+                warnings: 0,
+                skipped: &skipped,
+            };
+            let summary = map_summary(&map, extras);
+            (map, summary, file_stem(&args.map))
+        }
     };
     let json = serde_json::to_string(&map.into_scenario(id))?;
     match &args.out {
