@@ -1,8 +1,11 @@
 //! What a tracker hands over every cycle: a [`Frame`] of [`Object`]s and signal states.
 
+use crate::error::{Error, Result};
+use crate::limits::{MAX_FRAME_OBJECTS, MAX_FRAME_SIGNALS, check};
 use crate::scene::STEP_SECONDS;
 use crate::scene::input::{TrackState, TrafficSignal};
 use serde::{Deserialize, Serialize};
+use std::collections::HashSet;
 
 /// How far (s) a frame's time may lie from its step on the 10 Hz grid
 /// ([`STEP_SECONDS`](crate::scene::STEP_SECONDS)): ±20 ms.
@@ -94,6 +97,81 @@ pub fn grid_step(origin: f64, time: f64) -> Option<i64> {
         return None;
     }
     ((time - (origin + k * STEP_SECONDS)).abs() <= GRID_TOLERANCE + 1e-9).then_some(k as i64)
+}
+
+impl Frame {
+    /// Checks a frame's contents (nothing of the session is read or changed).
+    pub fn check(&self, name: &str) -> Result<()> {
+        let what = format!("{name}: frame at {} s", self.time);
+        check(
+            "MAX_FRAME_OBJECTS",
+            MAX_FRAME_OBJECTS,
+            "objects",
+            &what,
+            self.objects.len() as u64,
+        )?;
+        check(
+            "MAX_FRAME_SIGNALS",
+            MAX_FRAME_SIGNALS,
+            "signal states",
+            &what,
+            self.signals.len() as u64,
+        )?;
+        let mut ids = HashSet::with_capacity(self.objects.len());
+        for (i, o) in self.objects.iter().enumerate() {
+            if !ids.insert(o.id) {
+                return Err(Error::Invalid(format!(
+                    "{what}: track id {} appears twice (object {i})",
+                    o.id
+                )));
+            }
+            if !(0..=4).contains(&o.object_type) {
+                return Err(Error::Category {
+                    what: format!("{what}: object {i} (track id {}) type", o.id),
+                    index: vec![i],
+                    value: o.object_type as f32,
+                    limit: 5,
+                });
+            }
+            let values = [
+                ("x", o.x as f32, o.x.is_finite()),
+                ("y", o.y as f32, o.y.is_finite()),
+                ("z", o.z as f32, o.z.is_finite()),
+                ("heading", o.heading, o.heading.is_finite()),
+                ("vx", o.vx, o.vx.is_finite()),
+                ("vy", o.vy, o.vy.is_finite()),
+                ("length", o.length, o.length.is_finite()),
+                ("width", o.width, o.width.is_finite()),
+                ("height", o.height, o.height.is_finite()),
+            ];
+            if let Some((field, value, _)) = values.iter().find(|v| !v.2) {
+                return Err(Error::NonFinite {
+                    what: format!("{what}: object {i} (track id {}) {field}", o.id),
+                    index: vec![i],
+                    value: *value,
+                });
+            }
+        }
+        for (i, s) in self.signals.iter().enumerate() {
+            if !(0..=8).contains(&s.state) {
+                return Err(Error::Category {
+                    what: format!("{what}: signal {i} (lane {}) state", s.lane),
+                    index: vec![i],
+                    value: s.state as f32,
+                    limit: 9,
+                });
+            }
+            let p = &s.stop_point;
+            if let Some(v) = [p.x, p.y, p.z].into_iter().find(|v| !v.is_finite()) {
+                return Err(Error::NonFinite {
+                    what: format!("{what}: signal {i} (lane {}) stop point", s.lane),
+                    index: vec![i],
+                    value: v as f32,
+                });
+            }
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]

@@ -79,10 +79,7 @@ pub use around::AroundPolicy;
 pub use fallback::{FallbackReason, constant_velocity};
 
 use crate::error::{Error, Result};
-use crate::limits::{
-    MAX_FRAME_OBJECTS, MAX_FRAME_SIGNALS, MAX_HD_MAP_FEATURES, MAX_HD_MAP_POINTS,
-    MAX_SESSION_PAIRS, check,
-};
+use crate::limits::{MAX_HD_MAP_FEATURES, MAX_HD_MAP_POINTS, MAX_SESSION_PAIRS, check};
 use crate::modes::{JointModes, TrajectoryPoint};
 use crate::predictor::Predictor;
 use crate::scene::grid_step;
@@ -94,7 +91,7 @@ use crate::scene::{
     SceneBuilder, SceneMeta,
 };
 use history::AgentHistory;
-use std::collections::{HashMap, HashSet};
+use std::collections::HashMap;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
@@ -375,7 +372,7 @@ impl Session {
                  frame already filled"
             )));
         }
-        check_frame(name, frame)?;
+        frame.check(name)?;
 
         // Accepted: apply.
         self.origin.get_or_insert(time);
@@ -767,79 +764,6 @@ pub fn scenario_frames(input: &ScenarioInput) -> Vec<Frame> {
             signals: input.traffic_signals.get(step).cloned().unwrap_or_default(),
         })
         .collect()
-}
-
-/// Checks a frame's contents (nothing of the session is read or changed).
-fn check_frame(name: &str, frame: &Frame) -> Result<()> {
-    let what = format!("{name}: frame at {} s", frame.time);
-    check(
-        "MAX_FRAME_OBJECTS",
-        MAX_FRAME_OBJECTS,
-        "objects",
-        &what,
-        frame.objects.len() as u64,
-    )?;
-    check(
-        "MAX_FRAME_SIGNALS",
-        MAX_FRAME_SIGNALS,
-        "signal states",
-        &what,
-        frame.signals.len() as u64,
-    )?;
-    let mut ids = HashSet::with_capacity(frame.objects.len());
-    for (i, o) in frame.objects.iter().enumerate() {
-        if !ids.insert(o.id) {
-            return Err(Error::Invalid(format!(
-                "{what}: track id {} appears twice (object {i})",
-                o.id
-            )));
-        }
-        if !(0..=4).contains(&o.object_type) {
-            return Err(Error::Category {
-                what: format!("{what}: object {i} (track id {}) type", o.id),
-                index: vec![i],
-                value: o.object_type as f32,
-                limit: 5,
-            });
-        }
-        let values = [
-            ("x", o.x as f32, o.x.is_finite()),
-            ("y", o.y as f32, o.y.is_finite()),
-            ("z", o.z as f32, o.z.is_finite()),
-            ("heading", o.heading, o.heading.is_finite()),
-            ("vx", o.vx, o.vx.is_finite()),
-            ("vy", o.vy, o.vy.is_finite()),
-            ("length", o.length, o.length.is_finite()),
-            ("width", o.width, o.width.is_finite()),
-            ("height", o.height, o.height.is_finite()),
-        ];
-        if let Some((field, value, _)) = values.iter().find(|v| !v.2) {
-            return Err(Error::NonFinite {
-                what: format!("{what}: object {i} (track id {}) {field}", o.id),
-                index: vec![i],
-                value: *value,
-            });
-        }
-    }
-    for (i, s) in frame.signals.iter().enumerate() {
-        if !(0..=8).contains(&s.state) {
-            return Err(Error::Category {
-                what: format!("{what}: signal {i} (lane {}) state", s.lane),
-                index: vec![i],
-                value: s.state as f32,
-                limit: 9,
-            });
-        }
-        let p = &s.stop_point;
-        if let Some(v) = [p.x, p.y, p.z].into_iter().find(|v| !v.is_finite()) {
-            return Err(Error::NonFinite {
-                what: format!("{what}: signal {i} (lane {}) stop point", s.lane),
-                index: vec![i],
-                value: v as f32,
-            });
-        }
-    }
-    Ok(())
 }
 
 /// A plain two-vehicle scene for [`Session::warm_up`]: both driving along x at 10 m/s, 10 m
