@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 /// Everything that can go wrong in `jam`, each variant naming what is wrong.
+#[non_exhaustive]
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// An input array has the wrong number of elements or the wrong nesting.

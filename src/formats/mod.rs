@@ -9,7 +9,7 @@ pub(crate) mod json;
 pub(crate) mod npy;
 pub(crate) mod zip;
 
-use crate::error::{Error, ErrorKind, Result};
+use crate::error::{Error, Result};
 use crate::limits;
 use std::io::Read;
 use std::path::Path;
@@ -40,19 +40,42 @@ pub(crate) fn read_text(path: &Path, name: &'static str, limit: u64) -> Result<S
     String::from_utf8(bytes).map_err(|e| Error::format(path, format!("not UTF-8 text: {e}")))
 }
 
-/// `e` as an error about the file `path`: limit, I/O and format errors already say which
-/// input they concern and are kept; an input error (invalid values in a well-formed file) stays
-/// one, its message prefixed with the file; any other error becomes an [`Error::Format`] of it.
+/// `e` as an error about the file `path`, of the same kind and variant: an input error
+/// (invalid values in a well-formed file) keeps its fields, its `what` (or message) prefixed
+/// with the file; a JSON error, which does not name its file, becomes an [`Error::Format`] of
+/// it; every other error (limit, I/O and format errors, which already say which input they
+/// concern, and weight, inference and internal errors) is returned as it is.
 pub(crate) fn in_file(path: &Path, e: Error) -> Error {
-    if let Error::Json(_) = e {
-        // A JSON error does not name its file.
-        return Error::format(path, e);
-    }
-    match e.kind() {
-        ErrorKind::Limit | ErrorKind::Io | ErrorKind::Format => e,
-        // Invalid values in a well-formed file stay input errors, named with the file.
-        ErrorKind::Input => Error::Invalid(format!("{}: {e}", path.display())),
-        _ => Error::format(path, e),
+    let named = |what: String| format!("{}: {what}", path.display());
+    match e {
+        Error::Json(_) => Error::format(path, e),
+        Error::Shape {
+            what,
+            expected,
+            found,
+        } => Error::Shape {
+            what: named(what),
+            expected,
+            found,
+        },
+        Error::NonFinite { what, index, value } => Error::NonFinite {
+            what: named(what),
+            index,
+            value,
+        },
+        Error::Category {
+            what,
+            index,
+            value,
+            limit,
+        } => Error::Category {
+            what: named(what),
+            index,
+            value,
+            limit,
+        },
+        Error::Invalid(message) => Error::Invalid(named(message)),
+        other => other,
     }
 }
 
@@ -118,5 +141,59 @@ impl<'a> Cursor<'a> {
 
     pub(crate) fn u64(&mut self, what: &str) -> std::result::Result<u64, String> {
         Ok(u64::from_le_bytes(self.array(what)?))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::error::ErrorKind;
+
+    /// Naming the file keeps every error's kind and variant; only JSON errors, which do not
+    /// name their file, become format errors.
+    #[test]
+    fn naming_the_file_keeps_the_kind() {
+        let path = Path::new("scene.json");
+        let e = in_file(
+            path,
+            Error::Category {
+                what: "agent 3 type".into(),
+                index: vec![3],
+                value: 7.0,
+                limit: 4,
+            },
+        );
+        let Error::Category {
+            what,
+            index,
+            value,
+            limit,
+        } = &e
+        else {
+            panic!("not a category error: {e:?}");
+        };
+        assert_eq!(
+            (what.as_str(), index.as_slice(), *value, *limit),
+            ("scene.json: agent 3 type", &[3][..], 7.0, 4)
+        );
+        let e = in_file(path, Error::Invalid("no target agent".into()));
+        assert_eq!(e.kind(), ErrorKind::Input);
+        assert_eq!(e.to_string(), "invalid input: scene.json: no target agent");
+        for (e, kind) in [
+            (Error::Internal("bug".into()), ErrorKind::Internal),
+            (Error::Config("6 encoder layers".into()), ErrorKind::Weights),
+            (
+                Error::NonFiniteOutput("scores".into()),
+                ErrorKind::Inference,
+            ),
+        ] {
+            assert_eq!(in_file(path, e).kind(), kind);
+        }
+        let json = serde_json::from_str::<u32>("x").unwrap_err();
+        let e = in_file(path, Error::Json(json));
+        assert!(
+            matches!(&e, Error::Format { path: p, .. } if p == path),
+            "{e:?}"
+        );
     }
 }
