@@ -374,6 +374,11 @@ enum JamFallbackReason
    * The pair's scene could not be built (the reason text holds the error).
    */
   JAM_FALLBACK_SCENE = 4,
+  /**
+   * The network failed on the pair's batch (the reason text holds the error); the pairs of
+   * the frame's earlier batches keep their predictions.
+   */
+  JAM_FALLBACK_INFERENCE = 5,
 };
 #ifndef __cplusplus
 #if __STDC_VERSION__ >= 202311L

@@ -131,6 +131,9 @@ pub enum JamFallbackReason {
     JAM_FALLBACK_NO_CURRENT_STATE = 3,
     /// The pair's scene could not be built (the reason text holds the error).
     JAM_FALLBACK_SCENE = 4,
+    /// The network failed on the pair's batch (the reason text holds the error); the pairs of
+    /// the frame's earlier batches keep their predictions.
+    JAM_FALLBACK_INFERENCE = 5,
 }
 
 /// What a session result holds.
@@ -255,6 +258,9 @@ impl JamSessionResult {
                         ),
                         FallbackReason::Scene { .. } => {
                             (JamFallbackReason::JAM_FALLBACK_SCENE, 0, 0)
+                        }
+                        FallbackReason::Inference { .. } => {
+                            (JamFallbackReason::JAM_FALLBACK_INFERENCE, 0, 0)
                         }
                     };
                     SessionPair {

@@ -496,6 +496,7 @@ fn write_expected(
                     FallbackReason::ShortHistory { .. } => 2,
                     FallbackReason::NoCurrentState { .. } => 3,
                     FallbackReason::Scene { .. } => 4,
+                    FallbackReason::Inference { .. } => 5,
                 };
                 write!(out, "pair {a} {b} 0 {code} {}", agents[0].len()).unwrap();
                 for q in agents.iter().flatten() {

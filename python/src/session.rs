@@ -328,6 +328,7 @@ fn pair_dict<'py>(py: Python<'py>, p: &mut PairResult) -> PyResult<Bound<'py, Py
                 FallbackReason::ShortHistory { .. } => "short_history",
                 FallbackReason::NoCurrentState { .. } => "no_current_state",
                 FallbackReason::Scene { .. } => "scene",
+                FallbackReason::Inference { .. } => "inference",
             };
             d.set_item("predicted", false)?;
             d.set_item("fallback", code)?;

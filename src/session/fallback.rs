@@ -31,6 +31,13 @@ pub enum FallbackReason {
         /// The error.
         error: String,
     },
+    /// The network failed on the batch this pair was in (an inference or internal error: a
+    /// non-finite output, a candle error); the pairs of the frame's earlier batches keep their
+    /// predictions.
+    Inference {
+        /// The error.
+        error: String,
+    },
 }
 
 impl fmt::Display for FallbackReason {
@@ -49,6 +56,7 @@ impl fmt::Display for FallbackReason {
                 write!(f, "no current state: agent {track_id} is not observed now")
             }
             FallbackReason::Scene { error } => write!(f, "scene: {error}"),
+            FallbackReason::Inference { error } => write!(f, "inference: {error}"),
         }
     }
 }
