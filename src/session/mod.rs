@@ -59,7 +59,9 @@
 //! measurement yet, one pair runs first (call [`Session::warm_up`] at start-up to measure
 //! before the first frame). Pairs whose agent is not observed now or was observed at fewer
 //! than [`SessionOptions::min_history_steps`] steps, and pairs whose scene cannot be built,
-//! fall back too, with that reason.
+//! fall back too, with that reason. A frame is never lost to the network: when a batch fails,
+//! the pairs predicted before it are kept, and that batch's pairs and the ones after it fall
+//! back with [`FallbackReason::Inference`] and the error.
 //!
 //! # Threads
 //!
@@ -202,6 +204,17 @@ pub struct FramePrediction {
     pub pairs: Vec<PairResult>,
     /// Where the time went.
     pub timing: PredictTiming,
+}
+
+/// One call of [`Session::predict`] in progress: its pairs and what each got so far.
+struct FrameWork<'p> {
+    pairs: &'p [(i64, i64)],
+    /// The frame's grid step.
+    current: i64,
+    /// Per pair, once decided.
+    results: Vec<Option<PairResult>>,
+    cache: AgentMapCache,
+    timing: PredictTiming,
 }
 
 /// The 10 Hz loop's state: held tracks, the indexed map, the cost estimate (see the
@@ -490,12 +503,63 @@ impl Session {
 
     /// Predicts `pairs` (track ids of agents 0 and 1, in priority order) from the latest
     /// frame, within the deadline. Errors: no frame observed yet, an id not held, a pair of
-    /// one agent with itself, more than [`crate::limits::MAX_SESSION_PAIRS`] pairs, a failure
-    /// of the network.
+    /// one agent with itself, more than [`crate::limits::MAX_SESSION_PAIRS`] pairs. A failure
+    /// of the network is not an error of the frame: the pairs of the batches before it keep
+    /// their predictions, and the failed batch's pairs and those after it fall back with
+    /// [`FallbackReason::Inference`].
     pub fn predict(&mut self, pairs: &[(i64, i64)]) -> Result<FramePrediction> {
         let start = Instant::now();
-        let name = self.options.name.clone();
-        let name = name.as_str();
+        let (time, current) = self.check_pairs(pairs)?;
+        let (input, index) = self.snapshot(current);
+        let map = Arc::clone(&self.map);
+        let builder = SceneBuilder::with_map(&input, &map)?;
+        let mut frame = FrameWork {
+            pairs,
+            current,
+            results: vec![None; pairs.len()],
+            cache: AgentMapCache::default(),
+            timing: PredictTiming::default(),
+        };
+        let runnable = self.set_aside_ineligible(&mut frame);
+        frame.timing.scenes += start.elapsed();
+
+        let mut next = 0;
+        let mut failure = None;
+        while next < runnable.len() && failure.is_none() {
+            let n = self.batch_size(runnable.len() - next, start);
+            if n == 0 {
+                break;
+            }
+            let batch = &runnable[next..next + n];
+            failure = self.run_batch(&builder, &index, batch, &mut frame).err();
+            next += n;
+        }
+        // What did not run: the pairs of a failed batch and after it keep the network's error,
+        // the others ran out of time.
+        let reason = match failure {
+            Some(e) => FallbackReason::Inference {
+                error: e.to_string(),
+            },
+            None => FallbackReason::Deadline,
+        };
+        for i in 0..pairs.len() {
+            if frame.results[i].is_none() {
+                let (a, b) = pairs[i];
+                frame.results[i] = Some(self.fallback([a, b], current, reason.clone()));
+            }
+        }
+        frame.timing.total = start.elapsed();
+        Ok(FramePrediction {
+            time,
+            step: current,
+            pairs: frame.results.into_iter().flatten().collect(),
+            timing: frame.timing,
+        })
+    }
+
+    /// The checks of [`Session::predict`] on its pairs; the frame's time and step.
+    fn check_pairs(&self, pairs: &[(i64, i64)]) -> Result<(f64, i64)> {
+        let name = &self.options.name;
         check(
             "MAX_SESSION_PAIRS",
             MAX_SESSION_PAIRS,
@@ -523,82 +587,76 @@ impl Session {
                 )));
             }
         }
+        Ok((time, current))
+    }
 
-        let (input, index) = self.snapshot(current);
-        let map = Arc::clone(&self.map);
-        let builder = SceneBuilder::with_map(&input, &map)?;
-        let mut results: Vec<Option<PairResult>> = vec![None; pairs.len()];
-        let mut runnable = Vec::with_capacity(pairs.len());
-        for (i, &(a, b)) in pairs.iter().enumerate() {
-            match self.ineligible(a, b, current) {
-                Some(reason) => results[i] = Some(self.fallback([a, b], current, reason)),
+    /// Gives the pairs that cannot run (an agent unobserved now or with too short a history)
+    /// their fallbacks; the indices of the others, in order.
+    fn set_aside_ineligible(&self, frame: &mut FrameWork<'_>) -> Vec<usize> {
+        let mut runnable = Vec::with_capacity(frame.pairs.len());
+        for (i, &(a, b)) in frame.pairs.iter().enumerate() {
+            match self.ineligible(a, b, frame.current) {
+                Some(reason) => {
+                    frame.results[i] = Some(self.fallback([a, b], frame.current, reason))
+                }
                 None => runnable.push(i),
             }
         }
-        let mut timing = PredictTiming::default();
-        timing.scenes += start.elapsed();
+        runnable
+    }
 
-        let mut cache = AgentMapCache::default();
-        let mut next = 0;
-        while next < runnable.len() {
-            let left = runnable.len() - next;
-            let n = self.batch_size(left, start);
-            if n == 0 {
-                break;
-            }
-            let batch_start = Instant::now();
-            let mut scenes = Vec::with_capacity(n);
-            let mut slots = Vec::with_capacity(n);
-            for &i in &runnable[next..next + n] {
-                let (a, b) = pairs[i];
-                let pair = AgentPair {
-                    agents: [index[&a], index[&b]],
-                    interest: false,
-                };
-                let built = builder
-                    .build_cached(pair, PairMode::Test, &mut cache)
-                    .and_then(|arrays| arrays.to_scene());
-                match built {
-                    Ok(mut scene) => {
-                        scene.meta.name = Some(format!("{name}_{a}_{b}"));
-                        scenes.push(scene);
-                        slots.push(i);
-                    }
-                    Err(e) => {
-                        let reason = FallbackReason::Scene {
-                            error: e.to_string(),
-                        };
-                        results[i] = Some(self.fallback([a, b], current, reason));
-                    }
+    /// Builds the scenes of the pairs `batch` (indices into `frame.pairs`) and predicts them
+    /// in one batch. A pair whose scene cannot be built falls back with the builder's error;
+    /// a network error is returned, and the batch's pairs are left without a result.
+    fn run_batch(
+        &mut self,
+        builder: &SceneBuilder<'_>,
+        index: &HashMap<i64, usize>,
+        batch: &[usize],
+        frame: &mut FrameWork<'_>,
+    ) -> Result<()> {
+        let batch_start = Instant::now();
+        let mut scenes = Vec::with_capacity(batch.len());
+        let mut slots = Vec::with_capacity(batch.len());
+        for &i in batch {
+            let (a, b) = frame.pairs[i];
+            let pair = AgentPair {
+                agents: [index[&a], index[&b]],
+                interest: false,
+            };
+            let built = builder
+                .build_cached(pair, PairMode::Test, &mut frame.cache)
+                .and_then(|arrays| arrays.to_scene());
+            match built {
+                Ok(mut scene) => {
+                    scene.meta.name = Some(format!("{}_{a}_{b}", self.options.name));
+                    scenes.push(scene);
+                    slots.push(i);
+                }
+                Err(e) => {
+                    let reason = FallbackReason::Scene {
+                        error: e.to_string(),
+                    };
+                    frame.results[i] = Some(self.fallback([a, b], frame.current, reason));
                 }
             }
-            let scenes_done = Instant::now();
-            timing.scenes += scenes_done - batch_start;
-            if !scenes.is_empty() {
-                let modes = self.predictor.predict_batch(&scenes)?;
-                for (i, m) in slots.into_iter().zip(modes) {
-                    let (a, b) = pairs[i];
-                    results[i] = Some(PairResult {
-                        track_ids: [a, b],
-                        outcome: PairOutcome::Predicted(Box::new(m)),
-                    });
-                }
-            }
-            timing.network += scenes_done.elapsed();
-            self.learn_cost(batch_start.elapsed(), n);
-            next += n;
         }
-        for &i in &runnable[next..] {
-            let (a, b) = pairs[i];
-            results[i] = Some(self.fallback([a, b], current, FallbackReason::Deadline));
+        let scenes_done = Instant::now();
+        frame.timing.scenes += scenes_done - batch_start;
+        let predicted = if scenes.is_empty() {
+            Ok(Vec::new())
+        } else {
+            self.predictor.predict_batch(&scenes)
+        };
+        frame.timing.network += scenes_done.elapsed();
+        for (i, m) in slots.into_iter().zip(predicted?) {
+            frame.results[i] = Some(PairResult {
+                track_ids: frame.pairs[i].into(),
+                outcome: PairOutcome::Predicted(Box::new(m)),
+            });
         }
-        timing.total = start.elapsed();
-        Ok(FramePrediction {
-            time,
-            step: current,
-            pairs: results.into_iter().flatten().collect(),
-            timing,
-        })
+        self.learn_cost(batch_start.elapsed(), batch.len());
+        Ok(())
     }
 
     /// Predicts the ego with its `policy.k` most relevant agents (the rule of

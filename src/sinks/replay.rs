@@ -1,6 +1,6 @@
 //! The JSON lines `jam replay` writes: one [`FrameRecord`] per predicted frame.
 
-use crate::session::{FramePrediction, PairOutcome, PairResult};
+use crate::session::{FallbackReason, FramePrediction, PairOutcome, PairResult};
 use crate::sinks::predictions::{ModeRecord, mode_records, points_record};
 use serde::{Deserialize, Serialize};
 
@@ -13,8 +13,11 @@ use serde::{Deserialize, Serialize};
 ///  "latency_ms": {"observe": 0.02, "scenes": 0.4, "network": 31.0, "total": 31.5}}
 /// ```
 ///
-/// A fallback pair has `"fallback": "<reason>"` and one mode of probability 1 holding the
-/// constant-velocity points (standard deviations 0).
+/// A fallback pair has `"fallback": {"reason": "<reason>", ...}` — the
+/// [`FallbackReason`], typed: `deadline`; `short_history` with `track_id` and
+/// `observed_steps`; `no_current_state` with `track_id`; `scene` or `inference` with `error`
+/// — and one mode of probability 1 holding the constant-velocity points (standard deviations
+/// 0).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct FrameRecord {
     /// The scenario (or session) the frame belongs to.
@@ -35,7 +38,7 @@ pub struct PairRecord {
     /// Track ids of agents 0 and 1.
     pub track_ids: [i64; 2],
     /// `null`, or why the network did not predict the pair.
-    pub fallback: Option<String>,
+    pub fallback: Option<FallbackReason>,
     /// `"global"`: the map frame.
     pub frame: String,
     /// The joint modes, most probable first (`jam predict`'s records).
@@ -70,7 +73,7 @@ impl PairRecord {
                         points_record(Some(b), &agents[1]),
                     ],
                 };
-                (Some(reason.to_string()), vec![mode])
+                (Some(reason.clone()), vec![mode])
             }
         };
         PairRecord {

@@ -1037,3 +1037,66 @@ fn a_womd_tfrecord_map_is_its_first_scenarios() {
     assert_eq!(file.format(), MapFormat::Womd);
     assert_eq!(file.into_hd_map(), HdMap::from_scenario(&first));
 }
+
+/// A network failure on one batch does not lose the frame: the batch before it keeps its
+/// predictions, and the failed batch's pair and the one after it fall back with the
+/// inference reason. The failure is real: a far lane whose speed limit (3e38 mph, finite)
+/// overflows the network's first layer to infinity, in the scenes of the one agent on it.
+#[test]
+fn a_network_error_keeps_the_pairs_predicted_before_it() {
+    let mut input = synthetic();
+    let far = 5000.0;
+    input.lanes.push(Lane {
+        id: 900,
+        lane_type: 2,
+        speed_limit_mph: 3e38,
+        polyline: line((far - 30.0, far), (far + 30.0, far), 60),
+        ..Lane::default()
+    });
+    let mut states = input.tracks[0].states.clone();
+    for s in states.iter_mut() {
+        *s = TrackState {
+            x: far,
+            y: far,
+            heading: 0.0,
+            vx: 0.0,
+            vy: 0.0,
+            length: 4.5,
+            width: 2.0,
+            height: 1.6,
+            valid: true,
+            ..TrackState::default()
+        };
+    }
+    input.tracks.push(Track {
+        id: 9999,
+        object_type: object_type::VEHICLE,
+        states,
+    });
+    let one_at_a_time = SessionOptions {
+        max_batch: 1,
+        ..SessionOptions::default()
+    };
+    let mut session = session_at_step(&input, 12, one_at_a_time);
+    let pairs = [(1000, 1001), (9999, 1004), (1001, 1004)];
+    let out = session.predict(&pairs).unwrap();
+    assert_eq!(out.pairs.len(), 3);
+    assert!(
+        out.pairs[0].fallback().is_none(),
+        "{:?}",
+        out.pairs[0].fallback()
+    );
+    for r in &out.pairs[1..] {
+        let Some(FallbackReason::Inference { error }) = r.fallback() else {
+            panic!(
+                "{:?}: expected an inference fallback, got {:?}",
+                r.track_ids,
+                r.fallback()
+            );
+        };
+        assert!(error.contains("non-finite"), "{error}");
+    }
+    // The same pairs without the poisoned one all predict: the failure was that batch's.
+    let out = session.predict(&[(1000, 1001), (1001, 1004)]).unwrap();
+    assert!(out.pairs.iter().all(|r| r.fallback().is_none()));
+}
