@@ -14,6 +14,7 @@ mod fuzz_womd;
 #[path = "../metrics_support/mod.rs"]
 mod metrics_support;
 
+mod architecture;
 mod concurrency;
 mod dependencies;
 mod errors;
