@@ -542,10 +542,9 @@ impl Session {
             },
             None => FallbackReason::Deadline,
         };
-        for i in 0..pairs.len() {
-            if frame.results[i].is_none() {
-                let (a, b) = pairs[i];
-                frame.results[i] = Some(self.fallback([a, b], current, reason.clone()));
+        for (result, &(a, b)) in frame.results.iter_mut().zip(pairs) {
+            if result.is_none() {
+                *result = Some(self.fallback([a, b], current, reason.clone()));
             }
         }
         frame.timing.total = start.elapsed();
