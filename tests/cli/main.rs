@@ -10,7 +10,6 @@ mod eval_shards;
 mod formats;
 mod metrics_cli;
 mod pipeline_golden;
-mod session;
 mod submit_cli;
 mod sumo_cli;
 mod womd_cli;

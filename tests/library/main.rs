@@ -1,4 +1,5 @@
-//! The library's tests, one binary: the golden model and shipped-weight parity, the predictor,
+//! The library's tests, one binary: the layering, the golden model and shipped-weight parity, the
+//! predictor, the session, the Lanelet2 maps,
 //! the input formats and their hardening, WOMD decoding and pairs, metrics and submissions.
 //!
 //! Each file is one module: a group of tests as it was one binary, linked once here.
@@ -7,6 +8,8 @@
 mod common;
 #[path = "../fuzz_support/formats.rs"]
 mod fuzz_formats;
+#[path = "../fuzz_support/lanelet2.rs"]
+mod fuzz_lanelet2;
 #[path = "../fuzz_support/sumo.rs"]
 mod fuzz_sumo;
 #[path = "../../fuzz/bodies/womd.rs"]
@@ -24,11 +27,13 @@ mod fuzz_replay_womd;
 mod golden_model;
 mod golden_shipped;
 mod golden_trained;
+mod lanelet2;
 mod metrics_api;
 mod metrics_scoring;
 mod metrics_waymo_cases;
 mod predictor;
 mod scenario_input_synthetic;
+mod session;
 mod submit_bytes;
 mod submit_rules;
 mod sumo;

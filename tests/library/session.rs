@@ -749,6 +749,7 @@ fn a_session_map_is_checked_against_the_hd_map_limits() {
 }
 
 #[test]
+#[cfg(feature = "cli")]
 #[cfg_attr(
     not(jam_fixtures),
     ignore = "needs the shared fixtures (../shared or JAM_FIXTURES)"
@@ -898,6 +899,7 @@ fn a_map_larger_than_a_crop_continues_the_lanes_a_crop_cuts_off() {
 }
 
 #[test]
+#[cfg(all(feature = "cli", feature = "render"))]
 fn jam_replay_on_a_lanelet2_map_with_interaction_tracks() {
     // The INTERACTION test files: car 1 over frames 1-100, car 2 over frames 31-100 (10 Hz), so
     // both have 11 observed steps from car 2's 11th frame on: 60 frames with the pair.

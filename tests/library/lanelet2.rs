@@ -563,11 +563,13 @@ fn interaction_test_map_and_tracks() {
     assert!(interaction::full_history_pairs(&early).is_empty());
 }
 
+#[cfg(all(feature = "cli", feature = "render"))]
 fn jam() -> std::process::Command {
     std::process::Command::new(env!("CARGO_BIN_EXE_jam"))
 }
 
 #[test]
+#[cfg(all(feature = "cli", feature = "render"))]
 fn jam_predict_and_render_on_the_interaction_files_and_jam_map() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("preds.json");
