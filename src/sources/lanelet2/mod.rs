@@ -13,15 +13,25 @@
 //!
 //! Streaming (`quick-xml` events, no DOM); file size, nodes, ways, relations, members, node
 //! references, tags and nesting depth are checked against [`crate::limits`] as they are met.
-//! A reference to an element that is not in the file (a node of a way, a bound of a lanelet,
-//! a regulatory element) is skipped with a warning ([`Lanelet2Map::warnings`]).
+//! An empty file, or an XML file whose root element is not `<osm>`, is an [`Error::Format`]
+//! naming the file. A reference to an element that is not in the file (a node of a way, a
+//! bound of a lanelet, a regulatory element) is skipped with a warning
+//! ([`Lanelet2Map::warnings`]), and so is a member of the wrong kind for its role (a
+//! lanelet's `left` that is a node, a regulatory element's `refers` or `ref_line` that is not
+//! a way, ...), a member that is its relation itself, a role read once that appears twice
+//! (the first is used), a repeated relation id (the first is used; a repeated node or way:
+//! the later), and a `<tag>` without `k` or `v`.
 //!
 //! # Mapping decisions
 //!
 //! - **Coordinates.** A node's `local_x`/`local_y` (and `ele`) tags when it has them
 //!   (Autoware); otherwise its lat/lon projected as Lanelet2's `UtmProjector` does about the
 //!   caller's origin (UTM of the origin's zone minus the origin's UTM coordinates; z = `ele`
-//!   or 0). A node that needs the origin when none is given is an error.
+//!   or 0). A node that needs the origin when none is given is an error. A node is skipped,
+//!   with a warning naming it and the value, when its `local_x` or `local_y` is there but not
+//!   a finite number (its lat/lon would place it in another frame than its neighbours), when
+//!   it has only one of them, or when it needs its lat/lon and they are not finite numbers
+//!   or out of range; an `ele` that is not a finite number is warned of and z = 0 is used.
 //! - **Bounds** are aligned as Lanelet2's loader does (`geometry::align`); the left bound's
 //!   direction is the direction of travel.
 //! - **Lanes.** Every lanelet vehicles or bicycles may use becomes a lane: `highway` →
@@ -37,7 +47,9 @@
 //! - **Speed limits**: a `speed_limit` regulatory element (its `sign_type`/`speed_limit` tag
 //!   or its sign's subtype, German sign codes as Lanelet2 reads them) first, then the lanelet's
 //!   `speed_limit` tag; the unit as Lanelet2 parses it (km/h when none, `mph`, `mps`, ...),
-//!   converted to mph (WOMD's unit). None → 0, WOMD's "unknown".
+//!   converted to mph (WOMD's unit). None → 0, WOMD's "unknown". A speed tag that does not
+//!   read as a speed (`fast`, `50 parsecs`, `-5`) is warned of, naming the lanelet or element
+//!   and the value, and is not used (the element's limit, else 0).
 //! - **Graph**: exit lanes are the lanes that start at both end points of a lane's bounds
 //!   (Lanelet2's `follows`), entry lanes the reverse. Left/right neighbours share the bound in
 //!   the same direction (Lanelet2's `leftOf`/`rightOf`, whether or not a lane change is
@@ -59,6 +71,7 @@
 
 mod convert;
 pub(crate) mod geometry;
+mod members;
 mod osm;
 mod projection;
 mod tags;

@@ -7,10 +7,11 @@ use crate::limits::{
     LANELET2_MAX_TAGS, LANELET2_MAX_WAY_NODES, LANELET2_MAX_WAYS, check,
 };
 use quick_xml::events::{BytesStart, Event};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::io::BufRead;
 
-/// A node: WGS84 position and the Autoware local-coordinate tags when present.
+/// A node: WGS84 position and the Autoware local-coordinate tags when present. A coordinate
+/// that is not a finite number is `None`, with a warning naming the node and the value.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Node {
     pub lat: Option<f64>,
@@ -18,6 +19,9 @@ pub(crate) struct Node {
     pub local_x: Option<f64>,
     pub local_y: Option<f64>,
     pub ele: Option<f64>,
+    /// Whether a `local_x` or `local_y` tag is there but not a finite number: the node cannot
+    /// be placed (its lat/lon may be in another frame than its neighbours' local coordinates).
+    pub bad_local: bool,
 }
 
 /// Tags of a way or relation, in file order.
@@ -73,6 +77,20 @@ pub(crate) struct OsmData {
     pub relations: Vec<Relation>,
     /// Problems that did not stop the reading (a repeated id, an element without an id, ...).
     pub warnings: Vec<String>,
+    /// The ids of `relations` (a repeated relation is dropped).
+    relation_ids: HashSet<i64>,
+}
+
+/// Where the reader stands with the document's root element.
+enum Root {
+    /// No element yet.
+    NotSeen,
+    /// Inside `<osm>`.
+    Osm,
+    /// `<osm>` was closed.
+    Closed,
+    /// The root is another element (the name): not an OSM file.
+    Other(String),
 }
 
 /// The element being filled between its start and end tags.
@@ -90,6 +108,7 @@ pub(crate) fn read(input: impl BufRead, name: &str) -> Result<OsmData> {
     let mut buf = Vec::new();
     let mut depth: u64 = 0;
     let mut open = Open::None;
+    let mut root = Root::NotSeen;
     loop {
         let event = reader.read_event_into(&mut buf).map_err(|e| {
             Error::format(
@@ -97,8 +116,12 @@ pub(crate) fn read(input: impl BufRead, name: &str) -> Result<OsmData> {
                 format!("XML error at byte {}: {e}", reader.error_position()),
             )
         })?;
+        let at = reader.buffer_position();
         match event {
             Event::Start(e) => {
+                if depth == 0 {
+                    enter_root(&mut root, &e, name)?;
+                }
                 depth += 1;
                 check(
                     "LANELET2_MAX_DEPTH",
@@ -107,9 +130,17 @@ pub(crate) fn read(input: impl BufRead, name: &str) -> Result<OsmData> {
                     name,
                     depth,
                 )?;
-                start(&e, &mut open, &mut data, name, false)?;
+                if matches!(root, Root::Osm) {
+                    start(&e, &mut open, &mut data, name, false, at)?;
+                }
             }
             Event::Empty(e) => {
+                if depth == 0 {
+                    enter_root(&mut root, &e, name)?;
+                    if matches!(root, Root::Osm) {
+                        root = Root::Closed;
+                    }
+                }
                 check(
                     "LANELET2_MAX_DEPTH",
                     LANELET2_MAX_DEPTH,
@@ -117,12 +148,20 @@ pub(crate) fn read(input: impl BufRead, name: &str) -> Result<OsmData> {
                     name,
                     depth + 1,
                 )?;
-                start(&e, &mut open, &mut data, name, true)?;
+                if matches!(root, Root::Osm) {
+                    start(&e, &mut open, &mut data, name, true, at)?;
+                }
             }
             Event::End(e) => {
                 depth = depth.saturating_sub(1);
-                if matches!(e.name().as_ref(), "node" | "way" | "relation") {
-                    close(&mut open, &mut data, name)?;
+                if matches!(root, Root::Osm) {
+                    if matches!(e.name().as_ref(), "node" | "way" | "relation") {
+                        close(&mut open, &mut data, name)?;
+                    }
+                    if depth == 0 {
+                        close(&mut open, &mut data, name)?;
+                        root = Root::Closed;
+                    }
                 }
             }
             Event::Eof => break,
@@ -130,8 +169,38 @@ pub(crate) fn read(input: impl BufRead, name: &str) -> Result<OsmData> {
         }
         buf.clear();
     }
-    close(&mut open, &mut data, name)?;
-    Ok(data)
+    match root {
+        Root::NotSeen => Err(Error::format(
+            name,
+            "empty file: no <osm> element (not a Lanelet2 map)",
+        )),
+        Root::Other(other) => Err(Error::format(
+            name,
+            format!("the root element is <{other}>, not <osm>: not a Lanelet2 (OSM) map"),
+        )),
+        Root::Osm | Root::Closed => {
+            close(&mut open, &mut data, name)?;
+            Ok(data)
+        }
+    }
+}
+
+/// Notes the document's root element `e`: `<osm>`, or another (which makes the file an error
+/// at its end); a second root element after `</osm>` is an error at once.
+fn enter_root(root: &mut Root, e: &BytesStart<'_>, name: &str) -> Result<()> {
+    let element = e.name().as_ref().to_owned();
+    match root {
+        Root::NotSeen if element == "osm" => *root = Root::Osm,
+        Root::NotSeen => *root = Root::Other(element),
+        Root::Closed => {
+            return Err(Error::format(
+                name,
+                format!("a second root element <{element}> after </osm>"),
+            ));
+        }
+        Root::Osm | Root::Other(_) => {}
+    }
+    Ok(())
 }
 
 /// The attributes `keys` of `e`, as strings (absent → `None`).
@@ -161,12 +230,45 @@ fn parse_id(value: Option<String>, what: &str, name: &str) -> Result<i64> {
         .map_err(|_| Error::format(name, format!("<{what}> id `{value}` is not an integer")))
 }
 
-/// A finite number, or `None` (absent, unparsable or non-finite values are treated alike; the
-/// caller warns where it matters).
+/// A finite number, or `None` (absent, unparsable or non-finite values are treated alike).
 fn parse_f64(value: Option<&str>) -> Option<f64> {
     value
         .and_then(|v| v.trim().parse::<f64>().ok())
         .filter(|v| v.is_finite())
+}
+
+/// Coordinate `key` of node `id`: a finite number, or `None` with a warning naming the node,
+/// the key, the value and what follows (`then`) when the value is there but not a number.
+fn coordinate(
+    value: Option<&str>,
+    id: i64,
+    key: &str,
+    then: &str,
+    warnings: &mut Vec<String>,
+) -> Option<f64> {
+    let v = value?;
+    let parsed = parse_f64(Some(v));
+    if parsed.is_none() {
+        warnings.push(format!(
+            "node {id}: {key} `{v}` is not a finite number; {then}"
+        ));
+    }
+    parsed
+}
+
+/// What follows from a node's unusable lat/lon.
+const BAD_LAT_LON: &str = "only local_x/local_y can place the node";
+
+impl Open {
+    /// The element being filled, for messages.
+    fn what(&self) -> String {
+        match self {
+            Open::None => "the file".into(),
+            Open::Node(id, _) => format!("node {id}"),
+            Open::Way(id, _) => format!("way {id}"),
+            Open::Relation(rel) => format!("relation {}", rel.id),
+        }
+    }
 }
 
 fn start(
@@ -175,15 +277,17 @@ fn start(
     data: &mut OsmData,
     name: &str,
     empty: bool,
+    position: u64,
 ) -> Result<()> {
     match e.name().as_ref() {
         "node" => {
             close(open, data, name)?;
             let [id, lat, lon] = attributes(e, ["id", "lat", "lon"], name)?;
             let id = parse_id(id, "node", name)?;
+            let w = &mut data.warnings;
             let node = Node {
-                lat: parse_f64(lat.as_deref()),
-                lon: parse_f64(lon.as_deref()),
+                lat: coordinate(lat.as_deref(), id, "lat", BAD_LAT_LON, w),
+                lon: coordinate(lon.as_deref(), id, "lon", BAD_LAT_LON, w),
                 ..Node::default()
             };
             *open = Open::Node(id, node);
@@ -202,6 +306,12 @@ fn start(
             });
         }
         "nd" => {
+            if !matches!(open, Open::Way(..)) {
+                data.warnings.push(format!(
+                    "an <nd> outside a <way> (at byte {}); ignored",
+                    position
+                ));
+            }
             if let Open::Way(id, way) = open {
                 let [r] = attributes(e, ["ref"], name)?;
                 let r = parse_id(r, "nd", name)?;
@@ -216,6 +326,12 @@ fn start(
             }
         }
         "member" => {
+            if !matches!(open, Open::Relation(_)) {
+                data.warnings.push(format!(
+                    "a <member> outside a <relation> (at byte {}); ignored",
+                    position
+                ));
+            }
             if let Open::Relation(rel) = open {
                 let [kind, r, role] = attributes(e, ["type", "ref", "role"], name)?;
                 let kind = match kind.as_deref() {
@@ -231,6 +347,14 @@ fn start(
                     }
                 };
                 let r = parse_id(r, "member", name)?;
+                let role = role.unwrap_or_default();
+                if kind == MemberKind::Relation && r == rel.id {
+                    data.warnings.push(format!(
+                        "relation {}: member `{role}` is the relation itself; ignored",
+                        rel.id
+                    ));
+                    return Ok(());
+                }
                 check(
                     "LANELET2_MAX_MEMBERS",
                     LANELET2_MAX_MEMBERS,
@@ -238,25 +362,36 @@ fn start(
                     format_args!("{name}: relation {}", rel.id),
                     rel.members.len() as u64 + 1,
                 )?;
-                rel.members.push(Member {
-                    kind,
-                    id: r,
-                    role: role.unwrap_or_default(),
-                });
+                rel.members.push(Member { kind, id: r, role });
             }
         }
         "tag" => {
             let [k, v] = attributes(e, ["k", "v"], name)?;
             let (Some(k), Some(v)) = (k, v) else {
+                data.warnings.push(format!(
+                    "{}: a <tag> without k or v (at byte {}); ignored",
+                    open.what(),
+                    position
+                ));
                 return Ok(());
             };
             match open {
-                Open::Node(_, node) => match k.as_str() {
-                    "local_x" => node.local_x = parse_f64(Some(&v)),
-                    "local_y" => node.local_y = parse_f64(Some(&v)),
-                    "ele" => node.ele = parse_f64(Some(&v)),
-                    _ => {}
-                },
+                Open::Node(id, node) => {
+                    let (id, w) = (*id, &mut data.warnings);
+                    match k.as_str() {
+                        "local_x" | "local_y" => {
+                            let value = coordinate(Some(&v), id, &k, "the node is skipped", w);
+                            node.bad_local |= value.is_none();
+                            if k == "local_x" {
+                                node.local_x = value;
+                            } else {
+                                node.local_y = value;
+                            }
+                        }
+                        "ele" => node.ele = coordinate(Some(&v), id, "ele", "z = 0 is used", w),
+                        _ => {}
+                    }
+                }
                 Open::Way(id, Way { tags, .. }) | Open::Relation(Relation { id, tags, .. }) => {
                     check(
                         "LANELET2_MAX_TAGS",
@@ -319,7 +454,14 @@ fn close(open: &mut Open, data: &mut OsmData, name: &str) -> Result<()> {
                 name,
                 data.relations.len() as u64 + 1,
             )?;
-            data.relations.push(rel);
+            if data.relation_ids.insert(rel.id) {
+                data.relations.push(rel);
+            } else {
+                data.warnings.push(format!(
+                    "relation {} appears twice; the first is used",
+                    rel.id
+                ));
+            }
         }
     }
     Ok(())
