@@ -8,11 +8,16 @@
 //! Mapping decisions:
 //! - **Time**: `timestamp_ms / 1000` seconds; one frame per timestamp (all files merged).
 //! - **Ids**: numeric track ids as they are; the pedestrian files' `P<n>` ids become `-n`, so
-//!   they never collide with vehicle ids.
+//!   they never collide with vehicle ids (a negative numeric id, `P0` or `P-n` would: errors).
 //! - **Types**: `car`, `truck`, `bus`, `vehicle` → vehicle; `bicycle`, `cyclist` → cyclist;
 //!   `pedestrian` and the dataset's combined `pedestrian/bicycle` → pedestrian (the dataset
-//!   does not tell them apart, and the pedestrian lane search is the cautious choice);
-//!   anything else → other.
+//!   does not tell them apart, and the pedestrian lane search is the cautious choice); any
+//!   other type is an error naming the line and the type. A track whose type changes from one
+//!   row to another (between those classes) is an error.
+//!
+//! Every row has as many fields as the header (an error naming the line otherwise); every
+//! number is finite (also as the `f32` the frame stores), `length` and `width` are not
+//! negative; the frames are checked as the session checks them ([`Frame::check`]).
 //! - **Heading** when the file has no `psi_rad`: the direction of the velocity,
 //!   `atan2(vy, vx)`, while the speed is at least [`HEADING_MIN_SPEED`]; below it the heading
 //!   seen last on the track is kept (before the first such row, the first heading the track
@@ -34,22 +39,28 @@ pub const HEADING_MIN_SPEED: f64 = 0.2;
 /// Steps of history (10 Hz) a scenario is built with: 11, the reference's.
 const HISTORY: usize = crate::scene::HISTORY;
 
-/// The WOMD object type of an INTERACTION `agent_type`.
-pub fn object_type_of(agent_type: &str) -> i32 {
+/// The WOMD object type of an INTERACTION `agent_type` (case and surrounding blanks aside),
+/// `None` for a type the dataset does not use.
+pub fn object_type_of(agent_type: &str) -> Option<i32> {
     match agent_type.trim().to_ascii_lowercase().as_str() {
-        "car" | "truck" | "bus" | "vehicle" => object_type::VEHICLE,
-        "bicycle" | "cyclist" => object_type::CYCLIST,
-        "pedestrian" | "pedestrian/bicycle" => object_type::PEDESTRIAN,
-        _ => object_type::OTHER,
+        "car" | "truck" | "bus" | "vehicle" => Some(object_type::VEHICLE),
+        "bicycle" | "cyclist" => Some(object_type::CYCLIST),
+        "pedestrian" | "pedestrian/bicycle" => Some(object_type::PEDESTRIAN),
+        _ => None,
     }
 }
 
-/// A track id: an integer, or `P<n>` (pedestrian files) → `-n`.
+/// A track id: a non-negative integer, or `P<n>` (pedestrian files, n ≥ 1) → `-n`; `None`
+/// for anything else (a negative id or `P0` would collide with the other kind's ids).
 fn track_id(text: &str) -> Option<i64> {
     let t = text.trim();
     match t.strip_prefix('P').or_else(|| t.strip_prefix('p')) {
-        Some(n) => n.parse::<i64>().ok().and_then(i64::checked_neg),
-        None => t.parse().ok(),
+        Some(n) => n
+            .parse::<i64>()
+            .ok()
+            .filter(|&n| n >= 1)
+            .and_then(i64::checked_neg),
+        None => t.parse().ok().filter(|&n: &i64| n >= 0),
     }
 }
 
@@ -70,6 +81,16 @@ fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
         .split(',')
         .map(str::trim)
         .collect();
+    if let Some((i, h)) = header
+        .iter()
+        .enumerate()
+        .find(|&(i, h)| header[..i].contains(h))
+    {
+        return Err(Error::format(
+            name,
+            format!("header: column `{h}` appears twice (column {})", i + 1),
+        ));
+    }
     let col = |key: &str| header.iter().position(|h| *h == key);
     let need = |key: &str| {
         col(key).ok_or_else(|| Error::format(name, format!("header has no `{key}` column")))
@@ -82,6 +103,7 @@ fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
     let (c_x, c_y, c_vx, c_vy) = (need("x")?, need("y")?, need("vx")?, need("vy")?);
     let (c_psi, c_len, c_wid) = (col("psi_rad"), col("length"), col("width"));
     let mut rows = Vec::new();
+    let mut types: HashMap<i64, (i32, usize)> = HashMap::new();
     for (i, line) in lines.enumerate() {
         if line.trim().is_empty() {
             continue;
@@ -95,6 +117,21 @@ fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
         )?;
         let line_no = i + 2;
         let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if fields.len() != header.len() {
+            let how = if fields.len() < header.len() {
+                "too few columns"
+            } else {
+                "too many columns"
+            };
+            return Err(Error::format(
+                name,
+                format!(
+                    "line {line_no}: {how}: {} fields, the header has {}",
+                    fields.len(),
+                    header.len()
+                ),
+            ));
+        }
         let field = |c: usize| {
             fields
                 .get(c)
@@ -120,7 +157,7 @@ fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
             Error::format(
                 name,
                 format!(
-                    "line {line_no}: track id `{}` is not an integer or P<n>",
+                    "line {line_no}: track id `{}` is not an integer ≥ 0 or P<n> with n ≥ 1",
                     fields[c_id]
                 ),
             )
@@ -132,9 +169,48 @@ fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
                 format!("line {line_no}: timestamp_ms `{ts}` is not a whole number of ms"),
             ));
         }
-        let kind = object_type_of(field(c_type)?);
-        let (vx, vy) = (number(c_vx)?, number(c_vy)?);
-        let optional = |c: Option<usize>| c.map(number).transpose();
+        let agent_type = field(c_type)?;
+        let kind = object_type_of(agent_type).ok_or_else(|| {
+            Error::format(
+                name,
+                format!(
+                    "line {line_no}: track {id}: unknown agent_type `{agent_type}` (car, truck, \
+                     bus, vehicle, bicycle, cyclist, pedestrian, pedestrian/bicycle)"
+                ),
+            )
+        })?;
+        match types.get(&id) {
+            Some(&(first, first_line)) if first != kind => {
+                return Err(Error::format(
+                    name,
+                    format!(
+                        "line {line_no}: track {id}: agent_type `{agent_type}` is another class \
+                         than the track's on line {first_line}"
+                    ),
+                ));
+            }
+            Some(_) => {}
+            None => {
+                types.insert(id, (kind, line_no));
+            }
+        }
+        // The values the frame keeps as f32 must be finite as f32 too.
+        let small = |c: usize| -> Result<f64> {
+            let v = number(c)?;
+            if (v as f32).is_finite() {
+                Ok(v)
+            } else {
+                Err(Error::format(
+                    name,
+                    format!(
+                        "line {line_no}: `{}` in column `{}` is too large",
+                        fields[c], header[c]
+                    ),
+                ))
+            }
+        };
+        let (vx, vy) = (small(c_vx)?, small(c_vy)?);
+        let optional = |c: Option<usize>| c.map(small).transpose();
         let psi = optional(c_psi)?;
         let (default_len, default_wid) = match kind {
             object_type::PEDESTRIAN => (0.8, 0.8),
@@ -143,6 +219,15 @@ fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
         };
         let length = optional(c_len)?.unwrap_or(default_len);
         let width = optional(c_wid)?.unwrap_or(default_wid);
+        if length < 0.0 || width < 0.0 {
+            return Err(Error::format(
+                name,
+                format!(
+                    "line {line_no}: track {id}: a negative box ({length} m × {width} m, length \
+                     × width)"
+                ),
+            ));
+        }
         let (heading, heading_known) = match psi {
             Some(p) => (p, true),
             None if vx.hypot(vy) >= HEADING_MIN_SPEED => (vy.atan2(vx), true),
@@ -220,7 +305,7 @@ pub fn read_tracks<P: AsRef<Path>>(paths: &[P]) -> Result<Vec<Frame>> {
             .map_err(|e| Error::format(path, format!("not UTF-8: {e}")))?;
         add_rows(&mut frames, text, &name)?;
     }
-    finish(frames)
+    finish(frames, "INTERACTION tracks")
 }
 
 /// Reads one track file's text (as [`read_tracks`] does for a file).
@@ -234,7 +319,7 @@ pub fn parse_tracks(text: &str, name: &str) -> Result<Vec<Frame>> {
     )?;
     let mut frames = BTreeMap::new();
     add_rows(&mut frames, text, name)?;
-    finish(frames)
+    finish(frames, name)
 }
 
 fn add_rows(frames: &mut BTreeMap<i64, Vec<Object>>, text: &str, name: &str) -> Result<()> {
@@ -246,21 +331,25 @@ fn add_rows(frames: &mut BTreeMap<i64, Vec<Object>>, text: &str, name: &str) -> 
     Ok(())
 }
 
-fn finish(frames: BTreeMap<i64, Vec<Object>>) -> Result<Vec<Frame>> {
+/// The frames, one per timestamp, each checked as the session checks frames (`name` names the
+/// input in errors).
+fn finish(frames: BTreeMap<i64, Vec<Object>>, name: &str) -> Result<Vec<Frame>> {
     let mut out = Vec::with_capacity(frames.len());
     for (ms, objects) in frames {
         let mut seen = std::collections::HashSet::new();
         if let Some(o) = objects.iter().find(|o| !seen.insert(o.id)) {
             return Err(Error::Invalid(format!(
-                "track {} appears twice at timestamp {ms} ms",
+                "{name}: track {} appears twice at timestamp {ms} ms",
                 o.id
             )));
         }
-        out.push(Frame {
+        let frame = Frame {
             time: ms as f64 / 1000.0,
             objects,
             signals: Vec::new(),
-        });
+        };
+        frame.check(name)?;
+        out.push(frame);
     }
     Ok(out)
 }
