@@ -1,6 +1,7 @@
-//! What the `lanelet2` fuzz target does with its input, shared by the `cargo fuzz` target
-//! (`fuzz/fuzz_targets/lanelet2.rs`) and the stable replay in `tests/lanelet2.rs`. Any bytes are
-//! accepted; `Ok` or `Err` is fine, a panic is the bug.
+//! What the `lanelet2` and `interaction` fuzz targets do with their input, shared by the
+//! `cargo fuzz` targets (`fuzz/fuzz_targets/lanelet2.rs`, `fuzz/fuzz_targets/interaction.rs`)
+//! and the stable replays (`tests/render/lanelet2.rs`, `tests/library/hostile_lanelet2.rs`).
+//! Any bytes are accepted; `Ok` or `Err` is fine, a panic is the bug.
 #![allow(dead_code)]
 
 use jam::sources::interaction;
@@ -21,10 +22,29 @@ pub fn lanelet2(data: &[u8]) {
             let _ = jam::scene::SceneBuilder::new(&scenario);
         }
     }
-    if let Ok(text) = std::str::from_utf8(data)
-        && let Ok(frames) = interaction::parse_tracks(text, "fuzz")
-        && let Some(last) = frames.last()
-    {
-        let _ = interaction::scenario_at(&jam::scene::HdMap::default(), &frames, last.time, "fuzz");
+    interaction(data);
+}
+
+/// INTERACTION track CSV bytes: the frames, checked as the session checks them, and the
+/// scenarios at the first and the last frame's time.
+pub fn interaction(data: &[u8]) {
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let Ok(frames) = interaction::parse_tracks(text, "fuzz") else {
+        return;
+    };
+    for frame in &frames {
+        assert!(
+            frame.check("fuzz").is_ok(),
+            "parse_tracks gave a frame Frame::check refuses"
+        );
+    }
+    for frame in [frames.first(), frames.last()].into_iter().flatten() {
+        if let Ok(s) =
+            interaction::scenario_at(&jam::scene::HdMap::default(), &frames, frame.time, "fuzz")
+        {
+            let _ = interaction::full_history_pairs(&s);
+        }
     }
 }
