@@ -140,7 +140,7 @@ fn unusable_local_coordinates_skip_the_node_with_a_warning_naming_it() {
 #[test]
 fn a_non_finite_elevation_is_z_zero_with_a_warning() {
     let xml = osm(&[
-        r#"<node id="1"><tag k="local_x" v="0"/><tag k="local_y" v="0"/><tag k="ele" v="NaN"/></node>"#.into(),
+        String::from(r#"<node id="1"><tag k="local_x" v="0"/><tag k="local_y" v="0"/><tag k="ele" v="NaN"/></node>"#),
         r#"<node id="2"><tag k="local_x" v="10"/><tag k="local_y" v="0"/><tag k="ele" v="2"/></node>"#.into(),
         r#"<way id="10"><nd ref="1"/><nd ref="2"/><tag k="type" v="curbstone"/></way>"#.into(),
     ]
