@@ -5,6 +5,7 @@
 #[path = "../common/mod.rs"]
 mod common;
 
+mod bench_cli;
 mod eval_cli;
 mod eval_shards;
 mod formats;

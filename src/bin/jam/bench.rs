@@ -49,6 +49,12 @@ pub struct Args {
     /// Print the result as one JSON line (last line of the output).
     #[arg(long)]
     pub json: bool,
+    /// Also write the exact batch it times to this `.safetensors` file (f32, the reference
+    /// input names), with jam's outputs on it (`out.marginal_interactions`,
+    /// `out.marginal_scores`, `out.joint_interactions`, `out.joint_scores`), so that other
+    /// engines can be timed and checked on the same tensors.
+    #[arg(long, value_name = "FILE")]
+    pub save_inputs: Option<PathBuf>,
 }
 
 /// Runs `jam bench`.
@@ -73,7 +79,11 @@ pub fn run(args: Args) -> Result<()> {
         eprintln!("precision {}", predictor.precision_summary());
     }
     let jam = predictor.model();
-    let inputs = load_inputs(&args.input, args.batch as usize)?.to_dtype(jam.dtype())?;
+    let inputs = load_inputs(&args.input, args.batch as usize)?;
+    if let Some(path) = &args.save_inputs {
+        save_inputs(jam, &inputs, path)?;
+    }
+    let inputs = inputs.to_dtype(jam.dtype())?;
 
     for _ in 0..WARMUP {
         timed_forward(jam, &inputs)?;
@@ -196,6 +206,30 @@ fn median(mut v: Vec<f64>) -> f64 {
         _ if n % 2 == 1 => v[n / 2],
         _ => 0.5 * (v[n / 2 - 1] + v[n / 2]),
     }
+}
+
+/// Writes `inputs` (f32) and jam's outputs on them to `path` (see [`Args::save_inputs`]).
+fn save_inputs(jam: &Jam, inputs: &Inputs, path: &Path) -> Result<()> {
+    let outputs = jam.infer(&inputs.to_dtype(jam.dtype())?)?;
+    let f32 = |t: &candle_core::Tensor| t.to_dtype(candle_core::DType::F32);
+    let tensors: std::collections::HashMap<String, candle_core::Tensor> = [
+        ("ego_state", f32(&inputs.ego_state)?),
+        ("neighbors_state", f32(&inputs.neighbors_state)?),
+        ("map_lanes", f32(&inputs.map_lanes)?),
+        ("map_crosswalks", f32(&inputs.map_crosswalks)?),
+        (
+            "out.marginal_interactions",
+            f32(outputs.marginal_interactions())?,
+        ),
+        ("out.marginal_scores", f32(outputs.marginal_scores())?),
+        ("out.joint_interactions", f32(outputs.joint_interactions())?),
+        ("out.joint_scores", f32(outputs.joint_scores())?),
+    ]
+    .into_iter()
+    .map(|(name, t)| (name.to_string(), t))
+    .collect();
+    candle_core::safetensors::save(&tensors, path)
+        .map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))
 }
 
 /// The process's peak resident set (`VmHWM`), in MB, where the OS reports it.
