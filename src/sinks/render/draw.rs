@@ -543,7 +543,7 @@ fn draw_legend<DB: DrawingBackend>(
         .fold(0.0, f32::max);
     for (rank, mode) in input.modes.iter().enumerate() {
         rows.push(Row {
-            label: format!("mode {}  p = {:.3}", rank + 1, mode.probability),
+            label: style::mode_label(rank, mode.probability),
             swatch: Swatch::Mode(rank, style::mode_opacity(mode.probability, p_max)),
         });
     }

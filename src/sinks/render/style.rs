@@ -88,6 +88,12 @@ pub fn mode_colour(rank: usize, agent: usize) -> RGBColor {
     if agent == 0 { base } else { shade(base, 0.7) }
 }
 
+/// A mode's legend label: its rank from 0 (most probable first, as the HTML viewer's toggles,
+/// its `#modes=` fragment and the order of the prediction JSON's `modes`) and its probability.
+pub fn mode_label(rank: usize, p: f32) -> String {
+    format!("mode {rank}  p = {p:.3}")
+}
+
 /// The opacity of a mode of probability `p` when the most probable has `p_max`: from 0.25 for
 /// a negligible mode to 1 for the most probable.
 pub fn mode_opacity(p: f32, p_max: f32) -> f64 {

@@ -315,7 +315,7 @@ fn legend(timeline: &Timeline, view: &View, f: usize, options: &AnimationOptions
         for (rank, mode) in p.modes.iter().enumerate() {
             if options.shows_mode(rank) {
                 rows.push(Row {
-                    label: format!("mode {rank}  p = {:.3}", mode.probability),
+                    label: style::mode_label(rank, mode.probability),
                     swatch: Swatch::Mode(rank, style::mode_opacity(mode.probability, p_max)),
                 });
             }
