@@ -97,7 +97,37 @@ fn feature(id: i64, data: proto::FeatureData) -> proto::MapFeature {
 /// The `Scenario` proto of `input` with `meta`.
 pub fn scenario_proto(input: &ScenarioInput, meta: &ScenarioMeta) -> Result<proto::Scenario> {
     let id = input.scenario_id.as_str();
-    let tracks = input
+    let tracks = track_protos(input)?;
+    let timestamps_seconds = timestamps(input, meta);
+    let sdc = meta
+        .sdc_track_index
+        .or_else(|| input.tracks_to_predict.first().copied())
+        .unwrap_or(0);
+    let tracks_to_predict = required_predictions(input, meta)?;
+    let objects_of_interest = input
+        .objects_of_interest
+        .iter()
+        .map(|&o| int32(o, "object of interest", id))
+        .collect::<Result<Vec<_>>>()?;
+    let dynamic_map_states = dynamic_map_states(input);
+    let map_features = map_features(input)?;
+    Ok(proto::Scenario {
+        scenario_id: input.scenario_id.clone(),
+        timestamps_seconds,
+        current_time_index: int32(input.current_time_index, "current_time_index", id)?,
+        tracks,
+        dynamic_map_states,
+        map_features,
+        sdc_track_index: int32(sdc, "sdc_track_index", id)?,
+        objects_of_interest,
+        tracks_to_predict,
+    })
+}
+
+/// The tracks with their states.
+fn track_protos(input: &ScenarioInput) -> Result<Vec<proto::Track>> {
+    let id = input.scenario_id.as_str();
+    input
         .tracks
         .iter()
         .map(|t| {
@@ -122,7 +152,15 @@ pub fn scenario_proto(input: &ScenarioInput, meta: &ScenarioMeta) -> Result<prot
                     .collect(),
             })
         })
-        .collect::<Result<Vec<_>>>()?;
+        .collect()
+}
+
+/// `meta`'s timestamps, else one per step at 10 Hz from 0 (the most steps of any track or of
+/// the signal states).
+fn timestamps(input: &ScenarioInput, meta: &ScenarioMeta) -> Vec<f64> {
+    if !meta.timestamps_seconds.is_empty() {
+        return meta.timestamps_seconds.clone();
+    }
     let steps = input
         .tracks
         .iter()
@@ -130,16 +168,16 @@ pub fn scenario_proto(input: &ScenarioInput, meta: &ScenarioMeta) -> Result<prot
         .chain([input.traffic_signals.len()])
         .max()
         .unwrap_or(0);
-    let timestamps_seconds = if meta.timestamps_seconds.is_empty() {
-        (0..steps).map(|k| k as f64 / 10.0).collect()
-    } else {
-        meta.timestamps_seconds.clone()
-    };
-    let sdc = meta
-        .sdc_track_index
-        .or_else(|| input.tracks_to_predict.first().copied())
-        .unwrap_or(0);
-    let tracks_to_predict = input
+    (0..steps).map(|k| k as f64 / 10.0).collect()
+}
+
+/// The tracks to predict, with `meta`'s difficulties (0 where it has none).
+fn required_predictions(
+    input: &ScenarioInput,
+    meta: &ScenarioMeta,
+) -> Result<Vec<proto::RequiredPrediction>> {
+    let id = input.scenario_id.as_str();
+    input
         .tracks_to_predict
         .iter()
         .enumerate()
@@ -149,13 +187,12 @@ pub fn scenario_proto(input: &ScenarioInput, meta: &ScenarioMeta) -> Result<prot
                 difficulty: meta.difficulty.get(k).copied().unwrap_or(0),
             })
         })
-        .collect::<Result<Vec<_>>>()?;
-    let objects_of_interest = input
-        .objects_of_interest
-        .iter()
-        .map(|&o| int32(o, "object of interest", id))
-        .collect::<Result<Vec<_>>>()?;
-    let dynamic_map_states = input
+        .collect()
+}
+
+/// One `DynamicMapState` per step of the signal states.
+fn dynamic_map_states(input: &ScenarioInput) -> Vec<proto::DynamicMapState> {
+    input
         .traffic_signals
         .iter()
         .map(|step| proto::DynamicMapState {
@@ -168,71 +205,75 @@ pub fn scenario_proto(input: &ScenarioInput, meta: &ScenarioMeta) -> Result<prot
                 })
                 .collect(),
         })
-        .collect();
-    let mut map_features = Vec::new();
-    for l in &input.lanes {
-        map_features.push(feature(
-            l.id,
-            proto::FeatureData::Lane(proto::LaneCenter {
-                speed_limit_mph: l.speed_limit_mph,
-                r#type: l.lane_type,
-                interpolating: l.interpolating,
-                polyline: points(&l.polyline),
-                entry_lanes: l.entry_lanes.clone(),
-                exit_lanes: l.exit_lanes.clone(),
-                left_boundaries: boundaries(&l.left_boundaries, id)?,
-                right_boundaries: boundaries(&l.right_boundaries, id)?,
-                left_neighbors: neighbors(&l.left_neighbors, id)?,
-                right_neighbors: neighbors(&l.right_neighbors, id)?,
-            }),
-        ));
-    }
-    for r in &input.road_lines {
-        map_features.push(feature(
+        .collect()
+}
+
+/// The map features: lanes, road lines, road edges, stop signs, crosswalks, each kind in its
+/// own order.
+fn map_features(input: &ScenarioInput) -> Result<Vec<proto::MapFeature>> {
+    let mut features = lane_features(input)?;
+    features.extend(input.road_lines.iter().map(|r| {
+        feature(
             r.id,
             proto::FeatureData::RoadLine(proto::RoadLine {
                 r#type: r.line_type,
                 polyline: points(&r.polyline),
             }),
-        ));
-    }
-    for r in &input.road_edges {
-        map_features.push(feature(
+        )
+    }));
+    features.extend(input.road_edges.iter().map(|r| {
+        feature(
             r.id,
             proto::FeatureData::RoadEdge(proto::RoadEdge {
                 r#type: r.edge_type,
                 polyline: points(&r.polyline),
             }),
-        ));
-    }
-    for s in &input.stop_signs {
-        map_features.push(feature(
+        )
+    }));
+    features.extend(input.stop_signs.iter().map(|s| {
+        feature(
             s.id,
             proto::FeatureData::StopSign(proto::StopSign {
                 lane: s.lanes.clone(),
                 position: Some(point(&s.position)),
             }),
-        ));
-    }
-    for c in &input.crosswalks {
-        map_features.push(feature(
+        )
+    }));
+    features.extend(input.crosswalks.iter().map(|c| {
+        feature(
             c.id,
             proto::FeatureData::Crosswalk(proto::Crosswalk {
                 polygon: points(&c.polygon),
             }),
-        ));
-    }
-    Ok(proto::Scenario {
-        scenario_id: input.scenario_id.clone(),
-        timestamps_seconds,
-        current_time_index: int32(input.current_time_index, "current_time_index", id)?,
-        tracks,
-        dynamic_map_states,
-        map_features,
-        sdc_track_index: int32(sdc, "sdc_track_index", id)?,
-        objects_of_interest,
-        tracks_to_predict,
-    })
+        )
+    }));
+    Ok(features)
+}
+
+/// The lanes with their graph, boundaries and neighbours.
+fn lane_features(input: &ScenarioInput) -> Result<Vec<proto::MapFeature>> {
+    let id = input.scenario_id.as_str();
+    input
+        .lanes
+        .iter()
+        .map(|l| {
+            Ok(feature(
+                l.id,
+                proto::FeatureData::Lane(proto::LaneCenter {
+                    speed_limit_mph: l.speed_limit_mph,
+                    r#type: l.lane_type,
+                    interpolating: l.interpolating,
+                    polyline: points(&l.polyline),
+                    entry_lanes: l.entry_lanes.clone(),
+                    exit_lanes: l.exit_lanes.clone(),
+                    left_boundaries: boundaries(&l.left_boundaries, id)?,
+                    right_boundaries: boundaries(&l.right_boundaries, id)?,
+                    left_neighbors: neighbors(&l.left_neighbors, id)?,
+                    right_neighbors: neighbors(&l.right_neighbors, id)?,
+                }),
+            ))
+        })
+        .collect()
 }
 
 /// The serialized `Scenario` proto of `input` with `meta` (what

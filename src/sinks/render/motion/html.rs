@@ -2,9 +2,11 @@
 //! style (`src/render/viewer/`, embedded at build time) and the timeline as inline JSON;
 //! nothing is fetched when it is viewed.
 
-use super::{AnimationOptions, PredictionSource, Timeline};
+use super::{
+    AnimationOptions, PredictionSource, Timeline, TimelineFrame, TimelinePrediction, TimelineTrack,
+};
 use crate::error::{Error, Result};
-use crate::sinks::render::input::{AgentKind, FeatureKind, SignalState};
+use crate::sinks::render::input::{AgentKind, AgentRole, FeatureKind, MapFeature, SignalState};
 use crate::sinks::render::style;
 use glam::Vec2;
 use plotters::style::RGBColor;
@@ -139,52 +141,12 @@ struct Style {
 impl Data {
     fn new(timeline: &Timeline, options: &AnimationOptions) -> Data {
         let centre = timeline.centre(&options.picture);
-        let mut map = Vec::new();
-        for f in &timeline.map.features {
-            let points = simplify(&f.points, SIMPLIFY);
-            let (c, w, d, fill) = match f.kind {
-                FeatureKind::Crosswalk => (style::CROSSWALK, 1, false, true),
-                FeatureKind::LaneCentre => (style::LANE_CENTRE, 1, false, false),
-                FeatureKind::RoadLine(k) => (style::road_line_colour(k), 1, k.is_broken(), false),
-                FeatureKind::RoadEdge(k) => (style::road_edge_colour(k), 2, false, false),
-            };
-            map.push(Feature {
-                c: hex(c),
-                w,
-                d,
-                f: fill,
-                p: flat(&points),
-            });
-        }
-        let signal_index = |s: SignalState| match s {
-            SignalState::Stop | SignalState::ArrowStop | SignalState::FlashingStop => 0.0,
-            SignalState::Caution | SignalState::ArrowCaution | SignalState::FlashingCaution => 1.0,
-            SignalState::Go | SignalState::ArrowGo => 2.0,
-            SignalState::Unknown => 3.0,
-        };
-        let kind = |k: AgentKind| match k {
-            AgentKind::Vehicle => "vehicle",
-            AgentKind::Pedestrian => "pedestrian",
-            AgentKind::Cyclist => "cyclist",
-            AgentKind::Other => "other",
-        };
-        let role = |r| match r {
-            crate::sinks::render::AgentRole::Target0 => 0,
-            crate::sinks::render::AgentRole::Target1 => 1,
-            crate::sinks::render::AgentRole::Other => 2,
-        };
         let modes_count = timeline
             .predictions
             .iter()
             .map(|p| p.modes.len())
             .max()
             .unwrap_or(0);
-        let palette_len = style::MODE_PALETTE.len().max(modes_count);
-        let agents = [
-            crate::sinks::render::AgentRole::Target0,
-            crate::sinks::render::AgentRole::Target1,
-            crate::sinks::render::AgentRole::Other,
-        ];
         Data {
             title: timeline.title.clone(),
             width: options.picture.width,
@@ -200,77 +162,11 @@ impl Data {
                 .iter()
                 .map(|f| (f.time * 1000.0).round() / 1000.0)
                 .collect(),
-            map,
+            map: timeline.map.features.iter().map(Feature::new).collect(),
             stops: flat(&timeline.map.stop_signs),
-            signals: timeline
-                .frames
-                .iter()
-                .map(|f| {
-                    f.signals
-                        .iter()
-                        .flat_map(|s| {
-                            [
-                                cm(s.position.x),
-                                cm(s.position.y),
-                                signal_index(s.state),
-                                f64::from(u8::from(s.state.is_arrow())),
-                            ]
-                        })
-                        .collect()
-                })
-                .collect(),
-            tracks: timeline
-                .tracks
-                .iter()
-                .map(|t| Track {
-                    id: t.id,
-                    kind: kind(t.kind),
-                    role: role(t.role),
-                    s: t.states
-                        .iter()
-                        .map(|s| {
-                            s.map(|s| {
-                                [
-                                    cm(s.position.x),
-                                    cm(s.position.y),
-                                    (f64::from(s.heading) * 100.0).round(),
-                                    cm(s.length),
-                                    cm(s.width),
-                                    cm(s.speed),
-                                    f64::from(u8::from(s.observed)),
-                                ]
-                            })
-                        })
-                        .collect(),
-                })
-                .collect(),
-            predictions: timeline
-                .predictions
-                .iter()
-                .map(|p| Prediction {
-                    tracks: p.tracks,
-                    issued: p.issued,
-                    origin: [
-                        cm(p.origin[0].x),
-                        cm(p.origin[0].y),
-                        cm(p.origin[1].x),
-                        cm(p.origin[1].y),
-                    ],
-                    fallback: match &p.source {
-                        PredictionSource::Network => None,
-                        PredictionSource::Fallback(r) => Some(r.clone()),
-                    },
-                    modes: p
-                        .modes
-                        .iter()
-                        .map(|m| Mode {
-                            p: (m.probability * 1e4).round() / 1e4,
-                            a: [flat(&m.trajectories[0]), flat(&m.trajectories[1])],
-                        })
-                        .collect(),
-                    gt: [flat(&p.ground_truth[0]), flat(&p.ground_truth[1])],
-                })
-                .collect(),
+            signals: timeline.frames.iter().map(frame_signals).collect(),
+            tracks: timeline.tracks.iter().map(Track::new).collect(),
+            predictions: timeline.predictions.iter().map(Prediction::new).collect(),
             shown: timeline
                 .frames
                 .iter()
@@ -281,25 +177,141 @@ impl Data {
                         .collect()
                 })
                 .collect(),
-            style: Style {
-                background: hex(style::BACKGROUND),
-                agents: agents.map(|r| hex(style::agent_colour(r))),
-                outlines: agents.map(|r| hex(style::shade(style::agent_colour(r), 0.55))),
-                modes: (0..palette_len)
-                    .map(|r| [hex(style::mode_colour(r, 0)), hex(style::mode_colour(r, 1))])
-                    .collect(),
-                ground_truth: hex(style::GROUND_TRUTH),
-                fallback: hex(super::draw::FALLBACK),
-                stop_sign: hex(style::STOP_SIGN),
-                signals: [
-                    SignalState::Stop,
-                    SignalState::Caution,
-                    SignalState::Go,
-                    SignalState::Unknown,
-                ]
-                .map(|s| hex(style::signal_colour(s))),
-                text: hex(style::TEXT),
+            style: Style::new(modes_count),
+        }
+    }
+}
+
+/// The three roles, in the order of the viewer's colour arrays (and [`Track::role`]).
+const ROLES: [AgentRole; 3] = [AgentRole::Target0, AgentRole::Target1, AgentRole::Other];
+
+impl Feature {
+    /// A map feature, simplified, with its stroke.
+    fn new(f: &MapFeature) -> Feature {
+        let points = simplify(&f.points, SIMPLIFY);
+        let (c, w, d, fill) = match f.kind {
+            FeatureKind::Crosswalk => (style::CROSSWALK, 1, false, true),
+            FeatureKind::LaneCentre => (style::LANE_CENTRE, 1, false, false),
+            FeatureKind::RoadLine(k) => (style::road_line_colour(k), 1, k.is_broken(), false),
+            FeatureKind::RoadEdge(k) => (style::road_edge_colour(k), 2, false, false),
+        };
+        Feature {
+            c: hex(c),
+            w,
+            d,
+            f: fill,
+            p: flat(&points),
+        }
+    }
+}
+
+/// A frame's signals, flat: x, y, colour index into `style.signals`, arrow (0/1).
+fn frame_signals(frame: &TimelineFrame) -> Vec<f64> {
+    let colour = |s: SignalState| match s {
+        SignalState::Stop | SignalState::ArrowStop | SignalState::FlashingStop => 0.0,
+        SignalState::Caution | SignalState::ArrowCaution | SignalState::FlashingCaution => 1.0,
+        SignalState::Go | SignalState::ArrowGo => 2.0,
+        SignalState::Unknown => 3.0,
+    };
+    frame
+        .signals
+        .iter()
+        .flat_map(|s| {
+            [
+                cm(s.position.x),
+                cm(s.position.y),
+                colour(s.state),
+                f64::from(u8::from(s.state.is_arrow())),
+            ]
+        })
+        .collect()
+}
+
+impl Track {
+    fn new(t: &TimelineTrack) -> Track {
+        Track {
+            id: t.id,
+            kind: match t.kind {
+                AgentKind::Vehicle => "vehicle",
+                AgentKind::Pedestrian => "pedestrian",
+                AgentKind::Cyclist => "cyclist",
+                AgentKind::Other => "other",
             },
+            role: match t.role {
+                AgentRole::Target0 => 0,
+                AgentRole::Target1 => 1,
+                AgentRole::Other => 2,
+            },
+            s: t.states
+                .iter()
+                .map(|s| {
+                    s.map(|s| {
+                        [
+                            cm(s.position.x),
+                            cm(s.position.y),
+                            (f64::from(s.heading) * 100.0).round(),
+                            cm(s.length),
+                            cm(s.width),
+                            cm(s.speed),
+                            f64::from(u8::from(s.observed)),
+                        ]
+                    })
+                })
+                .collect(),
+        }
+    }
+}
+
+impl Prediction {
+    fn new(p: &TimelinePrediction) -> Prediction {
+        Prediction {
+            tracks: p.tracks,
+            issued: p.issued,
+            origin: [
+                cm(p.origin[0].x),
+                cm(p.origin[0].y),
+                cm(p.origin[1].x),
+                cm(p.origin[1].y),
+            ],
+            fallback: match &p.source {
+                PredictionSource::Network => None,
+                PredictionSource::Fallback(r) => Some(r.clone()),
+            },
+            modes: p
+                .modes
+                .iter()
+                .map(|m| Mode {
+                    p: (m.probability * 1e4).round() / 1e4,
+                    a: [flat(&m.trajectories[0]), flat(&m.trajectories[1])],
+                })
+                .collect(),
+            gt: [flat(&p.ground_truth[0]), flat(&p.ground_truth[1])],
+        }
+    }
+}
+
+impl Style {
+    /// The colours the still pictures use, with a mode palette of at least `modes_count`.
+    fn new(modes_count: usize) -> Style {
+        let palette_len = style::MODE_PALETTE.len().max(modes_count);
+        Style {
+            background: hex(style::BACKGROUND),
+            agents: ROLES.map(|r| hex(style::agent_colour(r))),
+            outlines: ROLES.map(|r| hex(style::shade(style::agent_colour(r), 0.55))),
+            modes: (0..palette_len)
+                .map(|r| [hex(style::mode_colour(r, 0)), hex(style::mode_colour(r, 1))])
+                .collect(),
+            ground_truth: hex(style::GROUND_TRUTH),
+            fallback: hex(super::draw::FALLBACK),
+            stop_sign: hex(style::STOP_SIGN),
+            signals: [
+                SignalState::Stop,
+                SignalState::Caution,
+                SignalState::Go,
+                SignalState::Unknown,
+            ]
+            .map(|s| hex(style::signal_colour(s))),
+            text: hex(style::TEXT),
         }
     }
 }

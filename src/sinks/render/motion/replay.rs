@@ -10,7 +10,9 @@ use crate::modes::JointModes;
 use crate::scene::{HdMap, Pose};
 use crate::session::{Frame, PairOutcome, PairResult};
 use crate::sinks::render::from_scenario::{Frame as PictureFrame, map_from_scenario};
-use crate::sinks::render::input::{AgentKind, AgentRole, RenderMode, SignalMark, SignalState};
+use crate::sinks::render::input::{
+    AgentKind, AgentRole, MapLayer, RenderMode, SignalMark, SignalState,
+};
 use glam::Vec2;
 use std::collections::HashMap;
 
@@ -247,164 +249,13 @@ impl ReplayBuilder {
 
     /// The timeline of every frame pushed (at least one).
     pub fn finish(self) -> Result<Timeline> {
-        let Some((first, _)) = self.frames.first() else {
+        let Some(pose) = anchor(&self.frames) else {
             return Err(Error::Invalid("the replay has no frames".into()));
         };
-        let anchor = self
-            .frames
-            .iter()
-            .find_map(|(frame, predictions)| {
-                let p = predictions.first()?;
-                let at = |id: i64| frame.objects.iter().find(|o| o.id == id);
-                let (a, b) = (at(p.track_ids[0])?, at(p.track_ids[1])?);
-                Some(((a.x + b.x) / 2.0, (a.y + b.y) / 2.0))
-            })
-            .unwrap_or_else(|| {
-                let n = first.objects.len().max(1) as f64;
-                let sum = first
-                    .objects
-                    .iter()
-                    .fold((0.0, 0.0), |(x, y), o| (x + o.x, y + o.y));
-                (sum.0 / n, sum.1 / n)
-            });
-        let pose = Pose {
-            x: anchor.0,
-            y: anchor.1,
-            heading: 0.0,
-        };
         let picture = PictureFrame::new(pose, 0);
-        let point = |x: f64, y: f64| picture.point(x, y);
-        let n = self.frames.len();
-
-        // Tracks, in order of first appearance; roles from the predicted pairs.
-        let mut index: HashMap<i64, usize> = HashMap::new();
-        let mut tracks: Vec<TimelineTrack> = Vec::new();
-        for (f, (frame, predictions)) in self.frames.iter().enumerate() {
-            for o in &frame.objects {
-                let t = *index.entry(o.id).or_insert_with(|| {
-                    tracks.push(TimelineTrack {
-                        id: Some(o.id),
-                        kind: AgentKind::from_type(o.object_type),
-                        role: AgentRole::Other,
-                        states: vec![None; n],
-                    });
-                    tracks.len() - 1
-                });
-                tracks[t].states[f] = Some(AgentPose {
-                    position: point(o.x, o.y),
-                    heading: o.heading,
-                    length: o.length,
-                    width: o.width,
-                    speed: o.vx.hypot(o.vy),
-                    observed: true,
-                });
-            }
-            for p in predictions {
-                for (a, role) in [(0, AgentRole::Target0), (1, AgentRole::Target1)] {
-                    let track = &mut tracks[index[&p.track_ids[a]]];
-                    if track.role == AgentRole::Other {
-                        track.role = role;
-                    }
-                }
-            }
-        }
-
-        // Predictions, and which frames show them.
-        let mut predictions = Vec::new();
-        let mut latest: HashMap<[i64; 2], usize> = HashMap::new();
-        let mut frames = Vec::with_capacity(n);
-        for (f, (frame, made)) in self.frames.iter().enumerate() {
-            for p in made {
-                let pair = p.track_ids.map(|id| index[&id]);
-                let origin =
-                    pair.map(|t| tracks[t].states[f].map(|s| s.position).unwrap_or_default());
-                let horizon = p
-                    .modes
-                    .iter()
-                    .flat_map(|m| m.trajectories.iter().map(Vec::len))
-                    .max()
-                    .unwrap_or(0);
-                // The pair's observed positions over the prediction's horizon after frame f.
-                let ground_truth = pair.map(|t| {
-                    (f + 1..n)
-                        .take_while(|&g| {
-                            self.frames[g].0.time - frame.time
-                                <= horizon as f64 * STEP_SECONDS + 1e-6
-                        })
-                        .filter_map(|g| tracks[t].states[g].map(|s| s.position))
-                        .collect()
-                });
-                predictions.push(TimelinePrediction {
-                    tracks: pair,
-                    issued: f,
-                    origin,
-                    source: match &p.fallback {
-                        Some(reason) => PredictionSource::Fallback(reason.clone()),
-                        None => PredictionSource::Network,
-                    },
-                    modes: p
-                        .modes
-                        .iter()
-                        .map(|m| RenderMode {
-                            probability: m.probability,
-                            trajectories: m
-                                .trajectories
-                                .each_ref()
-                                .map(|t| t.iter().map(|q| point(q[0], q[1])).collect()),
-                        })
-                        .collect(),
-                    ground_truth,
-                });
-                latest.insert(p.track_ids, predictions.len() - 1);
-            }
-            let mut shown: Vec<ShownPrediction> = latest
-                .values()
-                .filter_map(|&i| {
-                    let p: &TimelinePrediction = &predictions[i];
-                    let issued_at = self.frames[p.issued].0.time;
-                    let elapsed = ((frame.time - issued_at) / STEP_SECONDS).round() as usize;
-                    let horizon = p
-                        .modes
-                        .iter()
-                        .flat_map(|m| m.trajectories.iter().map(Vec::len))
-                        .max()
-                        .unwrap_or(0);
-                    (elapsed <= horizon).then_some(ShownPrediction {
-                        prediction: i,
-                        elapsed,
-                    })
-                })
-                .collect();
-            shown.sort_by_key(|s| s.prediction);
-            frames.push(TimelineFrame {
-                time: frame.time,
-                signals: frame
-                    .signals
-                    .iter()
-                    .map(|s| SignalMark {
-                        position: point(s.stop_point.x, s.stop_point.y),
-                        state: SignalState::from_womd(s.state),
-                    })
-                    .collect(),
-                predictions: shown,
-            });
-        }
-
-        // The map near what was observed.
-        let (lo, hi) = tracks.iter().flat_map(|t| t.states.iter().flatten()).fold(
-            (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY)),
-            |(lo, hi), s| (lo.min(s.position), hi.max(s.position)),
-        );
-        let (lo, hi) = if lo.x <= hi.x {
-            (lo - MAP_MARGIN, hi + MAP_MARGIN)
-        } else {
-            (Vec2::splat(-MAP_MARGIN), Vec2::splat(MAP_MARGIN))
-        };
-        let near = |p: Vec2| p.cmpge(lo).all() && p.cmple(hi).all();
-        let scenario = self.map.into_scenario("replay");
-        let mut map = map_from_scenario(&scenario, &picture, &near);
-        map.signals.clear();
-
+        let (tracks, index) = tracks_of(&self.frames, &picture);
+        let (predictions, frames) = predictions_and_frames(&self.frames, &picture, &tracks, &index);
+        let map = map_near(self.map, &tracks, &picture);
         let timeline = Timeline {
             title: self.title,
             map,
@@ -416,4 +267,204 @@ impl ReplayBuilder {
         timeline.validate()?;
         Ok(timeline)
     }
+}
+
+/// The picture frame's origin (see [`ReplayBuilder`]): the first predicted pair's midpoint,
+/// else the first frame's objects' centroid; `None` without frames.
+fn anchor(frames: &[(Frame, Vec<ReplayPrediction>)]) -> Option<Pose> {
+    let (first, _) = frames.first()?;
+    let anchor = frames
+        .iter()
+        .find_map(|(frame, predictions)| {
+            let p = predictions.first()?;
+            let at = |id: i64| frame.objects.iter().find(|o| o.id == id);
+            let (a, b) = (at(p.track_ids[0])?, at(p.track_ids[1])?);
+            Some(((a.x + b.x) / 2.0, (a.y + b.y) / 2.0))
+        })
+        .unwrap_or_else(|| {
+            let n = first.objects.len().max(1) as f64;
+            let sum = first
+                .objects
+                .iter()
+                .fold((0.0, 0.0), |(x, y), o| (x + o.x, y + o.y));
+            (sum.0 / n, sum.1 / n)
+        });
+    Some(Pose {
+        x: anchor.0,
+        y: anchor.1,
+        heading: 0.0,
+    })
+}
+
+/// Every track, in order of first appearance, with its state in each frame and its role from
+/// the predicted pairs; and the index of each object id among them.
+fn tracks_of(
+    frames: &[(Frame, Vec<ReplayPrediction>)],
+    picture: &PictureFrame,
+) -> (Vec<TimelineTrack>, HashMap<i64, usize>) {
+    let n = frames.len();
+    let mut index: HashMap<i64, usize> = HashMap::new();
+    let mut tracks: Vec<TimelineTrack> = Vec::new();
+    for (f, (frame, predictions)) in frames.iter().enumerate() {
+        for o in &frame.objects {
+            let t = *index.entry(o.id).or_insert_with(|| {
+                tracks.push(TimelineTrack {
+                    id: Some(o.id),
+                    kind: AgentKind::from_type(o.object_type),
+                    role: AgentRole::Other,
+                    states: vec![None; n],
+                });
+                tracks.len() - 1
+            });
+            tracks[t].states[f] = Some(AgentPose {
+                position: picture.point(o.x, o.y),
+                heading: o.heading,
+                length: o.length,
+                width: o.width,
+                speed: o.vx.hypot(o.vy),
+                observed: true,
+            });
+        }
+        for p in predictions {
+            for (a, role) in [(0, AgentRole::Target0), (1, AgentRole::Target1)] {
+                let track = &mut tracks[index[&p.track_ids[a]]];
+                if track.role == AgentRole::Other {
+                    track.role = role;
+                }
+            }
+        }
+    }
+    (tracks, index)
+}
+
+/// Every prediction, and each frame with the predictions it shows: a pair's latest, until its
+/// horizon has passed.
+fn predictions_and_frames(
+    frames: &[(Frame, Vec<ReplayPrediction>)],
+    picture: &PictureFrame,
+    tracks: &[TimelineTrack],
+    index: &HashMap<i64, usize>,
+) -> (Vec<TimelinePrediction>, Vec<TimelineFrame>) {
+    let mut predictions = Vec::new();
+    let mut latest: HashMap<[i64; 2], usize> = HashMap::new();
+    let mut shown_frames = Vec::with_capacity(frames.len());
+    for (f, (frame, made)) in frames.iter().enumerate() {
+        for p in made {
+            predictions.push(timeline_prediction(frames, f, p, picture, tracks, index));
+            latest.insert(p.track_ids, predictions.len() - 1);
+        }
+        shown_frames.push(TimelineFrame {
+            time: frame.time,
+            signals: frame
+                .signals
+                .iter()
+                .map(|s| SignalMark {
+                    position: picture.point(s.stop_point.x, s.stop_point.y),
+                    state: SignalState::from_womd(s.state),
+                })
+                .collect(),
+            predictions: shown_at(frames, frame.time, &latest, &predictions),
+        });
+    }
+    (predictions, shown_frames)
+}
+
+/// The prediction `p` made at frame `f`, in the picture frame, with the pair's observed
+/// positions over its horizon after `f` as its ground truth.
+fn timeline_prediction(
+    frames: &[(Frame, Vec<ReplayPrediction>)],
+    f: usize,
+    p: &ReplayPrediction,
+    picture: &PictureFrame,
+    tracks: &[TimelineTrack],
+    index: &HashMap<i64, usize>,
+) -> TimelinePrediction {
+    let time = frames[f].0.time;
+    let pair = p.track_ids.map(|id| index[&id]);
+    let origin = pair.map(|t| tracks[t].states[f].map(|s| s.position).unwrap_or_default());
+    let horizon = horizon(
+        p.modes
+            .iter()
+            .flat_map(|m| m.trajectories.iter().map(Vec::len)),
+    );
+    let ground_truth = pair.map(|t| {
+        (f + 1..frames.len())
+            .take_while(|&g| frames[g].0.time - time <= horizon as f64 * STEP_SECONDS + 1e-6)
+            .filter_map(|g| tracks[t].states[g].map(|s| s.position))
+            .collect()
+    });
+    TimelinePrediction {
+        tracks: pair,
+        issued: f,
+        origin,
+        source: match &p.fallback {
+            Some(reason) => PredictionSource::Fallback(reason.clone()),
+            None => PredictionSource::Network,
+        },
+        modes: p
+            .modes
+            .iter()
+            .map(|m| RenderMode {
+                probability: m.probability,
+                trajectories: m
+                    .trajectories
+                    .each_ref()
+                    .map(|t| t.iter().map(|q| picture.point(q[0], q[1])).collect()),
+            })
+            .collect(),
+        ground_truth,
+    }
+}
+
+/// The latest prediction of each pair whose horizon has not passed at `time`, in the order
+/// they were made, with the steps elapsed since.
+fn shown_at(
+    frames: &[(Frame, Vec<ReplayPrediction>)],
+    time: f64,
+    latest: &HashMap<[i64; 2], usize>,
+    predictions: &[TimelinePrediction],
+) -> Vec<ShownPrediction> {
+    let mut shown: Vec<ShownPrediction> = latest
+        .values()
+        .filter_map(|&i| {
+            let p = &predictions[i];
+            let issued_at = frames[p.issued].0.time;
+            let elapsed = ((time - issued_at) / STEP_SECONDS).round() as usize;
+            let horizon = horizon(
+                p.modes
+                    .iter()
+                    .flat_map(|m| m.trajectories.iter().map(Vec::len)),
+            );
+            (elapsed <= horizon).then_some(ShownPrediction {
+                prediction: i,
+                elapsed,
+            })
+        })
+        .collect();
+    shown.sort_by_key(|s| s.prediction);
+    shown
+}
+
+/// The longest of the trajectory lengths `lengths` (steps), 0 for none.
+fn horizon(lengths: impl Iterator<Item = usize>) -> usize {
+    lengths.max().unwrap_or(0)
+}
+
+/// The map's features within [`MAP_MARGIN`] of the box of everything observed, without
+/// signals (each frame has its own).
+fn map_near(map: HdMap, tracks: &[TimelineTrack], picture: &PictureFrame) -> MapLayer {
+    let (lo, hi) = tracks.iter().flat_map(|t| t.states.iter().flatten()).fold(
+        (Vec2::splat(f32::INFINITY), Vec2::splat(f32::NEG_INFINITY)),
+        |(lo, hi), s| (lo.min(s.position), hi.max(s.position)),
+    );
+    let (lo, hi) = if lo.x <= hi.x {
+        (lo - MAP_MARGIN, hi + MAP_MARGIN)
+    } else {
+        (Vec2::splat(-MAP_MARGIN), Vec2::splat(MAP_MARGIN))
+    };
+    let near = |p: Vec2| p.cmpge(lo).all() && p.cmple(hi).all();
+    let scenario = map.into_scenario("replay");
+    let mut layer = map_from_scenario(&scenario, picture, &near);
+    layer.signals.clear();
+    layer
 }
