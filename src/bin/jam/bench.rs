@@ -25,8 +25,8 @@ pub struct Args {
     #[arg(long, default_value = PAPER_TEST_WEIGHTS)]
     pub weights: PathBuf,
     /// The input: a `.safetensors` with the reference input names (`ego_state`,
-    /// `neighbors_state`, `map_lanes`, `map_crosswalks`), a scene `.json`, or a WOMD scenario
-    /// `.tfrecord` (its test-style pairs); default: the shipped example scene.
+    /// `neighbors_state`, `map_lanes`, `map_crosswalks`), a scene `.json` or `.npz`, or a WOMD
+    /// scenario `.tfrecord` (its test-style pairs); default: the shipped example scene.
     #[arg(long, default_value = DEFAULT_INPUT)]
     pub input: PathBuf,
     /// Batch size: the input's rows are repeated (cycled) up to this many.
@@ -246,6 +246,7 @@ fn load_inputs(path: &Path, batch: usize) -> Result<Inputs> {
     match ext {
         "safetensors" => tensor_inputs(path, batch),
         "json" => scene_inputs(vec![Scene::from_json(path)?], batch),
+        "npz" => scene_inputs(vec![Scene::from_npz(path)?], batch),
         "tfrecord" => {
             let mut scenes = Vec::new();
             for scenario in jam::sources::womd::read_scenarios(path)? {
@@ -257,7 +258,7 @@ fn load_inputs(path: &Path, batch: usize) -> Result<Inputs> {
         }
         _ => Err(Error::format(
             path,
-            "--input takes a .safetensors, a scene .json or a scenario .tfrecord",
+            "--input takes a .safetensors, a scene .json or .npz, or a scenario .tfrecord",
         )),
     }
 }
