@@ -119,7 +119,7 @@ impl Timeline {
                     .filter(|s| near(s.position))
                     .collect(),
                 predictions: (t >= current)
-                    .then_some(ShownPrediction {
+                    .then(|| ShownPrediction {
                         prediction: 0,
                         elapsed: t - current,
                     })
@@ -215,7 +215,7 @@ impl Timeline {
                 time: t as f64 * STEP_SECONDS,
                 signals: still.map.signals.clone(),
                 predictions: (has_pair && t >= current)
-                    .then_some(ShownPrediction {
+                    .then(|| ShownPrediction {
                         prediction: 0,
                         elapsed: t - current,
                     })
