@@ -25,8 +25,8 @@ pub struct Args {
     #[arg(long, default_value = PAPER_TEST_WEIGHTS)]
     pub weights: PathBuf,
     /// The input: a `.safetensors` with the reference input names (`ego_state`,
-    /// `neighbors_state`, `map_lanes`, `map_crosswalks`), a scene `.json`, or a WOMD scenario
-    /// `.tfrecord` (its test-style pairs); default: the shipped example scene.
+    /// `neighbors_state`, `map_lanes`, `map_crosswalks`), a scene `.json` or `.npz`, or a WOMD
+    /// scenario `.tfrecord` (its test-style pairs); default: the shipped example scene.
     #[arg(long, default_value = DEFAULT_INPUT)]
     pub input: PathBuf,
     /// Batch size: the input's rows are repeated (cycled) up to this many.
@@ -49,6 +49,12 @@ pub struct Args {
     /// Print the result as one JSON line (last line of the output).
     #[arg(long)]
     pub json: bool,
+    /// Also write the exact batch it times to this `.safetensors` file (f32, the reference
+    /// input names), with jam's outputs on it (`out.marginal_interactions`,
+    /// `out.marginal_scores`, `out.joint_interactions`, `out.joint_scores`), so that other
+    /// engines can be timed and checked on the same tensors.
+    #[arg(long, value_name = "FILE")]
+    pub save_inputs: Option<PathBuf>,
 }
 
 /// Runs `jam bench`.
@@ -73,7 +79,11 @@ pub fn run(args: Args) -> Result<()> {
         eprintln!("precision {}", predictor.precision_summary());
     }
     let jam = predictor.model();
-    let inputs = load_inputs(&args.input, args.batch as usize)?.to_dtype(jam.dtype())?;
+    let inputs = load_inputs(&args.input, args.batch as usize)?;
+    if let Some(path) = &args.save_inputs {
+        save_inputs(jam, &inputs, path)?;
+    }
+    let inputs = inputs.to_dtype(jam.dtype())?;
 
     for _ in 0..WARMUP {
         timed_forward(jam, &inputs)?;
@@ -198,6 +208,30 @@ fn median(mut v: Vec<f64>) -> f64 {
     }
 }
 
+/// Writes `inputs` (f32) and jam's outputs on them to `path` (see [`Args::save_inputs`]).
+fn save_inputs(jam: &Jam, inputs: &Inputs, path: &Path) -> Result<()> {
+    let outputs = jam.infer(&inputs.to_dtype(jam.dtype())?)?;
+    let f32 = |t: &candle_core::Tensor| t.to_dtype(candle_core::DType::F32);
+    let tensors: std::collections::HashMap<String, candle_core::Tensor> = [
+        ("ego_state", f32(&inputs.ego_state)?),
+        ("neighbors_state", f32(&inputs.neighbors_state)?),
+        ("map_lanes", f32(&inputs.map_lanes)?),
+        ("map_crosswalks", f32(&inputs.map_crosswalks)?),
+        (
+            "out.marginal_interactions",
+            f32(outputs.marginal_interactions())?,
+        ),
+        ("out.marginal_scores", f32(outputs.marginal_scores())?),
+        ("out.joint_interactions", f32(outputs.joint_interactions())?),
+        ("out.joint_scores", f32(outputs.joint_scores())?),
+    ]
+    .into_iter()
+    .map(|(name, t)| (name.to_string(), t))
+    .collect();
+    candle_core::safetensors::save(&tensors, path)
+        .map_err(|e| Error::io(path, std::io::Error::other(e.to_string())))
+}
+
 /// The process's peak resident set (`VmHWM`), in MB, where the OS reports it.
 fn peak_rss_mb() -> Option<f64> {
     let status = std::fs::read_to_string("/proc/self/status").ok()?;
@@ -212,6 +246,7 @@ fn load_inputs(path: &Path, batch: usize) -> Result<Inputs> {
     match ext {
         "safetensors" => tensor_inputs(path, batch),
         "json" => scene_inputs(vec![Scene::from_json(path)?], batch),
+        "npz" => scene_inputs(vec![Scene::from_npz(path)?], batch),
         "tfrecord" => {
             let mut scenes = Vec::new();
             for scenario in jam::sources::womd::read_scenarios(path)? {
@@ -223,7 +258,7 @@ fn load_inputs(path: &Path, batch: usize) -> Result<Inputs> {
         }
         _ => Err(Error::format(
             path,
-            "--input takes a .safetensors, a scene .json or a scenario .tfrecord",
+            "--input takes a .safetensors, a scene .json or .npz, or a scenario .tfrecord",
         )),
     }
 }
