@@ -100,7 +100,12 @@ pub fn grid_step(origin: f64, time: f64) -> Option<i64> {
 }
 
 impl Frame {
-    /// Checks a frame's contents (nothing of the session is read or changed).
+    /// Checks a frame's contents (nothing of the session is read or changed): at most
+    /// [`MAX_FRAME_OBJECTS`] objects and [`MAX_FRAME_SIGNALS`] signal states, each track id
+    /// once, object types 0..=4 ([`Error::Category`]), finite numbers ([`Error::NonFinite`]),
+    /// box sizes not negative ([`Error::Invalid`] naming the object index, track id and
+    /// field; 0 is allowed, a tracker's "unknown"), signal states 0..=8 and finite stop
+    /// points. `name` starts every message.
     pub fn check(&self, name: &str) -> Result<()> {
         let what = format!("{name}: frame at {} s", self.time);
         check(
@@ -150,6 +155,18 @@ impl Frame {
                     index: vec![i],
                     value: *value,
                 });
+            }
+            let sizes = [
+                ("length", o.length),
+                ("width", o.width),
+                ("height", o.height),
+            ];
+            if let Some((field, value)) = sizes.iter().find(|(_, v)| *v < 0.0) {
+                return Err(Error::Invalid(format!(
+                    "{what}: object {i} (track id {}) {field} is {value}: a box size cannot be \
+                     negative",
+                    o.id
+                )));
             }
         }
         for (i, s) in self.signals.iter().enumerate() {

@@ -1,7 +1,7 @@
 //! A parsed SUMO network → [`HdMap`]: lanes with their graph, boundaries, crosswalks, stop
 //! signs and the traffic lights' links.
 
-use super::net::{Function, RawConnection, RawLane, RawNet};
+use super::net::{Function, RawConnection, RawEdge, RawLane, RawNet};
 use super::vclass::{self, Kind};
 use super::{SumoMap, SumoTrafficLight, TlsLink};
 use crate::error::Result;
@@ -138,68 +138,155 @@ fn line_between(right: &Kept<'_>, left: &Kept<'_>) -> i32 {
     }
 }
 
+/// The network's items by id: edges (a repeated id: the first one is kept, the others are
+/// not usable), lanes by id and by (edge, index).
+struct Ids<'n> {
+    edge_by_id: HashMap<&'n str, usize>,
+    usable: Vec<bool>,
+    lane_by_id: HashMap<&'n str, (usize, usize)>,
+    lane_at: HashMap<(&'n str, u64), &'n str>,
+}
+
+impl<'n> Ids<'n> {
+    /// Indexes `net`, with a warning for each repeated edge id, lane id and lane index.
+    fn of(net: &'n RawNet, c: &mut Converter) -> Self {
+        let mut edge_by_id: HashMap<&str, usize> = HashMap::new();
+        let mut usable = vec![true; net.edges.len()];
+        for (i, e) in net.edges.iter().enumerate() {
+            if edge_by_id.contains_key(e.id.as_str()) {
+                c.warnings.push(format!(
+                    "edge {} appears twice; the first one is used",
+                    e.id
+                ));
+                usable[i] = false;
+            } else {
+                edge_by_id.insert(&e.id, i);
+            }
+        }
+        let mut lane_by_id: HashMap<&str, (usize, usize)> = HashMap::new();
+        let mut lane_at: HashMap<(&str, u64), &str> = HashMap::new();
+        for (i, e) in net.edges.iter().enumerate().filter(|(i, _)| usable[*i]) {
+            for (j, l) in e.lanes.iter().enumerate() {
+                if lane_by_id.insert(&l.id, (i, j)).is_some() {
+                    c.warnings.push(format!(
+                        "lane {} appears twice; the later one is used",
+                        l.id
+                    ));
+                }
+                if let Some(earlier) = lane_at.insert((&e.id, l.index), &l.id) {
+                    c.warnings.push(format!(
+                        "edge {}: lanes {earlier} and {} both have index {}; connections to \
+                         that index use {}",
+                        e.id, l.id, l.index, l.id
+                    ));
+                }
+            }
+        }
+        Ids {
+            edge_by_id,
+            usable,
+            lane_by_id,
+            lane_at,
+        }
+    }
+
+    /// The lane at index `index` of edge `edge`.
+    fn resolve(&self, edge: &str, index: u64) -> Option<&'n str> {
+        self.lane_at.get(&(edge, index)).copied()
+    }
+}
+
+/// Warns of `tlLogic` programs that repeat a light's id and program id (the first one is the
+/// one [`SumoMap::add_program_signals`] follows).
+fn check_programs(net: &RawNet, c: &mut Converter) {
+    let mut seen = HashSet::new();
+    for p in &net.programs {
+        if !seen.insert((p.id.as_str(), p.program_id.as_str())) {
+            c.warnings.push(format!(
+                "tlLogic {} program {} appears twice; the first one is used",
+                p.id, p.program_id
+            ));
+        }
+    }
+}
+
 /// Converts the parsed network.
 pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
     let mut c = Converter {
         warnings: net.warnings.clone(),
         skipped: BTreeMap::new(),
     };
-    // ---- Edges by id (a repeated id: the first one is kept).
-    let mut edge_by_id: HashMap<&str, usize> = HashMap::new();
-    let mut usable = vec![true; net.edges.len()];
-    for (i, e) in net.edges.iter().enumerate() {
-        if edge_by_id.contains_key(e.id.as_str()) {
-            c.warnings.push(format!(
-                "edge {} appears twice; the first one is used",
-                e.id
-            ));
-            usable[i] = false;
-        } else {
-            edge_by_id.insert(&e.id, i);
-        }
-    }
-    // Lanes by id and by (edge, index).
-    let mut lane_by_id: HashMap<&str, (usize, usize)> = HashMap::new();
-    let mut lane_at: HashMap<(&str, u64), &str> = HashMap::new();
-    for (i, e) in net.edges.iter().enumerate().filter(|(i, _)| usable[*i]) {
-        for (j, l) in e.lanes.iter().enumerate() {
-            if lane_by_id.insert(&l.id, (i, j)).is_some() {
-                c.warnings.push(format!(
-                    "lane {} appears twice; the later one is used",
-                    l.id
-                ));
-            }
-            lane_at.insert((&e.id, l.index), &l.id);
-        }
-    }
-
-    // ---- Lanes: driving lanes of normal and internal edges; crossings → crosswalks.
+    let ids = Ids::of(&net, &mut c);
+    check_programs(&net, &mut c);
     let mut map = HdMap::default();
-    let mut kept: Vec<Kept<'_>> = Vec::new();
-    let mut kept_by_name: HashMap<&str, usize> = HashMap::new();
-    let mut crosswalk_names = Vec::new();
     let mut points = 0u64;
-    for (ei, e) in net.edges.iter().enumerate().filter(|(i, _)| usable[*i]) {
+    let kept = keep_lanes(&net, &ids, &mut c, &mut map, &mut points, name)?;
+    let mut lanes = map_lanes(&net, &kept.lanes);
+    bound_lanes(&net, &kept.lanes, &mut lanes, &mut map, &mut points, name)?;
+    let links = connect(&net, &ids, &kept, &mut c);
+    for (k, e) in links.exits.into_iter().enumerate() {
+        lanes[k].exit_lanes = e;
+    }
+    add_entry_lanes(&mut lanes);
+    for k in links.stop_lanes {
+        let id = map.stop_signs.len() as i64 + 1;
+        map.stop_signs.push(StopSign {
+            id,
+            lanes: vec![id_of(k)],
+            position: to_point(end_of(&kept.lanes[k].raw.shape)),
+        });
+    }
+    let lane_names = kept.lanes.iter().map(|k| k.raw.id.clone()).collect();
+    map.lanes = lanes;
+    Ok(SumoMap {
+        map,
+        lane_names,
+        crosswalk_names: kept.crosswalk_names,
+        traffic_lights: links.lights,
+        programs: net.programs,
+        net_offset: net.net_offset,
+        warnings: c.warnings,
+        skipped: c.skipped,
+    })
+}
+
+/// The map id of kept lane `k`.
+fn id_of(k: usize) -> i64 {
+    k as i64 + 1
+}
+
+/// The last point of a kept lane's shape (it has at least two).
+fn end_of(shape: &[P3]) -> P3 {
+    shape.last().copied().unwrap_or_default()
+}
+
+/// The lanes that become map lanes, in file order, and the crosswalks' names.
+struct KeptLanes<'n> {
+    lanes: Vec<Kept<'n>>,
+    by_name: HashMap<&'n str, usize>,
+    crosswalk_names: Vec<String>,
+}
+
+/// Picks the map lanes: the driving and bike lanes of normal and internal edges (resampled);
+/// crossings become crosswalks (added to `map`); the rest is counted as skipped.
+fn keep_lanes<'n>(
+    net: &'n RawNet,
+    ids: &Ids<'n>,
+    c: &mut Converter,
+    map: &mut HdMap,
+    points: &mut u64,
+    name: &str,
+) -> Result<KeptLanes<'n>> {
+    let mut kept = KeptLanes {
+        lanes: Vec::new(),
+        by_name: HashMap::new(),
+        crosswalk_names: Vec::new(),
+    };
+    for (ei, e) in net.edges.iter().enumerate().filter(|(i, _)| ids.usable[*i]) {
         match e.function {
             Function::Normal | Function::Internal => {}
             Function::Crossing => {
-                for l in &e.lanes {
-                    let half = l.width / 2.0;
-                    let mut ring = offset(&l.shape, half);
-                    ring.extend(offset(&l.shape, -half).into_iter().rev());
-                    if ring.len() >= 3 && half > 0.0 {
-                        crosswalk_names.push(l.id.clone());
-                        map.crosswalks.push(Crosswalk {
-                            id: crosswalk_names.len() as i64,
-                            polygon: ring.into_iter().map(to_point).collect(),
-                        });
-                    } else {
-                        c.warnings.push(format!(
-                            "crossing lane {}: degenerate shape or zero width; not a crosswalk",
-                            l.id
-                        ));
-                    }
-                }
+                add_crosswalks(&e.lanes, c, map, &mut kept.crosswalk_names);
                 continue;
             }
             Function::WalkingArea => {
@@ -216,26 +303,7 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
             .as_deref()
             .is_some_and(|t| FREEWAY_TYPES.contains(&t));
         for l in &e.lanes {
-            let (allowed, unknown) = vclass::permissions(l.allow.as_deref(), l.disallow.as_deref());
-            for u in unknown {
-                c.warnings.push(format!(
-                    "lane {}: unknown vehicle class `{u}` in allow/disallow; ignored",
-                    l.id
-                ));
-            }
-            let lane_type = if vclass::has(allowed, Kind::Car) {
-                if l.speed >= FREEWAY_MIN_SPEED || freeway_type {
-                    lane_type::FREEWAY
-                } else {
-                    lane_type::SURFACE_STREET
-                }
-            } else if vclass::has(allowed, Kind::Bike) || vclass::has(allowed, Kind::Moped) {
-                lane_type::BIKE_LANE
-            } else if vclass::has(allowed, Kind::Walker) {
-                c.skip("sidewalks (lanes for pedestrians only)");
-                continue;
-            } else {
-                c.skip("lanes for no road vehicle (rail, tram, ship, ...)");
+            let Some(lane_type) = lane_type_of(l, freeway_type, c) else {
                 continue;
             };
             if l.shape.len() < 2 {
@@ -245,9 +313,9 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
                 ));
                 continue;
             }
-            let center = resample_counted(&l.shape, &mut points, name)?;
-            kept_by_name.insert(&l.id, kept.len());
-            kept.push(Kept {
+            let center = resample_counted(&l.shape, points, name)?;
+            kept.by_name.insert(&l.id, kept.lanes.len());
+            kept.lanes.push(Kept {
                 raw: l,
                 edge: ei,
                 lane_type,
@@ -255,95 +323,216 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
             });
         }
     }
-    let id_of = |k: usize| k as i64 + 1;
-    let mut lanes: Vec<Lane> = kept
-        .iter()
-        .map(|k| Lane {
-            id: 0,
-            lane_type: k.lane_type,
-            speed_limit_mph: k.raw.speed * MPH_PER_MPS,
-            interpolating: net.edges[k.edge].function == Function::Internal,
-            polyline: k.center.iter().map(|&p| to_point(p)).collect(),
+    Ok(kept)
+}
+
+/// The crosswalks of a crossing's lanes: each shape offset by half its width on both sides
+/// (a degenerate one is a warning).
+fn add_crosswalks(lanes: &[RawLane], c: &mut Converter, map: &mut HdMap, names: &mut Vec<String>) {
+    for l in lanes {
+        let half = l.width / 2.0;
+        let mut ring = offset(&l.shape, half);
+        ring.extend(offset(&l.shape, -half).into_iter().rev());
+        if ring.len() >= 3 && half > 0.0 {
+            names.push(l.id.clone());
+            map.crosswalks.push(Crosswalk {
+                id: names.len() as i64,
+                polygon: ring.into_iter().map(to_point).collect(),
+            });
+        } else {
+            c.warnings.push(format!(
+                "crossing lane {}: degenerate shape or zero width; not a crosswalk",
+                l.id
+            ));
+        }
+    }
+}
+
+/// The WOMD lane type of lane `l` by its permissions, or none (counted as skipped) for a
+/// sidewalk or a lane for no road vehicle; unknown classes are warnings.
+fn lane_type_of(l: &RawLane, freeway_type: bool, c: &mut Converter) -> Option<i32> {
+    let (allowed, unknown) = vclass::permissions(l.allow.as_deref(), l.disallow.as_deref());
+    for u in unknown {
+        c.warnings.push(format!(
+            "lane {}: unknown vehicle class `{u}` in allow/disallow; ignored",
+            l.id
+        ));
+    }
+    if vclass::has(allowed, Kind::Car) {
+        Some(if l.speed >= FREEWAY_MIN_SPEED || freeway_type {
+            lane_type::FREEWAY
+        } else {
+            lane_type::SURFACE_STREET
+        })
+    } else if vclass::has(allowed, Kind::Bike) || vclass::has(allowed, Kind::Moped) {
+        Some(lane_type::BIKE_LANE)
+    } else if vclass::has(allowed, Kind::Walker) {
+        c.skip("sidewalks (lanes for pedestrians only)");
+        None
+    } else {
+        c.skip("lanes for no road vehicle (rail, tram, ship, ...)");
+        None
+    }
+}
+
+/// The map lanes of the kept ones (ids 1, 2, …), without graph and boundaries.
+fn map_lanes(net: &RawNet, kept: &[Kept<'_>]) -> Vec<Lane> {
+    kept.iter()
+        .enumerate()
+        .map(|(k, l)| Lane {
+            id: id_of(k),
+            lane_type: l.lane_type,
+            speed_limit_mph: l.raw.speed * MPH_PER_MPS,
+            interpolating: net.edges[l.edge].function == Function::Internal,
+            polyline: l.center.iter().map(|&p| to_point(p)).collect(),
             ..Lane::default()
         })
-        .collect();
-    for (k, l) in lanes.iter_mut().enumerate() {
-        l.id = id_of(k);
-    }
+        .collect()
+}
 
-    // ---- Neighbours (adjacent indices of one edge; index 0 is the rightmost lane) and
-    // boundaries (normal edges: road lines between lanes, road edges outside, the centre line
-    // of a two-way road shared by both directions).
+/// Neighbours (adjacent indices of one edge; index 0 is the rightmost lane) and boundaries
+/// (normal edges: road lines between lanes, road edges outside, the centre line of a two-way
+/// road shared by both directions).
+fn bound_lanes(
+    net: &RawNet,
+    kept: &[Kept<'_>],
+    lanes: &mut [Lane],
+    map: &mut HdMap,
+    points: &mut u64,
+    name: &str,
+) -> Result<()> {
     let mut by_edge: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
     for (k, l) in kept.iter().enumerate() {
         by_edge.entry(l.edge).or_default().push(k);
     }
     let mut centre_lines: HashMap<(&str, &str), i64> = HashMap::new();
-    let full = |k: usize| kept[k].center.len() as i64 - 1;
     for (&ei, group) in &mut by_edge {
         group.sort_by_key(|&k| kept[k].raw.index);
+        add_neighbours(kept, group, lanes);
         let edge = &net.edges[ei];
-        for w in group.windows(2) {
-            let (r, l) = (w[0], w[1]);
-            if kept[l].raw.index == kept[r].raw.index + 1 {
-                lanes[r].left_neighbors.push(LaneNeighbor {
-                    feature_id: id_of(l),
-                    self_start_index: 0,
-                    self_end_index: full(r),
-                    neighbor_start_index: 0,
-                    neighbor_end_index: full(l),
-                });
-                lanes[l].right_neighbors.push(LaneNeighbor {
-                    feature_id: id_of(r),
-                    self_start_index: 0,
-                    self_end_index: full(l),
-                    neighbor_start_index: 0,
-                    neighbor_end_index: full(r),
-                });
-            }
-        }
         if edge.function != Function::Normal {
             continue;
         }
-        let boundary = |k: usize, id: i64, t: i32| Boundary {
+        let mut b = Bounder {
+            kept,
+            lanes: &mut *lanes,
+            map: &mut *map,
+            points: &mut *points,
+            name,
+        };
+        b.outer_right(group[0])?;
+        for w in group.windows(2) {
+            b.between(w[0], w[1])?;
+        }
+        b.outer_left(net, edge, group[group.len() - 1], &mut centre_lines)?;
+    }
+    Ok(())
+}
+
+/// The last index of kept lane `k`'s centre line.
+fn full(kept: &[Kept<'_>], k: usize) -> i64 {
+    kept[k].center.len() as i64 - 1
+}
+
+/// Neighbours between lanes of one edge (`group`, by index) whose indices are adjacent.
+fn add_neighbours(kept: &[Kept<'_>], group: &[usize], lanes: &mut [Lane]) {
+    let full = |k: usize| full(kept, k);
+    for w in group.windows(2) {
+        let (r, l) = (w[0], w[1]);
+        if kept[l].raw.index == kept[r].raw.index + 1 {
+            lanes[r].left_neighbors.push(LaneNeighbor {
+                feature_id: id_of(l),
+                self_start_index: 0,
+                self_end_index: full(r),
+                neighbor_start_index: 0,
+                neighbor_end_index: full(l),
+            });
+            lanes[l].right_neighbors.push(LaneNeighbor {
+                feature_id: id_of(r),
+                self_start_index: 0,
+                self_end_index: full(l),
+                neighbor_start_index: 0,
+                neighbor_end_index: full(r),
+            });
+        }
+    }
+}
+
+/// Makes the boundaries of one normal edge's lanes.
+struct Bounder<'a, 'n> {
+    kept: &'a [Kept<'n>],
+    lanes: &'a mut [Lane],
+    map: &'a mut HdMap,
+    points: &'a mut u64,
+    name: &'a str,
+}
+
+impl<'n> Bounder<'_, 'n> {
+    /// A boundary segment over the whole of lane `k`.
+    fn boundary(&self, k: usize, id: i64, t: i32) -> Boundary {
+        Boundary {
             lane_start_index: 0,
-            lane_end_index: full(k),
+            lane_end_index: full(self.kept, k),
             boundary_feature_id: id,
             boundary_type: t,
-        };
-        let mut side = |k: usize, sign: f64| -> Result<Vec<MapPoint>> {
-            let raw = kept[k].raw;
-            let line = offset(&raw.shape, sign * raw.width / 2.0);
-            Ok(resample_counted(&line, &mut points, name)?
-                .into_iter()
-                .map(to_point)
-                .collect())
-        };
-        // The outer right side: a road edge.
-        let first = group[0];
-        let id = map.road_edges.len() as i64 + 1;
-        map.road_edges.push(RoadEdge {
+        }
+    }
+
+    /// Lane `k`'s side (`sign` 1: left, −1: right), half its width from its centre line.
+    fn side(&mut self, k: usize, sign: f64) -> Result<Vec<MapPoint>> {
+        let raw = self.kept[k].raw;
+        let line = offset(&raw.shape, sign * raw.width / 2.0);
+        Ok(resample_counted(&line, self.points, self.name)?
+            .into_iter()
+            .map(to_point)
+            .collect())
+    }
+
+    /// A road edge along lane `k`'s side `sign`, its boundary there.
+    fn road_edge(&mut self, k: usize, sign: f64) -> Result<Boundary> {
+        let id = self.map.road_edges.len() as i64 + 1;
+        let polyline = self.side(k, sign)?;
+        self.map.road_edges.push(RoadEdge {
             id,
             edge_type: road_edge_type::BOUNDARY,
-            polyline: side(first, -1.0)?,
+            polyline,
         });
-        lanes[first].right_boundaries.push(boundary(first, id, 0));
-        // Between lanes: one road line, the boundary of both.
-        for w in group.windows(2) {
-            let (r, l) = (w[0], w[1]);
-            let t = line_between(&kept[r], &kept[l]);
-            let id = map.road_lines.len() as i64 + 1;
-            map.road_lines.push(RoadLine {
-                id,
-                line_type: t,
-                polyline: side(r, 1.0)?,
-            });
-            lanes[r].left_boundaries.push(boundary(r, id, t));
-            lanes[l].right_boundaries.push(boundary(l, id, t));
-        }
-        // The outer left side: the centre line of a two-way road (an edge the other way
-        // between the same junctions), else a road edge.
-        let last = group[group.len() - 1];
+        Ok(self.boundary(k, id, 0))
+    }
+
+    /// The outer right side: a road edge.
+    fn outer_right(&mut self, first: usize) -> Result<()> {
+        let b = self.road_edge(first, -1.0)?;
+        self.lanes[first].right_boundaries.push(b);
+        Ok(())
+    }
+
+    /// Between lanes `r` and `l` (left of `r`): one road line, the boundary of both.
+    fn between(&mut self, r: usize, l: usize) -> Result<()> {
+        let t = line_between(&self.kept[r], &self.kept[l]);
+        let id = self.map.road_lines.len() as i64 + 1;
+        let polyline = self.side(r, 1.0)?;
+        self.map.road_lines.push(RoadLine {
+            id,
+            line_type: t,
+            polyline,
+        });
+        let (br, bl) = (self.boundary(r, id, t), self.boundary(l, id, t));
+        self.lanes[r].left_boundaries.push(br);
+        self.lanes[l].right_boundaries.push(bl);
+        Ok(())
+    }
+
+    /// The outer left side of `edge` (its leftmost lane `last`): the centre line of a two-way
+    /// road (an edge the other way between the same junctions; one line for both, kept in
+    /// `centre_lines`), else a road edge.
+    fn outer_left(
+        &mut self,
+        net: &'n RawNet,
+        edge: &'n RawEdge,
+        last: usize,
+        centre_lines: &mut HashMap<(&'n str, &'n str), i64>,
+    ) -> Result<()> {
         let two_way = match (&edge.from, &edge.to) {
             (Some(f), Some(t)) => net.edges.iter().any(|o| {
                 o.function == Function::Normal
@@ -352,48 +541,127 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
             }),
             _ => false,
         };
-        if two_way && let (Some(f), Some(t)) = (edge.from.as_deref(), edge.to.as_deref()) {
+        let b = if two_way && let (Some(f), Some(t)) = (edge.from.as_deref(), edge.to.as_deref()) {
             let key = if f <= t { (f, t) } else { (t, f) };
             let kind = road_line_type::SOLID_DOUBLE_YELLOW;
             let id = match centre_lines.get(&key) {
                 Some(&id) => id,
                 None => {
-                    let id = map.road_lines.len() as i64 + 1;
-                    map.road_lines.push(RoadLine {
+                    let id = self.map.road_lines.len() as i64 + 1;
+                    let polyline = self.side(last, 1.0)?;
+                    self.map.road_lines.push(RoadLine {
                         id,
                         line_type: kind,
-                        polyline: side(last, 1.0)?,
+                        polyline,
                     });
                     centre_lines.insert(key, id);
                     id
                 }
             };
-            lanes[last].left_boundaries.push(boundary(last, id, kind));
+            self.boundary(last, id, kind)
         } else {
-            let id = map.road_edges.len() as i64 + 1;
-            map.road_edges.push(RoadEdge {
-                id,
-                edge_type: road_edge_type::BOUNDARY,
-                polyline: side(last, 1.0)?,
-            });
-            lanes[last].left_boundaries.push(boundary(last, id, 0));
-        }
+            self.road_edge(last, 1.0)?
+        };
+        self.lanes[last].left_boundaries.push(b);
+        Ok(())
     }
+}
 
-    // ---- Connections → exit lanes (from → via, or from → to without a via; an internal
-    // lane's own connection continues the chain), traffic-light links, stop signs.
-    let resolve = |edge: &str, index: u64| lane_at.get(&(edge, index)).copied();
-    let mut exits: Vec<Vec<i64>> = vec![Vec::new(); kept.len()];
+/// What the connections make: exit lanes per kept lane, traffic lights, stop-sign lanes.
+struct Links {
+    exits: Vec<Vec<i64>>,
+    lights: Vec<SumoTrafficLight>,
+    stop_lanes: Vec<usize>,
+}
+
+/// Connections → exit lanes (from → via, or from → to without a via; an internal lane's own
+/// connection continues the chain), traffic-light links, stop signs.
+fn connect<'n>(net: &'n RawNet, ids: &Ids<'n>, kept: &KeptLanes<'n>, c: &mut Converter) -> Links {
     let mut starts_chain: HashSet<&str> = HashSet::new();
     for conn in &net.connections {
-        if let Some(from) = resolve(&conn.from, conn.from_lane) {
+        if let Some(from) = ids.resolve(&conn.from, conn.from_lane) {
             starts_chain.insert(from);
         }
     }
-    let link = |c: &mut Converter, from: &str, to: &str, exits: &mut Vec<Vec<i64>>| match (
-        kept_by_name.get(from),
-        kept_by_name.get(to),
-    ) {
+    let mut links = Links {
+        exits: vec![Vec::new(); kept.lanes.len()],
+        lights: Vec::new(),
+        stop_lanes: Vec::new(),
+    };
+    let mut light_index: HashMap<&str, usize> = HashMap::new();
+    for conn in &net.connections {
+        let Some((from, to)) = endpoints(c, conn, &|e, i| ids.resolve(e, i), &ids.edge_by_id)
+        else {
+            continue;
+        };
+        let via = via_of(conn, net, ids, c);
+        match via {
+            Some(v) => {
+                link(c, kept, from, v, &mut links.exits);
+                if !starts_chain.contains(v) {
+                    link(c, kept, v, to, &mut links.exits);
+                }
+            }
+            None => link(c, kept, from, to, &mut links.exits),
+        }
+        if let (Some(tl), Some(index)) = (conn.tl.as_deref(), conn.link_index) {
+            check_light(net, conn, tl, index, c);
+            light_link(
+                kept,
+                from,
+                via,
+                tl,
+                index,
+                c,
+                &mut links.lights,
+                &mut light_index,
+            );
+        }
+        // A stop sign (`s`: priority_stop's minor links; `w`: allway_stop) at the end of the
+        // incoming lane.
+        if matches!(conn.state.as_deref(), Some("s" | "w"))
+            && let Some(&k) = kept.by_name.get(from)
+            && !links.stop_lanes.contains(&k)
+        {
+            links.stop_lanes.push(k);
+        }
+    }
+    links
+}
+
+/// A connection's via lane when it is an internal lane of the network; a via lane that is not
+/// there, or not on an internal edge, is a warning (the connection is linked without it).
+fn via_of<'n>(
+    conn: &'n RawConnection,
+    net: &RawNet,
+    ids: &Ids<'n>,
+    c: &mut Converter,
+) -> Option<&'n str> {
+    let v = conn.via.as_deref()?;
+    match ids.lane_by_id.get(v) {
+        Some(&(e, _)) if net.edges[e].function == Function::Internal => Some(v),
+        Some(&(e, _)) => {
+            c.warnings.push(format!(
+                "{}: via lane {v} is on edge {}, not an internal edge; linked without it",
+                conn.label(),
+                net.edges[e].id
+            ));
+            None
+        }
+        None => {
+            c.warnings.push(format!(
+                "{}: via lane {v} is not in the network; linked without it",
+                conn.label()
+            ));
+            None
+        }
+    }
+}
+
+/// Links map lane `from` to map lane `to` (at most [`MAX_LANE_LINKS`] exits; a lane that is
+/// not a map lane is counted as skipped).
+fn link(c: &mut Converter, kept: &KeptLanes<'_>, from: &str, to: &str, exits: &mut [Vec<i64>]) {
+    match (kept.by_name.get(from), kept.by_name.get(to)) {
         (Some(&f), Some(&t)) => {
             let e = &mut exits[f];
             if !e.contains(&id_of(t)) {
@@ -407,77 +675,82 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
         _ => c.skip(
             "connections of lanes that are not map lanes (sidewalks, walking areas, crossings)",
         ),
-    };
-    let mut lights: Vec<SumoTrafficLight> = Vec::new();
-    let mut light_index: HashMap<&str, usize> = HashMap::new();
-    let mut stop_lanes: Vec<usize> = Vec::new();
-    for conn in &net.connections {
-        let Some((from, to)) = endpoints(&mut c, conn, &resolve, &edge_by_id) else {
-            continue;
-        };
-        let via = match conn.via.as_deref() {
-            Some(v) if lane_by_id.contains_key(v) => Some(v),
-            Some(v) => {
-                c.warnings.push(format!(
-                    "{}: via lane {v} is not in the network; linked without it",
-                    conn.label()
-                ));
-                None
-            }
-            None => None,
-        };
-        match via {
-            Some(v) => {
-                link(&mut c, from, v, &mut exits);
-                if !starts_chain.contains(v) {
-                    link(&mut c, v, to, &mut exits);
-                }
-            }
-            None => link(&mut c, from, to, &mut exits),
-        }
-        // A traffic-light link controls its lane through the junction (the via lane; the
-        // incoming lane without one), stopping where that lane starts (the incoming lane's
-        // end).
-        if let (Some(tl), Some(index)) = (conn.tl.as_deref(), conn.link_index) {
-            let controlled = via
-                .and_then(|v| kept_by_name.get(v).map(|&k| (k, kept[k].raw.shape[0])))
-                .or_else(|| {
-                    kept_by_name
-                        .get(from)
-                        .map(|&k| (k, *kept[k].raw.shape.last().unwrap_or(&[0.0; 3])))
-                });
-            match controlled {
-                Some((k, stop)) => {
-                    let i = *light_index.entry(tl).or_insert_with(|| {
-                        lights.push(SumoTrafficLight {
-                            id: tl.to_string(),
-                            links: Vec::new(),
-                        });
-                        lights.len() - 1
-                    });
-                    lights[i].links.push(TlsLink {
-                        link_index: index as usize,
-                        lane: id_of(k),
-                        stop_point: to_point(stop),
-                    });
-                }
-                None => c.skip(
-                    "traffic-light links of lanes that are not map lanes (pedestrian crossings)",
-                ),
-            }
-        }
-        // A stop sign (`s`: priority_stop's minor links; `w`: allway_stop) at the end of the
-        // incoming lane.
-        if matches!(conn.state.as_deref(), Some("s" | "w"))
-            && let Some(&k) = kept_by_name.get(from)
-            && !stop_lanes.contains(&k)
+    }
+}
+
+/// Warns when a connection's light has no `tlLogic` in the network, or when its link index is
+/// past the end of a program's state strings.
+fn check_light(net: &RawNet, conn: &RawConnection, tl: &str, index: u64, c: &mut Converter) {
+    let mut programs = net.programs.iter().filter(|p| p.id == tl).peekable();
+    if programs.peek().is_none() {
+        c.warnings.push(format!(
+            "{}: traffic light {tl} has no tlLogic in the network",
+            conn.label()
+        ));
+        return;
+    }
+    for p in programs {
+        if let Some(phase) = p
+            .phases
+            .iter()
+            .find(|ph| ph.state.chars().count() as u64 <= index)
         {
-            stop_lanes.push(k);
+            c.warnings.push(format!(
+                "{}: linkIndex {index} is past the end of tlLogic {tl} program {}'s state \
+                 \"{}\"",
+                conn.label(),
+                p.program_id,
+                phase.state
+            ));
+            return;
         }
     }
-    for (k, e) in exits.into_iter().enumerate() {
-        lanes[k].exit_lanes = e;
-    }
+}
+
+/// A traffic-light link controls its lane through the junction (the via lane; the incoming
+/// lane without one), stopping where that lane starts (the incoming lane's end).
+#[allow(clippy::too_many_arguments)]
+fn light_link<'n>(
+    kept: &KeptLanes<'n>,
+    from: &str,
+    via: Option<&str>,
+    tl: &'n str,
+    index: u64,
+    c: &mut Converter,
+    lights: &mut Vec<SumoTrafficLight>,
+    light_index: &mut HashMap<&'n str, usize>,
+) {
+    let controlled = via
+        .and_then(|v| {
+            kept.by_name
+                .get(v)
+                .map(|&k| (k, kept.lanes[k].raw.shape[0]))
+        })
+        .or_else(|| {
+            kept.by_name
+                .get(from)
+                .map(|&k| (k, end_of(&kept.lanes[k].raw.shape)))
+        });
+    let Some((k, stop)) = controlled else {
+        c.skip("traffic-light links of lanes that are not map lanes (pedestrian crossings)");
+        return;
+    };
+    let i = *light_index.entry(tl).or_insert_with(|| {
+        lights.push(SumoTrafficLight {
+            id: tl.to_string(),
+            links: Vec::new(),
+        });
+        lights.len() - 1
+    });
+    lights[i].links.push(TlsLink {
+        link_index: index as usize,
+        lane: id_of(k),
+        stop_point: to_point(stop),
+    });
+}
+
+/// Entry lanes: the reverse of the exit lanes (at most [`MAX_LANE_LINKS`] each).
+fn add_entry_lanes(lanes: &mut [Lane]) {
     let links: Vec<(usize, i64)> = lanes
         .iter()
         .flat_map(|l| l.exit_lanes.iter().map(move |&e| ((e - 1) as usize, l.id)))
@@ -487,26 +760,6 @@ pub(crate) fn convert(net: RawNet, name: &str) -> Result<SumoMap> {
             lanes[j].entry_lanes.push(from);
         }
     }
-    for k in stop_lanes {
-        let id = map.stop_signs.len() as i64 + 1;
-        map.stop_signs.push(StopSign {
-            id,
-            lanes: vec![id_of(k)],
-            position: to_point(*kept[k].raw.shape.last().unwrap_or(&[0.0; 3])),
-        });
-    }
-    let lane_names = kept.iter().map(|k| k.raw.id.clone()).collect();
-    map.lanes = lanes;
-    Ok(SumoMap {
-        map,
-        lane_names,
-        crosswalk_names,
-        traffic_lights: lights,
-        programs: net.programs,
-        net_offset: net.net_offset,
-        warnings: c.warnings,
-        skipped: c.skipped,
-    })
 }
 
 /// The lane names a connection runs between, or none (with a warning) when its edges or lanes

@@ -2,6 +2,7 @@
 //! traffic-light programs and the location, every count checked against [`crate::limits`]
 //! before it grows.
 
+use super::signals::signal_state_of;
 use super::xml::{self, Element, Step};
 use crate::error::{Error, Result};
 use crate::limits::{
@@ -223,6 +224,7 @@ pub(crate) fn read(input: impl BufRead, name: &str) -> Result<RawNet> {
     Ok(net)
 }
 
+/// One element's start: what it is decides which step reads it.
 fn start(
     e: &Element,
     depth: u64,
@@ -232,63 +234,15 @@ fn start(
     name: &str,
 ) -> Result<()> {
     match (e.name.as_str(), depth) {
-        ("location", 2) => {
-            if let Some(offset) = e.get("netOffset") {
-                let p = parse_shape(offset, "location netOffset", name)?;
-                if let Some(p) = p.first() {
-                    net.net_offset = [p[0], p[1]];
-                }
-            }
-        }
-        ("edge", 2) => {
-            let id = e
-                .get("id")
-                .ok_or_else(|| Error::format(name, "an <edge> has no id"))?;
-            let function = match e.get("function") {
-                None | Some("normal") => Function::Normal,
-                Some("internal") => Function::Internal,
-                Some("crossing") => Function::Crossing,
-                Some("walkingarea") => Function::WalkingArea,
-                Some(_) => Function::Other,
-            };
-            open.edge = Some(RawEdge {
-                id: id.to_string(),
-                function,
-                from: text(e, "from"),
-                to: text(e, "to"),
-                edge_type: text(e, "type"),
-                lanes: Vec::new(),
-            });
-        }
+        ("location", 2) => net.net_offset = location(e, name)?,
+        ("edge", 2) => open.edge = Some(edge(e, &mut net.warnings, name)?),
         ("lane", 3) => {
-            let Some(edge) = open.edge.as_mut() else {
-                return Ok(());
-            };
-            let id = e.get("id").ok_or_else(|| {
-                Error::format(name, format!("a <lane> of edge {} has no id", edge.id))
-            })?;
-            *lanes += 1;
-            check("SUMO_MAX_LANES", SUMO_MAX_LANES, "lanes", name, *lanes)?;
-            let item = format!("lane {id}");
-            let index = xml::index(e, "index", &item, name)?.unwrap_or(edge.lanes.len() as u64);
-            let speed = xml::size(e, "speed", &item, name)?
-                .ok_or_else(|| Error::format(name, format!("{item}: no speed attribute")))?;
-            let width = xml::size(e, "width", &item, name)?.unwrap_or(DEFAULT_LANE_WIDTH);
-            let shape = e
-                .get("shape")
-                .ok_or_else(|| Error::format(name, format!("{item}: no shape attribute")))?;
-            let shape = parse_shape(shape, &item, name)?;
-            edge.lanes.push(RawLane {
-                id: id.to_string(),
-                index,
-                speed,
-                width,
-                allow: text(e, "allow"),
-                disallow: text(e, "disallow"),
-                change_left: text(e, "changeLeft"),
-                change_right: text(e, "changeRight"),
-                shape,
-            });
+            if let Some(edge) = open.edge.as_mut() {
+                *lanes += 1;
+                check("SUMO_MAX_LANES", SUMO_MAX_LANES, "lanes", name, *lanes)?;
+                let lane = lane(e, edge, name)?;
+                edge.lanes.push(lane);
+            }
         }
         ("connection", 2) => {
             check(
@@ -298,80 +252,206 @@ fn start(
                 name,
                 net.connections.len() as u64 + 1,
             )?;
-            let (Some(from), Some(to)) = (e.get("from"), e.get("to")) else {
-                net.warnings.push(format!(
-                    "a <connection> without from or to (from={:?}, to={:?}); skipped",
-                    e.get("from"),
-                    e.get("to")
-                ));
-                return Ok(());
-            };
-            let item = format!("connection {from} → {to}");
-            let from_lane = xml::index(e, "fromLane", &item, name)?;
-            let to_lane = xml::index(e, "toLane", &item, name)?;
-            let (Some(from_lane), Some(to_lane)) = (from_lane, to_lane) else {
-                net.warnings
-                    .push(format!("{item}: no fromLane or toLane; skipped"));
-                return Ok(());
-            };
-            let link_index = xml::index(e, "linkIndex", &item, name)?;
-            if let Some(i) = link_index {
-                check(
-                    "SUMO_MAX_TLS_LINKS",
-                    SUMO_MAX_TLS_LINKS,
-                    "linkIndex + 1",
-                    format_args!("{name}: {item}"),
-                    i.saturating_add(1),
-                )?;
+            if let Some(c) = connection(e, &mut net.warnings, name)? {
+                net.connections.push(c);
             }
-            net.connections.push(RawConnection {
-                from: from.to_string(),
-                to: to.to_string(),
-                from_lane,
-                to_lane,
-                via: text(e, "via"),
-                tl: text(e, "tl"),
-                link_index,
-                state: text(e, "state"),
-            });
         }
-        ("tlLogic", 2) => {
-            let id = e
-                .get("id")
-                .ok_or_else(|| Error::format(name, "a <tlLogic> has no id"))?;
-            let item = format!("tlLogic {id}");
-            open.program = Some(TlsProgram {
-                id: id.to_string(),
-                program_id: e.get("programID").unwrap_or("0").to_string(),
-                kind: e.get("type").unwrap_or("static").to_string(),
-                offset: xml::number(e, "offset", &item, name)?.unwrap_or(0.0),
-                phases: Vec::new(),
-            });
-        }
+        ("tlLogic", 2) => open.program = Some(program(e, name)?),
         ("phase", 3) => {
-            let Some(p) = open.program.as_mut() else {
-                return Ok(());
-            };
-            let item = format!("tlLogic {} phase {}", p.id, p.phases.len());
-            check(
-                "SUMO_MAX_TLS_PHASES",
-                SUMO_MAX_TLS_PHASES,
-                "phases",
-                format_args!("{name}: tlLogic {}", p.id),
-                p.phases.len() as u64 + 1,
-            )?;
-            let duration = xml::size(e, "duration", &item, name)?.unwrap_or(0.0);
-            let state = e.get("state").unwrap_or("").to_string();
-            check(
-                "SUMO_MAX_TLS_LINKS",
-                SUMO_MAX_TLS_LINKS,
-                "state length",
-                format_args!("{name}: {item}"),
-                state.chars().count() as u64,
-            )?;
-            p.phases.push(Phase { duration, state });
+            if let Some(p) = open.program.as_mut() {
+                let phase = phase(e, p, name)?;
+                p.phases.push(phase);
+            }
         }
         _ => {}
+    }
+    Ok(())
+}
+
+/// `<location netOffset="x,y">`: the offset (0, 0 without the attribute); anything but one
+/// point is an error.
+fn location(e: &Element, name: &str) -> Result<[f64; 2]> {
+    let Some(offset) = e.get("netOffset") else {
+        return Ok([0.0; 2]);
+    };
+    match parse_shape(offset, "location netOffset", name)?[..] {
+        [p] => Ok([p[0], p[1]]),
+        _ => Err(Error::format(
+            name,
+            format!("location netOffset=\"{offset}\" is not one point x,y"),
+        )),
+    }
+}
+
+/// An `<edge>` without its lanes; a `function` SUMO does not define is kept as
+/// [`Function::Other`] (left out of the map) with a warning naming the edge.
+fn edge(e: &Element, warnings: &mut Vec<String>, name: &str) -> Result<RawEdge> {
+    let id = e
+        .get("id")
+        .ok_or_else(|| Error::format(name, "an <edge> has no id"))?;
+    let function = match e.get("function") {
+        None | Some("normal") => Function::Normal,
+        Some("internal") => Function::Internal,
+        Some("crossing") => Function::Crossing,
+        Some("walkingarea") => Function::WalkingArea,
+        Some("connector") => Function::Other,
+        Some(other) => {
+            warnings.push(format!(
+                "edge {id}: unknown function `{other}`; left out of the map"
+            ));
+            Function::Other
+        }
+    };
+    Ok(RawEdge {
+        id: id.to_string(),
+        function,
+        from: text(e, "from"),
+        to: text(e, "to"),
+        edge_type: text(e, "type"),
+        lanes: Vec::new(),
+    })
+}
+
+/// A `<lane>` of `edge`: id, speed and shape are required; speed and width must be finite
+/// and not negative.
+fn lane(e: &Element, edge: &RawEdge, name: &str) -> Result<RawLane> {
+    let id = e
+        .get("id")
+        .ok_or_else(|| Error::format(name, format!("a <lane> of edge {} has no id", edge.id)))?;
+    let item = format!("lane {id}");
+    let index = xml::index(e, "index", &item, name)?.unwrap_or(edge.lanes.len() as u64);
+    let speed = xml::size(e, "speed", &item, name)?
+        .ok_or_else(|| Error::format(name, format!("{item}: no speed attribute")))?;
+    let width = xml::size(e, "width", &item, name)?.unwrap_or(DEFAULT_LANE_WIDTH);
+    let shape = e
+        .get("shape")
+        .ok_or_else(|| Error::format(name, format!("{item}: no shape attribute")))?;
+    let shape = parse_shape(shape, &item, name)?;
+    Ok(RawLane {
+        id: id.to_string(),
+        index,
+        speed,
+        width,
+        allow: text(e, "allow"),
+        disallow: text(e, "disallow"),
+        change_left: text(e, "changeLeft"),
+        change_right: text(e, "changeRight"),
+        shape,
+    })
+}
+
+/// A `<connection>`, or none (with a warning) without its edges or lanes; a `tl` without a
+/// `linkIndex` is dropped with a warning (the link cannot be found in the state strings).
+fn connection(
+    e: &Element,
+    warnings: &mut Vec<String>,
+    name: &str,
+) -> Result<Option<RawConnection>> {
+    let (Some(from), Some(to)) = (e.get("from"), e.get("to")) else {
+        warnings.push(format!(
+            "a <connection> without from or to (from={:?}, to={:?}); skipped",
+            e.get("from"),
+            e.get("to")
+        ));
+        return Ok(None);
+    };
+    let item = format!("connection {from} → {to}");
+    let from_lane = xml::index(e, "fromLane", &item, name)?;
+    let to_lane = xml::index(e, "toLane", &item, name)?;
+    let (Some(from_lane), Some(to_lane)) = (from_lane, to_lane) else {
+        warnings.push(format!("{item}: no fromLane or toLane; skipped"));
+        return Ok(None);
+    };
+    let link_index = xml::index(e, "linkIndex", &item, name)?;
+    if let Some(i) = link_index {
+        check(
+            "SUMO_MAX_TLS_LINKS",
+            SUMO_MAX_TLS_LINKS,
+            "linkIndex + 1",
+            format_args!("{name}: {item}"),
+            i.saturating_add(1),
+        )?;
+    }
+    let mut tl = text(e, "tl");
+    if let (Some(light), None) = (&tl, link_index) {
+        warnings.push(format!(
+            "{item}: tl=\"{light}\" without a linkIndex; not a traffic-light link"
+        ));
+        tl = None;
+    }
+    Ok(Some(RawConnection {
+        from: from.to_string(),
+        to: to.to_string(),
+        from_lane,
+        to_lane,
+        via: text(e, "via"),
+        tl,
+        link_index,
+        state: text(e, "state"),
+    }))
+}
+
+/// A `<tlLogic>` without its phases.
+fn program(e: &Element, name: &str) -> Result<TlsProgram> {
+    let id = e
+        .get("id")
+        .ok_or_else(|| Error::format(name, "a <tlLogic> has no id"))?;
+    let item = format!("tlLogic {id}");
+    Ok(TlsProgram {
+        id: id.to_string(),
+        program_id: e.get("programID").unwrap_or("0").to_string(),
+        kind: e.get("type").unwrap_or("static").to_string(),
+        offset: xml::number(e, "offset", &item, name)?.unwrap_or(0.0),
+        phases: Vec::new(),
+    })
+}
+
+/// A `<phase>` of program `p`: `duration` (finite, not negative) and `state` are required,
+/// and every character of the state must be a SUMO signal state ([`signal_state_of`]).
+fn phase(e: &Element, p: &TlsProgram, name: &str) -> Result<Phase> {
+    let item = format!("tlLogic {} phase {}", p.id, p.phases.len());
+    check(
+        "SUMO_MAX_TLS_PHASES",
+        SUMO_MAX_TLS_PHASES,
+        "phases",
+        format_args!("{name}: tlLogic {}", p.id),
+        p.phases.len() as u64 + 1,
+    )?;
+    let duration = xml::size(e, "duration", &item, name)?
+        .ok_or_else(|| Error::format(name, format!("{item}: no duration attribute")))?;
+    let state = e
+        .get("state")
+        .ok_or_else(|| Error::format(name, format!("{item}: no state attribute")))?;
+    check_state(state, &item, name)?;
+    Ok(Phase {
+        duration,
+        state: state.to_string(),
+    })
+}
+
+/// A state string (one character per link index): at most [`SUMO_MAX_TLS_LINKS`] characters,
+/// each a SUMO signal state ([`signal_state_of`]); an error naming `item` and the character
+/// otherwise.
+pub(crate) fn check_state(state: &str, item: &str, name: &str) -> Result<()> {
+    check(
+        "SUMO_MAX_TLS_LINKS",
+        SUMO_MAX_TLS_LINKS,
+        "state length",
+        format_args!("{name}: {item}"),
+        state.chars().count() as u64,
+    )?;
+    if let Some((i, c)) = state
+        .chars()
+        .enumerate()
+        .find(|(_, c)| signal_state_of(*c).is_none())
+    {
+        return Err(Error::format(
+            name,
+            format!(
+                "{item}: state \"{state}\" has `{c}` at link {i}, not a SUMO signal state \
+                 (G g y r u s o O)"
+            ),
+        ));
     }
     Ok(())
 }

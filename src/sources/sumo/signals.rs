@@ -4,7 +4,7 @@
 
 use super::xml::{self, Step};
 use crate::error::{Error, Result};
-use crate::limits::{SUMO_MAX_TLS_LINKS, SUMO_MAX_TLS_STATES, check};
+use crate::limits::{SUMO_MAX_TLS_STATES, check};
 use crate::scene::input::signal_state;
 use std::collections::BTreeMap;
 use std::io::BufRead;
@@ -67,7 +67,8 @@ impl TlsStates {
     }
 
     /// Reads TLS states from a stream. A state whose time is before the light's previous one
-    /// is an error (SUMO writes them in time order), and so is a non-finite time.
+    /// is an error (SUMO writes them in time order), and so are a non-finite time and a state
+    /// string with a character that is not a SUMO signal state ([`signal_state_of`]).
     pub fn from_reader(input: impl BufRead, name: &str) -> Result<Self> {
         let mut out = TlsStates::default();
         let mut count = 0u64;
@@ -99,13 +100,7 @@ impl TlsStates {
                 let state = e
                     .get("state")
                     .ok_or_else(|| Error::format(name, format!("{item} at {time} s: no state")))?;
-                check(
-                    "SUMO_MAX_TLS_LINKS",
-                    SUMO_MAX_TLS_LINKS,
-                    "state length",
-                    format_args!("{name}: {item}"),
-                    state.chars().count() as u64,
-                )?;
+                super::net::check_state(state, &format!("{item} at {time} s"), name)?;
                 let states = out.by_light.entry(id.to_string()).or_default();
                 if let Some(&(last, _)) = states.last()
                     && time < last
