@@ -15,7 +15,8 @@
 //! A lane is 100 points of 17 values, a crosswalk 50 points of 3 values (columns as in
 //! [`crate::scene`]). Lists of agents, lanes and crosswalks may be shorter than their slots:
 //! the missing ones are padding (zeros). Every row must have its full width. All metadata
-//! fields are optional; `ground_truth` (`{"states": [...], "valid": [...]}`, flat) too.
+//! fields are optional; `ground_truth` (`{"states": [...], "valid": [...]}`, flat) too. A
+//! negative box size and an object type outside 0..=4 are errors (see [`super`]).
 
 use crate::error::{Error, Result};
 use crate::formats::{in_file, json};
@@ -157,15 +158,14 @@ impl TryFrom<SceneJson> for Scene {
             CROSSWALK_POINTS,
             CROSSWALK_DIM,
         )?;
-        Scene::new(
-            SceneArrays {
-                ego_state,
-                neighbors_state,
-                map_lanes,
-                map_crosswalks,
-            },
-            j.meta,
-        )
+        let arrays = SceneArrays {
+            ego_state,
+            neighbors_state,
+            map_lanes,
+            map_crosswalks,
+        };
+        super::check_boxes_and_types(&arrays, &j.meta)?;
+        Scene::new(arrays, j.meta)
     }
 }
 

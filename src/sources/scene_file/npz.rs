@@ -76,7 +76,8 @@ impl Scene {
     /// converted: `ego`, `neighbors`, `map_lanes`, `map_crosswalks` and `gt_future_states`
     /// must be float32, `current_state` float32 or float64, `object_index` and `object_type`
     /// integers; anything else is an error naming the array, its dtype and the expected one.
-    /// The metadata arrays may be absent, but when present they must be well formed. Sizes
+    /// The metadata arrays may be absent, but when present they must be well formed; a
+    /// negative box size and an object type outside 0..=4 are errors (see [`super`]). Sizes
     /// are bounded by [`limits::NPZ_MAX_FILE_BYTES`] and [`limits::NPZ_MAX_ARRAY_BYTES`].
     pub fn from_npz(path: impl AsRef<Path>) -> Result<Scene> {
         let path = path.as_ref();
@@ -175,14 +176,13 @@ impl Scene {
                 .collect();
             meta.ground_truth = Some(GroundTruth { states, valid });
         }
-        Scene::new(
-            SceneArrays {
-                ego_state,
-                neighbors_state,
-                map_lanes,
-                map_crosswalks,
-            },
-            meta,
-        )
+        let arrays = SceneArrays {
+            ego_state,
+            neighbors_state,
+            map_lanes,
+            map_crosswalks,
+        };
+        super::check_boxes_and_types(&arrays, &meta)?;
+        Scene::new(arrays, meta)
     }
 }

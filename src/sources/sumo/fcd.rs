@@ -218,123 +218,170 @@ pub fn read_fcd(path: impl AsRef<Path>, types: &VehicleTypes) -> Result<SumoTrac
 /// a 0.1 s grid, or never 0.1 s apart, are kept, with a warning (run SUMO with
 /// `--step-length 0.1`).
 pub fn read_fcd_from(input: impl BufRead, types: &VehicleTypes, name: &str) -> Result<SumoTracks> {
-    let mut out = SumoTracks::default();
-    let mut ids: HashMap<SumoObject, i64> = HashMap::new();
-    let mut unknown_types: HashSet<String> = HashSet::new();
-    let mut rows = 0u64;
-    let mut in_step: HashSet<i64> = HashSet::new();
-    let mut warned_step = false;
-    let mut min_step = f64::INFINITY;
+    let mut r = FcdReader {
+        types,
+        name,
+        out: SumoTracks::default(),
+        ids: HashMap::new(),
+        unknown_types: HashSet::new(),
+        rows: 0,
+        in_step: HashSet::new(),
+        warned_step: false,
+        min_step: f64::INFINITY,
+    };
     xml::walk(input, name, &["fcd-export"], "a SUMO FCD file", |step| {
-        let (e, depth) = match step {
-            Step::Start(e, depth) => (e, depth),
-            Step::End(_) => return Ok(()),
+        let Step::Start(e, depth) = step else {
+            return Ok(());
         };
         match (e.name.as_str(), depth) {
-            ("timestep", 2) => {
-                check(
-                    "SUMO_MAX_TIMESTEPS",
-                    SUMO_MAX_TIMESTEPS,
-                    "timesteps",
-                    name,
-                    out.frames.len() as u64 + 1,
-                )?;
-                let time = xml::required(e, "time", &"timestep", name)?;
-                if let Some(last) = out.frames.last() {
-                    if time <= last.time {
-                        return Err(Error::format(
-                            name,
-                            format!(
-                                "timestep {time} s is not after the previous timestep {} s \
-                                 (timesteps must be in time order)",
-                                last.time
-                            ),
-                        ));
-                    }
-                    min_step = min_step.min(time - last.time);
-                    let steps = (time - last.time) / STEP_SECONDS;
-                    if !warned_step && (steps - steps.round()).abs() > 0.01 {
-                        warned_step = true;
-                        out.warnings.push(format!(
-                            "timestep {time} s is {:.3} s after the previous one, not a \
-                             multiple of 0.1 s: jam's sessions run at 10 Hz (run SUMO with \
-                             --step-length 0.1 or --device.fcd.period 0.1)",
-                            time - last.time
-                        ));
-                    }
-                }
-                in_step.clear();
-                out.frames.push(Frame {
-                    time,
-                    objects: Vec::new(),
-                    signals: Vec::new(),
-                });
-            }
-            ("vehicle" | "person", 3) => {
-                let Some(frame) = out.frames.last_mut() else {
-                    return Ok(());
-                };
-                let time = frame.time;
-                let person = e.name == "person";
-                let sumo_id = e.get("id").ok_or_else(|| {
-                    Error::format(name, format!("a <{}> at {time} s has no id", e.name))
-                })?;
-                if person && e.get("vehicle").is_some() {
-                    *out.skipped
-                        .entry("persons riding a vehicle".into())
-                        .or_default() += 1;
-                    return Ok(());
-                }
-                rows += 1;
-                check("SUMO_MAX_FCD_ROWS", SUMO_MAX_FCD_ROWS, "rows", name, rows)?;
-                check(
-                    "SUMO_MAX_TIMESTEP_OBJECTS",
-                    SUMO_MAX_TIMESTEP_OBJECTS,
-                    "objects",
-                    format_args!("{name}: timestep {time} s"),
-                    frame.objects.len() as u64 + 1,
-                )?;
-                let key = if person {
-                    SumoObject::Person(sumo_id.to_string())
-                } else {
-                    SumoObject::Vehicle(sumo_id.to_string())
-                };
-                let item = format!("{} {sumo_id} at {time} s", e.name);
-                let object = object(
-                    e,
-                    person,
-                    types,
-                    &mut unknown_types,
-                    &mut out.warnings,
-                    &item,
-                    name,
-                )?;
-                let id = *ids.entry(key.clone()).or_insert_with(|| {
-                    out.objects.push(key);
-                    out.objects.len() as i64
-                });
-                if !in_step.insert(id) {
-                    return Err(Error::format(
-                        name,
-                        format!("{item}: appears twice in the timestep"),
-                    ));
-                }
-                frame.objects.push(Object { id, ..object });
-            }
+            ("timestep", 2) => r.timestep(e),
+            ("vehicle" | "person", 3) => r.row(e),
             ("container", 3) => {
-                *out.skipped.entry("containers".into()).or_default() += 1;
+                r.skip("containers");
+                Ok(())
             }
-            _ => {}
+            _ => Ok(()),
+        }
+    })?;
+    r.warn_coarse_steps();
+    Ok(r.out)
+}
+
+/// The state of an FCD file being read.
+struct FcdReader<'a> {
+    types: &'a VehicleTypes,
+    name: &'a str,
+    out: SumoTracks,
+    ids: HashMap<SumoObject, i64>,
+    /// Undefined types already warned of.
+    unknown_types: HashSet<String>,
+    rows: u64,
+    /// The track ids of the current timestep.
+    in_step: HashSet<i64>,
+    /// Whether a step off the 0.1 s grid was warned of.
+    warned_step: bool,
+    min_step: f64,
+}
+
+impl FcdReader<'_> {
+    fn skip(&mut self, reason: &str) {
+        *self.out.skipped.entry(reason.into()).or_default() += 1;
+    }
+
+    /// A `<timestep>`: a new frame, after the previous one in time.
+    fn timestep(&mut self, e: &Element) -> Result<()> {
+        let name = self.name;
+        check(
+            "SUMO_MAX_TIMESTEPS",
+            SUMO_MAX_TIMESTEPS,
+            "timesteps",
+            name,
+            self.out.frames.len() as u64 + 1,
+        )?;
+        let time = xml::required(e, "time", &"timestep", name)?;
+        if let Some(last) = self.out.frames.last().map(|f| f.time) {
+            if time <= last {
+                return Err(Error::format(
+                    name,
+                    format!(
+                        "timestep {time} s is not after the previous timestep {last} s \
+                         (timesteps must be in time order)"
+                    ),
+                ));
+            }
+            self.min_step = self.min_step.min(time - last);
+            let steps = (time - last) / STEP_SECONDS;
+            if !self.warned_step && (steps - steps.round()).abs() > 0.01 {
+                self.warned_step = true;
+                self.out.warnings.push(format!(
+                    "timestep {time} s is {:.3} s after the previous one, not a multiple of \
+                     0.1 s: jam's sessions run at 10 Hz (run SUMO with --step-length 0.1 or \
+                     --device.fcd.period 0.1)",
+                    time - last
+                ));
+            }
+        }
+        self.in_step.clear();
+        self.out.frames.push(Frame {
+            time,
+            objects: Vec::new(),
+            signals: Vec::new(),
+        });
+        Ok(())
+    }
+
+    /// A `<vehicle>` or `<person>` row of the current timestep (none before the first).
+    fn row(&mut self, e: &Element) -> Result<()> {
+        let name = self.name;
+        let Some(time) = self.out.frames.last().map(|f| f.time) else {
+            return Ok(());
+        };
+        let person = e.name == "person";
+        let sumo_id = e
+            .get("id")
+            .ok_or_else(|| Error::format(name, format!("a <{}> at {time} s has no id", e.name)))?;
+        if person && e.get("vehicle").is_some() {
+            self.skip("persons riding a vehicle");
+            return Ok(());
+        }
+        self.rows += 1;
+        check(
+            "SUMO_MAX_FCD_ROWS",
+            SUMO_MAX_FCD_ROWS,
+            "rows",
+            name,
+            self.rows,
+        )?;
+        let count = self.out.frames.last().map_or(0, |f| f.objects.len());
+        check(
+            "SUMO_MAX_TIMESTEP_OBJECTS",
+            SUMO_MAX_TIMESTEP_OBJECTS,
+            "objects",
+            format_args!("{name}: timestep {time} s"),
+            count as u64 + 1,
+        )?;
+        let key = if person {
+            SumoObject::Person(sumo_id.to_string())
+        } else {
+            SumoObject::Vehicle(sumo_id.to_string())
+        };
+        let item = format!("{} {sumo_id} at {time} s", e.name);
+        let object = object(
+            e,
+            person,
+            self.types,
+            &mut self.unknown_types,
+            &mut self.out.warnings,
+            &item,
+            name,
+        )?;
+        let objects = &mut self.out.objects;
+        let id = *self.ids.entry(key.clone()).or_insert_with(|| {
+            objects.push(key);
+            objects.len() as i64
+        });
+        if !self.in_step.insert(id) {
+            return Err(Error::format(
+                name,
+                format!("{item}: appears twice in the timestep"),
+            ));
+        }
+        if let Some(frame) = self.out.frames.last_mut() {
+            frame.objects.push(Object { id, ..object });
         }
         Ok(())
-    })?;
-    if !warned_step && min_step > STEP_SECONDS + 1e-3 && min_step.is_finite() {
-        out.warnings.push(format!(
-            "timesteps are at least {min_step:.3} s apart: jam's sessions run at 10 Hz (run \
-             SUMO with --step-length 0.1 or --device.fcd.period 0.1)"
-        ));
     }
-    Ok(out)
+
+    /// Warns when no two timesteps are 0.1 s apart (unless a step off the grid was warned of).
+    fn warn_coarse_steps(&mut self) {
+        let min_step = self.min_step;
+        if !self.warned_step && min_step > STEP_SECONDS + 1e-3 && min_step.is_finite() {
+            self.out.warnings.push(format!(
+                "timesteps are at least {min_step:.3} s apart: jam's sessions run at 10 Hz \
+                 (run SUMO with --step-length 0.1 or --device.fcd.period 0.1)"
+            ));
+        }
+    }
 }
 
 /// One FCD row as an object (id 0: the caller numbers it).
@@ -389,7 +436,7 @@ fn object(
     let h = heading_of_angle(angle);
     let (c, s) = (h.cos(), h.sin());
     let half = vtype.length / 2.0;
-    Ok(Object {
+    let o = Object {
         id: 0,
         object_type: kind,
         x: x - half * c,
@@ -401,5 +448,21 @@ fn object(
         length: vtype.length as f32,
         width: vtype.width as f32,
         height: vtype.height as f32,
-    })
+    };
+    // Finite in the file, but past f32's range (or the box centre past f64's).
+    let values = [
+        ("x", o.x.is_finite()),
+        ("y", o.y.is_finite()),
+        ("velocity (speed)", o.vx.is_finite() && o.vy.is_finite()),
+        ("length", o.length.is_finite()),
+        ("width", o.width.is_finite()),
+        ("height", o.height.is_finite()),
+    ];
+    if let Some((field, _)) = values.iter().find(|v| !v.1) {
+        return Err(Error::format(
+            name,
+            format!("{item}: its {field} is not finite in jam's precision (f32 sizes and speeds)"),
+        ));
+    }
+    Ok(o)
 }

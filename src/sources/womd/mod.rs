@@ -29,7 +29,8 @@ pub use tfrecord::TfRecordReader;
 /// The counts of its repeated fields (tracks, states, map features, points, links, signals,
 /// tracks to predict) are checked against [`crate::limits`] on the wire, before anything is
 /// decoded; a count over its limit is an [`Error::Limit`] naming the limit, the record and the
-/// track or feature.
+/// track or feature. A valid state with a negative box size, a signal lane state without a
+/// stop point and a stop sign without a position are [`Error::Invalid`]s naming them.
 pub fn decode_scenario(bytes: &[u8], source: &str) -> Result<ScenarioInput> {
     wire::check_scenario_counts(bytes, source)?;
     let scenario = proto::Scenario::decode(bytes)
@@ -39,7 +40,50 @@ pub fn decode_scenario(bytes: &[u8], source: &str) -> Result<ScenarioInput> {
             "{source}: not a WOMD Scenario proto: it has neither a scenario_id nor tracks"
         )));
     }
+    check_decoded(&scenario, source)?;
     Ok(ScenarioInput::from(scenario))
+}
+
+/// What decoding refuses beyond the wire: a valid state with a negative box size (WOMD gives
+/// −1 only for invalid steps), a signal lane state without its stop point and a stop sign
+/// without its position (the scene model would put them at the origin). Each error names the
+/// record and the track and step, or the lane and step, or the feature.
+fn check_decoded(scenario: &proto::Scenario, source: &str) -> Result<()> {
+    for (i, t) in scenario.tracks.iter().enumerate() {
+        for (step, s) in t.states.iter().enumerate().filter(|(_, s)| s.valid) {
+            let sizes = [
+                ("length", s.length),
+                ("width", s.width),
+                ("height", s.height),
+            ];
+            if let Some((field, v)) = sizes.iter().find(|(_, v)| *v < 0.0) {
+                return Err(Error::Invalid(format!(
+                    "{source}: track id {} (index {i}) step {step}: valid, but its {field} is \
+                     {v} (a box size cannot be negative)",
+                    t.id
+                )));
+            }
+        }
+    }
+    for (step, d) in scenario.dynamic_map_states.iter().enumerate() {
+        if let Some(ls) = d.lane_states.iter().find(|ls| ls.stop_point.is_none()) {
+            return Err(Error::Invalid(format!(
+                "{source}: the signal state of lane {} at step {step} has no stop_point",
+                ls.lane
+            )));
+        }
+    }
+    for f in &scenario.map_features {
+        if let Some(proto::FeatureData::StopSign(s)) = &f.feature_data
+            && s.position.is_none()
+        {
+            return Err(Error::Invalid(format!(
+                "{source}: stop sign {} has no position",
+                f.id
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Streams the scenarios of a TFRecord file, one record at a time. A broken framing (length
