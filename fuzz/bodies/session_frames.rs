@@ -5,10 +5,10 @@
 
 #![allow(dead_code)]
 
+use jam::Predictor;
 use jam::scene::input::{Lane, MapPoint, TrafficSignal};
 use jam::scene::{Frame, HdMap, Object};
 use jam::session::{AroundPolicy, Session, SessionOptions};
-use jam::Predictor;
 use std::sync::{Arc, OnceLock};
 
 /// Most frames made from one input.

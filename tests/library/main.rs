@@ -23,6 +23,7 @@ mod fuzz_replay_womd;
 mod golden_model;
 mod golden_shipped;
 mod golden_trained;
+mod hostile_readers;
 mod metrics_api;
 mod metrics_scoring;
 mod metrics_waymo_cases;
