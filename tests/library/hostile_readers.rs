@@ -147,3 +147,64 @@ fn session_frames_regression_inputs_do_not_panic() {
 
 #[path = "../../fuzz/bodies/session_frames.rs"]
 mod session_frames;
+
+#[test]
+fn a_scene_json_with_a_negative_box_or_an_unknown_type_is_refused() {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/intersection.json");
+    let text = std::fs::read_to_string(path).expect("example");
+    let mut j: serde_json::Value = serde_json::from_str(&text).expect("json");
+    j["ego_state"][10][6] = serde_json::json!(-1.0);
+    let err = jam::Scene::from_json_str(&j.to_string()).unwrap_err();
+    assert!(matches!(err, Error::Invalid(_)), "{err:?}");
+    assert!(
+        err.to_string().contains("ego_state: agent 0 step 10 width"),
+        "{err}"
+    );
+    let mut j: serde_json::Value = serde_json::from_str(&text).expect("json");
+    j["object_types"] = serde_json::json!([1, 9]);
+    let err = jam::Scene::from_json_str(&j.to_string()).unwrap_err();
+    assert!(matches!(err, Error::Category { .. }), "{err:?}");
+    assert!(err.to_string().contains("object_types[1]"), "{err}");
+}
+
+#[test]
+fn a_womd_valid_state_with_a_negative_box_is_invalid_naming_the_track() {
+    use jam::sources::womd::proto;
+    use prost::Message;
+    let state = |valid, length| proto::ObjectState {
+        center_x: 0.0,
+        center_y: 0.0,
+        center_z: 0.0,
+        length,
+        width: 2.0,
+        height: 1.5,
+        heading: 0.0,
+        velocity_x: 0.0,
+        velocity_y: 0.0,
+        valid,
+    };
+    let scenario = |s: proto::ObjectState| proto::Scenario {
+        scenario_id: "s".into(),
+        timestamps_seconds: vec![],
+        current_time_index: 0,
+        tracks: vec![proto::Track {
+            id: 42,
+            object_type: 1,
+            states: vec![state(false, -1.0), s],
+        }],
+        dynamic_map_states: vec![],
+        map_features: vec![],
+        sdc_track_index: 0,
+        objects_of_interest: vec![],
+        tracks_to_predict: vec![],
+    };
+    let bytes = scenario(state(true, -3.0)).encode_to_vec();
+    let err = jam::sources::womd::decode_scenario(&bytes, "rec").unwrap_err();
+    assert!(matches!(err, Error::Invalid(_)), "{err:?}");
+    assert!(
+        err.to_string().contains("track id 42 (index 0) step 1"),
+        "{err}"
+    );
+    let bytes = scenario(state(true, 4.0)).encode_to_vec();
+    assert!(jam::sources::womd::decode_scenario(&bytes, "rec").is_ok());
+}
