@@ -7,8 +7,7 @@ use jam::sources::interaction;
 use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
 use std::path::{Path, PathBuf};
 
-#[path = "../fuzz_support/lanelet2.rs"]
-mod fuzz_lanelet2;
+use crate::fuzz_lanelet2;
 
 // ---- Lanelet2 -------------------------------------------------------------------------------
 

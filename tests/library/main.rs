@@ -28,6 +28,7 @@ mod golden_model;
 mod golden_shipped;
 mod golden_trained;
 mod hostile_lanelet2;
+mod hostile_readers;
 mod lanelet2;
 mod metrics_api;
 mod metrics_scoring;
