@@ -78,8 +78,7 @@ fn a_tls_state_with_an_unknown_character_is_an_error() {
 
 #[test]
 fn dangling_and_repeated_network_items_are_warnings_naming_them() {
-    let text = format!(
-        r#"<net><edge id="e"><lane id="e_0" index="0" speed="10" shape="0,0 50,0"/><lane id="e_x" index="0" speed="10" shape="0,3 50,3"/></edge>
+    let text = r#"<net><edge id="e"><lane id="e_0" index="0" speed="10" shape="0,0 50,0"/><lane id="e_x" index="0" speed="10" shape="0,3 50,3"/></edge>
         <edge id="f" function="bogus"><lane id="f_0" index="0" speed="10" shape="50,0 90,0"/></edge>
         <edge id="g"><lane id="g_0" index="0" speed="10" shape="50,0 90,0"/></edge>
         <tlLogic id="J" programID="0"><phase duration="5" state="G"/></tlLogic>
@@ -87,8 +86,7 @@ fn dangling_and_repeated_network_items_are_warnings_naming_them() {
         <connection from="e" to="g" fromLane="0" toLane="0" tl="K" linkIndex="0"/>
         <connection from="e" to="g" fromLane="0" toLane="0" tl="J"/>
         <connection from="e" to="g" fromLane="0" toLane="0" tl="J" linkIndex="3"/>
-        <connection from="e" to="g" fromLane="0" toLane="0" via="g_0"/></net>"#
-    );
+        <connection from="e" to="g" fromLane="0" toLane="0" via="g_0"/></net>"#;
     let map = SumoMap::from_bytes(text.as_bytes(), "t.net.xml").expect("reads");
     let w = map.warnings.join("\n");
     for needle in [

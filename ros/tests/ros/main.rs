@@ -6,6 +6,7 @@
 mod bag;
 mod cdr;
 mod dds;
+mod hostile;
 mod node;
 mod oracle;
 mod schema;
