@@ -75,37 +75,11 @@ struct Row {
 /// Reads one track file into rows (`name` names it in errors).
 fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
     let mut lines = text.lines();
-    let header: Vec<&str> = lines
-        .next()
-        .ok_or_else(|| Error::format(name, "empty file (no header)"))?
-        .split(',')
-        .map(str::trim)
-        .collect();
-    if let Some((i, h)) = header
-        .iter()
-        .enumerate()
-        .find(|&(i, h)| header[..i].contains(h))
-    {
-        return Err(Error::format(
-            name,
-            format!("header: column `{h}` appears twice (column {})", i + 1),
-        ));
-    }
-    let col = |key: &str| header.iter().position(|h| *h == key);
-    let need = |key: &str| {
-        col(key).ok_or_else(|| Error::format(name, format!("header has no `{key}` column")))
-    };
-    let (c_id, c_ts, c_type) = (
-        need("track_id")?,
-        need("timestamp_ms")?,
-        need("agent_type")?,
-    );
-    let (c_x, c_y, c_vx, c_vy) = (need("x")?, need("y")?, need("vx")?, need("vy")?);
-    let (c_psi, c_len, c_wid) = (col("psi_rad"), col("length"), col("width"));
+    let header = Header::read(lines.next(), name)?;
     let mut rows = Vec::new();
-    let mut types: HashMap<i64, (i32, usize)> = HashMap::new();
-    for (i, line) in lines.enumerate() {
-        if line.trim().is_empty() {
+    let mut classes: HashMap<i64, (i32, usize)> = HashMap::new();
+    for (i, text) in lines.enumerate() {
+        if text.trim().is_empty() {
             continue;
         }
         check(
@@ -115,10 +89,79 @@ fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
             name,
             rows.len() as u64 + 1,
         )?;
-        let line_no = i + 2;
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-        if fields.len() != header.len() {
-            let how = if fields.len() < header.len() {
+        let line = Line::split(text, i + 2, &header, name)?;
+        rows.push(line.row(&mut classes)?);
+    }
+    Ok(rows)
+}
+
+/// A track file's header: its column names and where the columns jam reads are.
+struct Header<'t> {
+    names: Vec<&'t str>,
+    id: usize,
+    timestamp: usize,
+    agent_type: usize,
+    x: usize,
+    y: usize,
+    vx: usize,
+    vy: usize,
+    psi: Option<usize>,
+    length: Option<usize>,
+    width: Option<usize>,
+}
+
+impl<'t> Header<'t> {
+    /// The header line: every name once, the required columns present.
+    fn read(line: Option<&'t str>, name: &str) -> Result<Self> {
+        let names: Vec<&str> = line
+            .ok_or_else(|| Error::format(name, "empty file (no header)"))?
+            .split(',')
+            .map(str::trim)
+            .collect();
+        if let Some((i, h)) = names
+            .iter()
+            .enumerate()
+            .find(|&(i, h)| names[..i].contains(h))
+        {
+            return Err(Error::format(
+                name,
+                format!("header: column `{h}` appears twice (column {})", i + 1),
+            ));
+        }
+        let col = |key: &str| names.iter().position(|h| *h == key);
+        let need = |key: &str| {
+            col(key).ok_or_else(|| Error::format(name, format!("header has no `{key}` column")))
+        };
+        Ok(Header {
+            id: need("track_id")?,
+            timestamp: need("timestamp_ms")?,
+            agent_type: need("agent_type")?,
+            x: need("x")?,
+            y: need("y")?,
+            vx: need("vx")?,
+            vy: need("vy")?,
+            psi: col("psi_rad"),
+            length: col("length"),
+            width: col("width"),
+            names,
+        })
+    }
+}
+
+/// One data line, split into as many fields as the header has.
+struct Line<'a> {
+    fields: Vec<&'a str>,
+    number: usize,
+    header: &'a Header<'a>,
+    name: &'a str,
+}
+
+impl<'a> Line<'a> {
+    fn split(text: &'a str, number: usize, header: &'a Header<'a>, name: &'a str) -> Result<Self> {
+        let fields: Vec<&str> = text.split(',').map(str::trim).collect();
+        let expected = header.names.len();
+        if fields.len() != expected {
+            let how = if fields.len() < expected {
                 "too few columns"
             } else {
                 "too many columns"
@@ -126,122 +169,126 @@ fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
             return Err(Error::format(
                 name,
                 format!(
-                    "line {line_no}: {how}: {} fields, the header has {}",
-                    fields.len(),
-                    header.len()
+                    "line {number}: {how}: {} fields, the header has {expected}",
+                    fields.len()
                 ),
             ));
         }
-        let field = |c: usize| {
-            fields
-                .get(c)
-                .copied()
-                .ok_or_else(|| Error::format(name, format!("line {line_no}: too few columns")))
-        };
-        let number = |c: usize| -> Result<f64> {
-            let f = field(c)?;
-            f.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| {
-                    Error::format(
-                        name,
-                        format!(
-                            "line {line_no}: `{f}` in column `{}` is not a finite number",
-                            header[c]
-                        ),
-                    )
-                })
-        };
-        let id = track_id(field(c_id)?).ok_or_else(|| {
-            Error::format(
-                name,
-                format!(
-                    "line {line_no}: track id `{}` is not an integer ≥ 0 or P<n> with n ≥ 1",
-                    fields[c_id]
-                ),
-            )
-        })?;
-        let ts = number(c_ts)?;
-        if ts.fract() != 0.0 || ts.abs() > 1e15 {
-            return Err(Error::format(
-                name,
-                format!("line {line_no}: timestamp_ms `{ts}` is not a whole number of ms"),
-            ));
-        }
-        let agent_type = field(c_type)?;
-        let kind = object_type_of(agent_type).ok_or_else(|| {
-            Error::format(
-                name,
-                format!(
-                    "line {line_no}: track {id}: unknown agent_type `{agent_type}` (car, truck, \
-                     bus, vehicle, bicycle, cyclist, pedestrian, pedestrian/bicycle)"
-                ),
-            )
-        })?;
-        match types.get(&id) {
-            Some(&(first, first_line)) if first != kind => {
-                return Err(Error::format(
-                    name,
-                    format!(
-                        "line {line_no}: track {id}: agent_type `{agent_type}` is another class \
-                         than the track's on line {first_line}"
-                    ),
-                ));
-            }
-            Some(_) => {}
-            None => {
-                types.insert(id, (kind, line_no));
-            }
-        }
-        // The values the frame keeps as f32 must be finite as f32 too.
-        let small = |c: usize| -> Result<f64> {
-            let v = number(c)?;
-            if (v as f32).is_finite() {
-                Ok(v)
-            } else {
-                Err(Error::format(
-                    name,
-                    format!(
-                        "line {line_no}: `{}` in column `{}` is too large",
-                        fields[c], header[c]
-                    ),
+        Ok(Line {
+            fields,
+            number,
+            header,
+            name,
+        })
+    }
+
+    fn error(&self, what: String) -> Error {
+        Error::format(self.name, format!("line {}: {what}", self.number))
+    }
+
+    /// Column `c` as a finite number.
+    fn number(&self, c: usize) -> Result<f64> {
+        let f = self.fields[c];
+        f.parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| {
+                self.error(format!(
+                    "`{f}` in column `{}` is not a finite number",
+                    self.header.names[c]
                 ))
+            })
+    }
+
+    /// Column `c` as a number that stays finite as the `f32` the frame keeps.
+    fn small(&self, c: usize) -> Result<f64> {
+        let v = self.number(c)?;
+        if (v as f32).is_finite() {
+            Ok(v)
+        } else {
+            Err(self.error(format!(
+                "`{}` in column `{}` is too large",
+                self.fields[c], self.header.names[c]
+            )))
+        }
+    }
+
+    fn optional(&self, c: Option<usize>) -> Result<Option<f64>> {
+        c.map(|c| self.small(c)).transpose()
+    }
+
+    /// The track id, and the timestamp as whole milliseconds.
+    fn id_and_time(&self) -> Result<(i64, i64)> {
+        let h = self.header;
+        let id = track_id(self.fields[h.id]).ok_or_else(|| {
+            self.error(format!(
+                "track id `{}` is not an integer ≥ 0 or P<n> with n ≥ 1",
+                self.fields[h.id]
+            ))
+        })?;
+        let ts = self.number(h.timestamp)?;
+        if ts.fract() != 0.0 || ts.abs() > 1e15 {
+            return Err(self.error(format!("timestamp_ms `{ts}` is not a whole number of ms")));
+        }
+        Ok((id, ts as i64))
+    }
+
+    /// The track's WOMD type, the same on every line of the track (`classes`: each track's
+    /// type and the line it was first seen on).
+    fn class(&self, id: i64, classes: &mut HashMap<i64, (i32, usize)>) -> Result<i32> {
+        let agent_type = self.fields[self.header.agent_type];
+        let kind = object_type_of(agent_type).ok_or_else(|| {
+            self.error(format!(
+                "track {id}: unknown agent_type `{agent_type}` (car, truck, bus, vehicle, \
+                 bicycle, cyclist, pedestrian, pedestrian/bicycle)"
+            ))
+        })?;
+        match classes.get(&id) {
+            Some(&(first, first_line)) if first != kind => Err(self.error(format!(
+                "track {id}: agent_type `{agent_type}` is another class than the track's on \
+                 line {first_line}"
+            ))),
+            Some(_) => Ok(kind),
+            None => {
+                classes.insert(id, (kind, self.number));
+                Ok(kind)
             }
-        };
-        let (vx, vy) = (small(c_vx)?, small(c_vy)?);
-        let optional = |c: Option<usize>| c.map(small).transpose();
-        let psi = optional(c_psi)?;
+        }
+    }
+
+    /// The line as a row of its track.
+    fn row(&self, classes: &mut HashMap<i64, (i32, usize)>) -> Result<Row> {
+        let h = self.header;
+        let (id, time_ms) = self.id_and_time()?;
+        let kind = self.class(id, classes)?;
+        let (vx, vy) = (self.small(h.vx)?, self.small(h.vy)?);
+        let psi = self.optional(h.psi)?;
         let (default_len, default_wid) = match kind {
             object_type::PEDESTRIAN => (0.8, 0.8),
             object_type::CYCLIST => (1.8, 0.8),
             _ => (4.5, 1.8),
         };
-        let length = optional(c_len)?.unwrap_or(default_len);
-        let width = optional(c_wid)?.unwrap_or(default_wid);
+        let length = self.optional(h.length)?.unwrap_or(default_len);
+        let width = self.optional(h.width)?.unwrap_or(default_wid);
         if length < 0.0 || width < 0.0 {
-            return Err(Error::format(
-                name,
-                format!(
-                    "line {line_no}: track {id}: a negative box ({length} m × {width} m, length \
-                     × width)"
-                ),
-            ));
+            return Err(self.error(format!(
+                "track {id}: a negative box ({length} m × {width} m, length × width)"
+            )));
         }
         let (heading, heading_known) = match psi {
             Some(p) => (p, true),
             None if vx.hypot(vy) >= HEADING_MIN_SPEED => (vy.atan2(vx), true),
             None => (0.0, false),
         };
-        rows.push(Row {
+        Ok(Row {
             id,
-            time_ms: ts as i64,
+            time_ms,
             heading_known,
             object: Object {
                 id,
                 object_type: kind,
-                x: number(c_x)?,
-                y: number(c_y)?,
+                x: self.number(h.x)?,
+                y: self.number(h.y)?,
                 z: 0.0,
                 heading: heading as f32,
                 vx: vx as f32,
@@ -254,9 +301,8 @@ fn parse(text: &str, name: &str) -> Result<Vec<Row>> {
                     1.75
                 },
             },
-        });
+        })
     }
-    Ok(rows)
 }
 
 /// Fills the headings a row could not take from its velocity (see the module docs).
