@@ -18,12 +18,17 @@ where
 {
     /// Reads `value` (an array or array-like) as `T`; `name` names it in the error.
     pub fn read(value: &Bound<'py, PyAny>, name: &str) -> PyResult<Self> {
-        let array = value.extract().map_err(|e: PyErr| {
+        let py = value.py();
+        let array = value.extract().map_err(|_: PyErr| {
+            let found = value
+                .get_type()
+                .name()
+                .map_or_else(|_| "?".into(), |n| n.to_string());
             invalid(
-                value.py(),
+                py,
                 format!(
-                    "{name}: cannot be read as an array of {}: {e}",
-                    type_name::<T>()
+                    "{name}: expected an array-like of numbers (numpy dtype {}), got {found}",
+                    numpy::dtype::<T>(py)
                 ),
             )
         })?;
@@ -44,11 +49,6 @@ where
             _ => Cow::Owned(self.array.as_array().iter().copied().collect()),
         }
     }
-}
-
-fn type_name<T>() -> &'static str {
-    let full = std::any::type_name::<T>();
-    full.rsplit("::").next().unwrap_or(full)
 }
 
 /// A numpy array of `shape` that takes ownership of `data` (no copy).

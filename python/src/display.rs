@@ -3,8 +3,9 @@
 //! and its pairs' outcomes. Nothing is drawn until a picture is asked for (a notebook's
 //! display, `render`).
 
+use crate::convert::lock;
 use crate::errors::{IntoPy, invalid};
-use crate::render::{self, Format, animation_options};
+use crate::pictures::{self, Format, animation_options};
 use jam::modes::RawOutputs;
 use jam::scene::HdMap;
 use jam::session::{Frame, PairResult};
@@ -128,7 +129,7 @@ impl PredictionDisplay {
     ) -> PyResult<Vec<u8>> {
         let (row, (scene, modes)) = self.row(py, row)?;
         let title = self.title(row);
-        py.detach(|| render::scene_picture(scene, Some(modes), title, format, options))
+        py.detach(|| pictures::scene_picture(scene, Some(modes), title, format, options))
             .py(py)
     }
 }
@@ -157,7 +158,7 @@ impl PredictionDisplay {
         let format = Format::read(py, format)?;
         let options = animation_options(width, height, pixels_per_metre, fps, modes, legend);
         let bytes = self.draw(py, row, format, &options)?;
-        render::deliver(py, &bytes, path)
+        pictures::deliver(py, &bytes, path)
     }
 
     /// Jupyter's HTML: the interactive viewer of row 0 in an iframe, with a caption naming
@@ -174,7 +175,7 @@ impl PredictionDisplay {
             )
         });
         let picture = RenderOptions::default();
-        Ok(render::captioned_iframe(
+        Ok(pictures::captioned_iframe(
             caption.as_deref(),
             &String::from_utf8_lossy(&html),
             picture.width,
@@ -228,7 +229,7 @@ impl SessionDisplay {
 
     /// The one-frame timeline (built once).
     fn timeline(&self) -> jam::Result<Arc<Timeline>> {
-        let mut cached = crate::lock(&self.timeline);
+        let mut cached = lock(&self.timeline);
         if let Some(t) = cached.as_ref() {
             return Ok(Arc::clone(t));
         }
@@ -247,7 +248,7 @@ impl SessionDisplay {
         format: Format,
         options: &jam::sinks::render::motion::AnimationOptions,
     ) -> PyResult<Vec<u8>> {
-        py.detach(|| render::timeline_picture(&*self.timeline()?, format, options))
+        py.detach(|| pictures::timeline_picture(&*self.timeline()?, format, options))
             .py(py)
     }
 }
@@ -275,7 +276,7 @@ impl SessionDisplay {
         let format = Format::read(py, format)?;
         let options = animation_options(width, height, pixels_per_metre, fps, modes, legend);
         let bytes = self.draw(py, format, &options)?;
-        render::deliver(py, &bytes, path)
+        pictures::deliver(py, &bytes, path)
     }
 
     /// Jupyter's HTML: the viewer of the frame in an iframe, with a caption naming the pairs
@@ -287,7 +288,7 @@ impl SessionDisplay {
         let caption = (!left_out.is_empty())
             .then(|| format!("jam.SessionPrediction: not drawn: {}", left_out.join("; ")));
         let picture = RenderOptions::default();
-        Ok(render::captioned_iframe(
+        Ok(pictures::captioned_iframe(
             caption.as_deref(),
             &String::from_utf8_lossy(&html),
             picture.width,

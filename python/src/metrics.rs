@@ -1,8 +1,8 @@
 //! `jam.metrics`: Waymo's interaction metrics from the arrays of its metrics op.
 
 use crate::arrays::{Input, output};
+use crate::convert::lock;
 use crate::errors::{IntoPy, invalid};
-use crate::lock;
 use jam::metrics::{
     ArrayRef, MetricsAccumulator, MotionMetricsConfig, MotionMetricsInputs, op_breakdown_names,
 };

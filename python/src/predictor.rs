@@ -119,6 +119,43 @@ fn read_arrays(inputs: &Bound<'_, PyMapping>) -> PyResult<Vec<SceneArrays>> {
         .collect())
 }
 
+/// `e` as an error about batch row `row`, of the same kind and variant: an input error keeps
+/// its fields, its `what` (or message) prefixed with the row; other errors are returned as
+/// they are.
+fn in_row(row: usize, e: jam::Error) -> jam::Error {
+    use jam::Error as E;
+    let named = |what: String| format!("batch row {row}: {what}");
+    match e {
+        E::Shape {
+            what,
+            expected,
+            found,
+        } => E::Shape {
+            what: named(what),
+            expected,
+            found,
+        },
+        E::NonFinite { what, index, value } => E::NonFinite {
+            what: named(what),
+            index,
+            value,
+        },
+        E::Category {
+            what,
+            index,
+            value,
+            limit,
+        } => E::Category {
+            what: named(what),
+            index,
+            value,
+            limit,
+        },
+        E::Invalid(message) => E::Invalid(named(message)),
+        other => other,
+    }
+}
+
 impl Source {
     fn read(inputs: &Bound<'_, PyAny>) -> PyResult<Source> {
         if let Ok(mapping) = inputs.cast::<PyMapping>() {
@@ -151,8 +188,7 @@ impl Source {
                 .into_iter()
                 .enumerate()
                 .map(|(i, arrays)| {
-                    Scene::new(arrays, SceneMeta::default())
-                        .map_err(|e| jam::Error::Invalid(format!("batch row {i}: {e}")))
+                    Scene::new(arrays, SceneMeta::default()).map_err(|e| in_row(i, e))
                 })
                 .collect(),
             Source::Files(paths) => paths.iter().map(Scene::from_npz).collect(),

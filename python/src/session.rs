@@ -2,18 +2,18 @@
 //! predictions within a deadline out, on an HD map indexed once.
 
 use crate::arrays::output;
+use crate::convert::{lock, read_frame, type_label, value};
 use crate::display::take_raw;
 use crate::errors::{IntoPy, invalid};
-use crate::lock;
 use crate::predictor::PyPredictor;
 use crate::sumo::PyNetwork;
 use crate::womd::PyScenario;
 use jam::scene::HdMap;
-use jam::scene::input::{MapPoint, TrafficSignal};
 use jam::session::{
-    AroundPolicy, FallbackReason, Frame, FramePrediction, Object, PairOutcome, PairResult, Session,
+    AroundPolicy, FallbackReason, Frame, FramePrediction, PairOutcome, PairResult, Session,
     SessionOptions,
 };
+use jam::sources::lanelet2::GeoOrigin;
 use jam::sources::map::{MapFile, MapOptions};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -21,36 +21,23 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-/// The keys of an object dict: (name, required).
-const OBJECT_KEYS: [(&str, bool); 11] = [
-    ("id", true),
-    ("object_type", true),
-    ("x", true),
-    ("y", true),
-    ("z", false),
-    ("heading", true),
-    ("vx", true),
-    ("vy", true),
-    ("length", true),
-    ("width", true),
-    ("height", true),
-];
-
-/// The keys of a signal dict.
-const SIGNAL_KEYS: [&str; 3] = ["lane", "state", "stop_point"];
-
-/// A tracker session on an HD map: `jam.Session(predictor, map, *, deadline_ms=None,
-/// max_batch=8, min_history_steps=2)`. The map is a `jam.womd.Scenario` (its map part), a
-/// `jam.sumo.Network` (its converted map) or the path of a map file (`ScenarioInput` /
-/// `HdMap` JSON, or a WOMD `.tfrecord`: its first scenario's map); it is checked and indexed
-/// once here. A session is meant to be driven by one thread (calls from several are
-/// serialised); any number of sessions may share one predictor. `predict` and `predict_around` release the GIL; their results
+/// A tracker session on an HD map: `jam.Session(predictor, map, *, origin=None,
+/// deadline_ms=None, max_batch=8, min_history_steps=2)`. The map is a `jam.womd.Scenario`
+/// (its map part), a `jam.sumo.Network` (its converted map) or the path of a map file, in
+/// the format its name says: `.json` (`ScenarioInput` or `HdMap` JSON), `.tfrecord` (WOMD:
+/// its first scenario's map), `.osm` (Lanelet2; `origin=(lat, lon)` projects nodes without
+/// local coordinates) or `.net.xml` (SUMO). It is checked and indexed once here; what the
+/// map file's reader warned about is `map_warnings`. A session is meant to be driven by one
+/// thread (calls from several are serialised); any number of sessions may share one
+/// predictor. `predict` and `predict_around` release the GIL; their results
 /// (`jam.SessionPrediction`) draw the frame they were predicted from on this map.
 #[pyclass(module = "jam", name = "Session", frozen)]
 pub struct PySession {
     inner: Mutex<State>,
     /// The map as given (the session holds only its index), for the results' pictures.
     map: Arc<HdMap>,
+    /// What the map file's reader warned about (none for a map given as an object).
+    map_warnings: Vec<String>,
 }
 
 /// The session and the latest frame it took.
@@ -76,181 +63,34 @@ fn deadline(py: Python<'_>, ms: Option<f64>) -> PyResult<Option<Duration>> {
         .map_err(|_| invalid(py, format!("deadline_ms {ms} is too large")))
 }
 
-/// `value[key]` of an object or signal dict, converted; errors name the item and the key.
-fn field<'py, T: for<'a> FromPyObject<'a, 'py>>(
-    d: &Bound<'py, PyDict>,
-    key: &str,
-    what: &dyn Fn() -> String,
-) -> PyResult<Option<T>> {
-    match d.get_item(key)? {
-        None => Ok(None),
-        Some(v) => v.extract::<T>().map(Some).map_err(|_| {
-            invalid(
-                d.py(),
-                format!(
-                    "{}: `{key}` is {}, not a {}",
-                    what(),
-                    v.get_type()
-                        .name()
-                        .map_or_else(|_| "?".into(), |n| n.to_string()),
-                    std::any::type_name::<T>()
-                ),
-            )
-        }),
-    }
-}
-
-fn required<'py, T: for<'a> FromPyObject<'a, 'py>>(
-    d: &Bound<'py, PyDict>,
-    key: &str,
-    what: &dyn Fn() -> String,
-) -> PyResult<T> {
-    field(d, key, what)?
-        .ok_or_else(|| invalid(d.py(), format!("{}: the key `{key}` is missing", what())))
-}
-
-/// Refuses keys outside `allowed` (a typo would otherwise be a silently missing field).
-fn check_keys(d: &Bound<'_, PyDict>, allowed: &[&str], what: &dyn Fn() -> String) -> PyResult<()> {
-    for key in d.keys() {
-        let name: String = key.str()?.extract()?;
-        if !allowed.contains(&name.as_str()) {
-            return Err(invalid(
-                d.py(),
-                format!(
-                    "{}: unknown key `{name}` (the keys are {})",
-                    what(),
-                    allowed.join(", ")
-                ),
-            ));
-        }
-    }
-    Ok(())
-}
-
-fn dict_items<'py>(items: &Bound<'py, PyAny>, what: &str) -> PyResult<Vec<Bound<'py, PyDict>>> {
-    let py = items.py();
-    let iter = items.try_iter().map_err(|_| {
-        invalid(
-            py,
+/// `origin=(lat, lon)` (degrees).
+fn geo_origin(origin: &Bound<'_, PyAny>) -> PyResult<GeoOrigin> {
+    let degrees: Vec<f64> = value(origin, "origin")?;
+    match degrees[..] {
+        [lat, lon] => Ok(GeoOrigin { lat, lon }),
+        _ => Err(invalid(
+            origin.py(),
             format!(
-                "{what}: expected a list of dicts, not {}",
-                type_label(items)
+                "origin: expected (lat, lon) in degrees, got {} values",
+                degrees.len()
+            ),
+        )),
+    }
+}
+
+/// The path of a map file, or an `InvalidInputError` listing what `map` takes.
+fn map_path(map: &Bound<'_, PyAny>) -> PyResult<PathBuf> {
+    map.extract::<PathBuf>().map_err(|_| {
+        invalid(
+            map.py(),
+            format!(
+                "map: expected a jam.womd.Scenario, a jam.sumo.Network or the path of a map file \
+                 (.json: ScenarioInput or HdMap JSON; .tfrecord: WOMD, its first scenario's map; \
+                 .osm: Lanelet2; .net.xml: SUMO), got {}",
+                type_label(map)
             ),
         )
-    })?;
-    iter.enumerate()
-        .map(|(i, item)| {
-            let item = item?;
-            item.cast_into::<PyDict>().map_err(|e| {
-                invalid(
-                    py,
-                    format!(
-                        "{what}[{i}]: expected a dict, not {}",
-                        type_label(&e.into_inner())
-                    ),
-                )
-            })
-        })
-        .collect()
-}
-
-fn type_label(v: &Bound<'_, PyAny>) -> String {
-    v.get_type()
-        .name()
-        .map_or_else(|_| "?".into(), |n| n.to_string())
-}
-
-/// The frame of `observe`'s arguments.
-fn read_frame(
-    time: f64,
-    objects: &Bound<'_, PyAny>,
-    signals: Option<&Bound<'_, PyAny>>,
-) -> PyResult<Frame> {
-    let keys: Vec<&str> = OBJECT_KEYS.iter().map(|k| k.0).collect();
-    let mut frame = Frame {
-        time,
-        objects: Vec::new(),
-        signals: Vec::new(),
-    };
-    for (i, d) in dict_items(objects, "objects")?.iter().enumerate() {
-        let what = || format!("objects[{i}]");
-        check_keys(d, &keys, &what)?;
-        let f32_of = |key: &str| -> PyResult<f32> { Ok(required::<f64>(d, key, &what)? as f32) };
-        frame.objects.push(Object {
-            id: required(d, "id", &what)?,
-            object_type: required(d, "object_type", &what)?,
-            x: required(d, "x", &what)?,
-            y: required(d, "y", &what)?,
-            z: field(d, "z", &what)?.unwrap_or(0.0),
-            heading: f32_of("heading")?,
-            vx: f32_of("vx")?,
-            vy: f32_of("vy")?,
-            length: f32_of("length")?,
-            width: f32_of("width")?,
-            height: f32_of("height")?,
-        });
-    }
-    if let Some(signals) = signals {
-        for (i, d) in dict_items(signals, "signals")?.iter().enumerate() {
-            let what = || format!("signals[{i}]");
-            check_keys(d, &SIGNAL_KEYS, &what)?;
-            let point: Vec<f64> = required(d, "stop_point", &what)?;
-            if !(2..=3).contains(&point.len()) {
-                return Err(invalid(
-                    d.py(),
-                    format!(
-                        "{}: `stop_point` has {} values, not (x, y) or (x, y, z)",
-                        what(),
-                        point.len()
-                    ),
-                ));
-            }
-            frame.signals.push(TrafficSignal {
-                lane: required(d, "lane", &what)?,
-                state: required(d, "state", &what)?,
-                stop_point: MapPoint {
-                    x: point[0],
-                    y: point[1],
-                    z: point.get(2).copied().unwrap_or(0.0),
-                },
-            });
-        }
-    }
-    Ok(frame)
-}
-
-/// A frame as `observe` takes it (`Scenario.frames()`).
-pub(crate) fn frame_dict<'py>(py: Python<'py>, f: &Frame) -> PyResult<Bound<'py, PyDict>> {
-    let objects = PyList::empty(py);
-    for o in &f.objects {
-        let d = PyDict::new(py);
-        d.set_item("id", o.id)?;
-        d.set_item("object_type", o.object_type)?;
-        d.set_item("x", o.x)?;
-        d.set_item("y", o.y)?;
-        d.set_item("z", o.z)?;
-        d.set_item("heading", f64::from(o.heading))?;
-        d.set_item("vx", f64::from(o.vx))?;
-        d.set_item("vy", f64::from(o.vy))?;
-        d.set_item("length", f64::from(o.length))?;
-        d.set_item("width", f64::from(o.width))?;
-        d.set_item("height", f64::from(o.height))?;
-        objects.append(d)?;
-    }
-    let signals = PyList::empty(py);
-    for s in &f.signals {
-        let d = PyDict::new(py);
-        d.set_item("lane", s.lane)?;
-        d.set_item("state", s.state)?;
-        let p = &s.stop_point;
-        d.set_item("stop_point", (p.x, p.y, p.z))?;
-        signals.append(d)?;
-    }
-    let d = PyDict::new(py);
-    d.set_item("time", f.time)?;
-    d.set_item("objects", objects)?;
-    d.set_item("signals", signals)?;
-    Ok(d)
+    })
 }
 
 /// One pair's result as a dict (see `PySession::predict`). The raw tensors move into the
@@ -373,11 +213,13 @@ fn prediction_dict<'py>(
 #[pymethods]
 impl PySession {
     #[new]
-    #[pyo3(signature = (predictor, map, *, deadline_ms = None, max_batch = 8, min_history_steps = 2))]
+    #[pyo3(signature = (predictor, map, *, origin = None, deadline_ms = None, max_batch = 8,
+                        min_history_steps = 2))]
     fn new(
         py: Python<'_>,
         predictor: &Bound<'_, PyPredictor>,
         map: &Bound<'_, PyAny>,
+        origin: Option<&Bound<'_, PyAny>>,
         deadline_ms: Option<f64>,
         max_batch: usize,
         min_history_steps: usize,
@@ -389,29 +231,35 @@ impl PySession {
             ..SessionOptions::default()
         };
         let predictor = predictor.get().shared();
-        let map_source = if let Ok(s) = map.cast::<PyScenario>() {
-            Ok(HdMap::from_scenario(&s.get().input()))
+        let origin = origin.map(geo_origin).transpose()?;
+        let given = if let Ok(s) = map.cast::<PyScenario>() {
+            Some(HdMap::from_scenario(&s.get().input()))
         } else if let Ok(n) = map.cast::<PyNetwork>() {
-            Ok(n.get().map())
+            Some(n.get().map())
         } else {
-            Err(map.extract::<PathBuf>().map_err(|_| {
-                invalid(
-                    py,
-                    format!(
-                        "map: expected a jam.womd.Scenario, a jam.sumo.Network or a map file \
-                         path (.json, .tfrecord), not {}",
-                        type_label(map)
-                    ),
-                )
-            })?)
+            None
         };
-        let (session, map) = py
+        let source = match given {
+            Some(_) if origin.is_some() => {
+                return Err(invalid(
+                    py,
+                    "origin: applies to a Lanelet2 map file (.osm) only, not a map object",
+                ));
+            }
+            Some(map) => Ok(map),
+            None => Err(map_path(map)?),
+        };
+        let (session, map, map_warnings) = py
             .detach(move || {
-                let map = match map_source {
-                    Ok(map) => map,
-                    Err(path) => MapFile::read(path, &MapOptions::default())?.into_hd_map(),
+                let (map, warnings) = match source {
+                    Ok(map) => (map, Vec::new()),
+                    Err(path) => {
+                        let file = MapFile::read(path, &MapOptions { origin })?;
+                        let warnings = file.warnings().to_vec();
+                        (file.into_hd_map(), warnings)
+                    }
                 };
-                Ok((Session::new(predictor, &map, options)?, map))
+                Ok((Session::new(predictor, &map, options)?, map, warnings))
             })
             .py(py)?;
         Ok(PySession {
@@ -420,7 +268,15 @@ impl PySession {
                 frame: None,
             }),
             map: Arc::new(map),
+            map_warnings,
         })
+    }
+
+    /// What the reader of the map file warned about (items it left out, ...), one line per
+    /// warning naming the item; empty for a map given as an object.
+    #[getter]
+    fn map_warnings(&self) -> Vec<String> {
+        self.map_warnings.clone()
     }
 
     /// Takes one tracker frame: `time` (s), `objects` (a list of dicts with `id`,
@@ -432,7 +288,7 @@ impl PySession {
     fn observe<'py>(
         &self,
         py: Python<'py>,
-        time: f64,
+        time: &Bound<'py, PyAny>,
         objects: &Bound<'py, PyAny>,
         signals: Option<&Bound<'py, PyAny>>,
     ) -> PyResult<Bound<'py, PyDict>> {

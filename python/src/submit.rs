@@ -1,7 +1,8 @@
 //! `jam.submit` and `jam.submit_check`: the Waymo interaction-challenge submission archive of
 //! `jam submit`, and its check (`jam submit --check`).
 
-use crate::errors::{IntoPy, to_py};
+use crate::convert::type_label;
+use crate::errors::{IntoPy, invalid, to_py};
 use crate::predictor::PyPredictor;
 use jam::sinks::submit::{
     ArchiveReport, NotSubmitted, SubmissionMetadata, SubmitOptions, check_archive,
@@ -46,7 +47,15 @@ fn model<'py>(py: Python<'py>, weights: Option<&Bound<'py, PyAny>>) -> PyResult<
         return Ok(Model::Given(p));
     }
     let path = match weights {
-        Some(w) => w.extract::<PathBuf>()?,
+        Some(w) => w.extract::<PathBuf>().map_err(|_| {
+            invalid(
+                py,
+                format!(
+                    "weights: expected None, a path or a jam.Predictor, got {}",
+                    type_label(w)
+                ),
+            )
+        })?,
         None => PathBuf::from(DEFAULT_WEIGHTS),
     };
     let loaded = py

@@ -130,7 +130,7 @@ impl PyTracks {
         self.tracks
             .frames
             .iter()
-            .map(|f| crate::session::frame_dict(py, f))
+            .map(|f| crate::convert::frame_dict(py, f))
             .collect()
     }
 

@@ -1,8 +1,8 @@
 //! `jam.womd`: Scenario TFRecords (streamed, CRC-checked) and the reference preprocessing.
 
 use crate::arrays::output;
-use crate::errors::{IntoPy, to_py};
-use crate::lock;
+use crate::convert::{lock, type_label};
+use crate::errors::{IntoPy, invalid, to_py};
 use jam::scene::{NpzData, PairArrays, PairMode, SceneBuilder};
 use jam::{Result, ScenarioInput};
 use pyo3::prelude::*;
@@ -110,7 +110,7 @@ impl PyScenario {
     fn frames<'py>(&self, py: Python<'py>) -> PyResult<Vec<Bound<'py, PyDict>>> {
         jam::session::scenario_frames(&self.input)
             .iter()
-            .map(|f| crate::session::frame_dict(py, f))
+            .map(|f| crate::convert::frame_dict(py, f))
             .collect()
     }
 
@@ -121,9 +121,9 @@ impl PyScenario {
     /// Jupyter's rich display: the interactive viewer of the first test-style pair (no
     /// prediction; `jam.render(scenario, "html", predictor=...)` adds one), in an iframe.
     fn _repr_html_(&self, py: Python<'_>) -> PyResult<String> {
-        let html = crate::render::scenario_display(py, Arc::clone(&self.input), "html")?;
+        let html = crate::pictures::scenario_display(py, Arc::clone(&self.input), "html")?;
         let options = jam::sinks::render::RenderOptions::default();
-        Ok(crate::render::iframe(
+        Ok(crate::pictures::iframe(
             &String::from_utf8_lossy(&html),
             options.width,
             options.height,
@@ -132,7 +132,7 @@ impl PyScenario {
 
     /// Jupyter's PNG display: the still of the first test-style pair (no prediction).
     fn _repr_png_<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, pyo3::types::PyBytes>> {
-        let png = crate::render::scenario_display(py, Arc::clone(&self.input), "png")?;
+        let png = crate::pictures::scenario_display(py, Arc::clone(&self.input), "png")?;
         Ok(pyo3::types::PyBytes::new(py, &png))
     }
 
@@ -349,7 +349,19 @@ pub fn pair_stream(
             let input = ScenarioInput::clone(&s.get().input);
             Box::new(std::iter::once(Ok(input)))
         }
-        Err(_) => open(py, source.extract()?)?,
+        Err(_) => {
+            let path = source.extract::<PathBuf>().map_err(|_| {
+                invalid(
+                    py,
+                    format!(
+                        "source: expected a jam.womd.Scenario or the path of a WOMD .tfrecord \
+                         file, got {}",
+                        type_label(source)
+                    ),
+                )
+            })?;
+            open(py, path)?
+        }
     };
     if let Some(dir) = &out_dir {
         std::fs::create_dir_all(dir)

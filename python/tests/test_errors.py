@@ -72,7 +72,7 @@ def test_missing_array_and_wrong_shapes(predictor, inputs):
     empty = {k: v[:0] for k, v in inputs.items()}
     with pytest.raises(jam.InvalidInputError, match="empty batch"):
         predictor.predict(empty)
-    with pytest.raises(jam.InvalidInputError, match="cannot be read"):
+    with pytest.raises(jam.InvalidInputError, match=r"ego_state: expected an array-like of numbers \(numpy dtype float32\), got str"):
         predictor.predict(dict(inputs, ego_state="not an array"))
     with pytest.raises(jam.InvalidInputError, match="dict of the four input arrays"):
         predictor.predict(42)

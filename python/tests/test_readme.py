@@ -9,11 +9,11 @@ from conftest import REPO, fixture
 BLOCKS = re.findall(r"```python\n(.*?)```", (REPO / "python" / "README.md").read_text(), re.S)
 
 
-def test_the_readme_has_its_six_examples():
-    assert len(BLOCKS) == 6
+def test_the_readme_has_its_seven_examples():
+    assert len(BLOCKS) == 7
 
 
-@pytest.mark.parametrize("index", range(len(BLOCKS)), ids=["predict", "session", "sumo", "pairs", "metrics", "render"][: len(BLOCKS)])
+@pytest.mark.parametrize("index", range(len(BLOCKS)), ids=["predict", "session", "sumo", "interaction", "pairs", "metrics", "render"][: len(BLOCKS)])
 def test_readme_example_runs(index, monkeypatch, capsys):
     code = BLOCKS[index]
     # The examples' `womd/...` placeholders are the fixtures of the same name.

@@ -157,9 +157,9 @@ def test_bad_frames_raise_and_change_nothing(womd, predictor):
         (1.0, objects + [dict(objects[0])], "appears twice"),
         (1.0, [dict(objects[0], x=math.nan)] + objects[1:], r"\) x: non-finite value"),
         (1.0, [dict(objects[0], object_type=9)] + objects[1:], "type: value 9 .* is outside 0..5"),
-        (1.0, [dict(objects[0], speed=3.0)] + objects[1:], "unknown key `speed`"),
-        (1.0, [{k: v for k, v in objects[0].items() if k != "vx"}] + objects[1:], "`vx` is missing"),
-        (1.0, [dict(objects[0], id="car")] + objects[1:], "`id`"),
+        (1.0, [dict(objects[0], speed=3.0)] + objects[1:], "unknown key 'speed'"),
+        (1.0, [{k: v for k, v in objects[0].items() if k != "vx"}] + objects[1:], "the key 'vx' is missing"),
+        (1.0, [dict(objects[0], id="car")] + objects[1:], r"objects\[0\]\['id'\]: expected an integer \(int\), got str"),
         (1.0, ["not a dict"], "expected a dict"),
         (1.0, 5, "expected a list of dicts"),
     ]
@@ -220,7 +220,7 @@ def test_construction_errors(predictor, tmp_path):
     with pytest.raises(jam.InvalidInputError, match="max_batch"):
         jam.Session(predictor, empty, max_batch=0)
     with pytest.raises(jam.InvalidInputError, match="map file"):
-        jam.Session(predictor, tmp_path / "map.osm")
+        jam.Session(predictor, tmp_path / "map.txt")
     with pytest.raises(jam.FileError):
         jam.Session(predictor, tmp_path / "missing.json")
     with pytest.raises(jam.InvalidInputError, match="map"):

@@ -19,7 +19,12 @@ Waymo's interaction-prediction metrics, in Rust, without TensorFlow.
   `jam.SessionPrediction` display themselves in Jupyter (the viewer in an iframe, or the PNG
   still); the results' own `render(format, path=None, ...)` draws them in every format.
 
-Errors are `jam.JamError` subclasses carrying the Rust crate's message.
+- `jam.read_tracks`: INTERACTION-dataset track files as a session's frames (with a Lanelet2
+  `.osm` map: `jam.Session(predictor, "map.osm", origin=(0, 0))`).
+
+Errors are `jam.JamError` subclasses carrying the Rust crate's message and its structured
+fields as attributes (`kind`, `what`, `index`, `value`, `limit`, `limit_name`, `input`,
+`path`; see `jam._errors`).
 """
 
 from jam import metrics, sumo, womd
@@ -33,7 +38,7 @@ from jam._errors import (
     PredictionError,
     WeightsError,
 )
-from jam._jam import Predictor, Session, __version__, render, submit, submit_check
+from jam._jam import Predictor, Session, __version__, read_tracks, render, submit, submit_check
 from jam._results import Prediction, SessionPrediction
 
 __all__ = [
@@ -41,6 +46,7 @@ __all__ = [
     "Session",
     "Prediction",
     "SessionPrediction",
+    "read_tracks",
     "render",
     "submit",
     "submit_check",

@@ -5,7 +5,20 @@ built-in class a caller would catch (`ValueError`, `OSError`).
 The class is the error's kind (`jam::ErrorKind` in Rust), the same table as the C status:
 input → `InvalidInputError`, format → `FormatError`, weights → `WeightsError`, limit →
 `LimitError` (an `InvalidInputError`), io → `FileError`, inference → `PredictionError`,
-internal → `InternalError`."""
+internal → `InternalError`.
+
+Besides the message, every exception carries the error's structured fields as attributes
+(`None` where the error has no such field):
+
+- `kind`: the kind's name, `"input"`, `"format"`, `"weights"`, `"limit"`, `"io"`,
+  `"inference"` or `"internal"`;
+- `what`: what the value is (an array's name, a limit's measure: "file size");
+- `index`: where in the array (a tuple of indices; non-finite and category errors);
+- `value`: the value found (a float for non-finite and category errors, an int for limits);
+- `limit`: the bound (categories: the table's size; limits: the limit);
+- `limit_name`: the limit's constant in `jam::limits` (`"INTERACTION_MAX_FILE_BYTES"`);
+- `input`: the input a limit concerns (a file, a scenario, a track);
+- `path`: the file a format or file error concerns."""
 
 __all__ = [
     "JamError",
@@ -20,7 +33,16 @@ __all__ = [
 
 
 class JamError(Exception):
-    """Base class of every error raised by `jam`."""
+    """Base class of every error raised by `jam`; the attributes are described above."""
+
+    kind = None
+    what = None
+    index = None
+    value = None
+    limit = None
+    limit_name = None
+    input = None
+    path = None
 
 
 class InvalidInputError(JamError, ValueError):

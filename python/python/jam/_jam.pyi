@@ -74,12 +74,16 @@ class Predictor:
 class Session:
     """The 10 Hz loop: tracker frames in, predictions within a deadline out.
 
-    `Session(predictor, map, *, deadline_ms=None, max_batch=8, min_history_steps=2)`: `map`
-    is a `jam.womd.Scenario` (its map part: lanes, road lines and edges, crosswalks, stop
-    signs), a `jam.sumo.Network` (its converted map) or the path of a map file: `.json`
-    holding a `ScenarioInput` (what `jam map` writes) or an `HdMap`, or a WOMD `.tfrecord`
-    (its first scenario's map). The map is checked and indexed once, here; any number of
-    sessions may share one predictor.
+    `Session(predictor, map, *, origin=None, deadline_ms=None, max_batch=8,
+    min_history_steps=2)`: `map` is a `jam.womd.Scenario` (its map part: lanes, road lines
+    and edges, crosswalks, stop signs), a `jam.sumo.Network` (its converted map) or the path
+    of a map file, in the format its name says: `.json` holding a `ScenarioInput` (what `jam
+    map` writes) or an `HdMap`; a WOMD `.tfrecord` (its first scenario's map); a Lanelet2
+    `.osm`, whose nodes without `local_x`/`local_y` tags are projected from `origin=(lat,
+    lon)` (degrees; Lanelet2's `UtmProjector(Origin(lat, lon))`; the INTERACTION maps take
+    (0, 0)); or a SUMO `.net.xml`. An origin for anything but a `.osm` file is an error. What
+    the file's reader warned about is `map_warnings`. The map is checked and indexed once,
+    here; any number of sessions may share one predictor.
 
     The first frame starts a 10 Hz grid; each later frame must lie within 20 ms of a later
     grid step (steps without a frame are unobserved). Agents keep their last 11 steps and are
@@ -96,6 +100,7 @@ class Session:
         predictor: Predictor,
         map: Union[PathLike, "Scenario", "Network"],
         *,
+        origin: Optional[Tuple[float, float]] = None,
         deadline_ms: Optional[float] = None,
         max_batch: int = 8,
         min_history_steps: int = 2,
@@ -118,8 +123,11 @@ class Session:
 
         Returns `{"step", "missed_steps", "agents", "dropped"}`. A refused frame (time not
         finite, not after the previous one, off the grid or on the previous step; an id
-        twice; a non-finite number; a type or state out of range; a bad key) raises
-        `jam.InvalidInputError` and leaves the session unchanged.
+        twice; a non-finite number; a type or state out of range; a bad key; a value of the
+        wrong Python type, named with the key: "objects[0]['x']: expected a number (float or
+        int), got str") raises `jam.InvalidInputError` and leaves the session unchanged. The
+        frames of `jam.read_tracks`, `jam.womd.Scenario.frames()` and
+        `jam.sumo.Tracks.frames()` are taken as they are: `session.observe(**frame)`.
         """
     def predict(self, pairs: Sequence[Tuple[int, int]]) -> SessionPrediction:
         """Predicts `pairs` ((track id of agent 0, of agent 1), priority order) from the
@@ -131,8 +139,11 @@ class Session:
         with their reasons); `render(format, path=None, ...)` draws it. One dict per pair in
         the order asked for:
 
-        - `track_ids` (a, b); `predicted` (bool); `fallback`: None, or "deadline",
-          "short_history", "no_current_state", "scene"; `reason`: None or its text;
+        - `track_ids` (a, b); `predicted` (bool); `fallback`: None, or "deadline" (no time
+          left), "short_history" (an agent observed at too few steps), "no_current_state" (an
+          agent not observed now), "scene" (the pair's scene could not be built),
+          "inference" (the network failed on the pair's batch; the pairs of the frame's
+          earlier batches keep their predictions); `reason`: None or its text;
         - `probabilities` float32 [K] (most probable first), `mode_index` int64 [K] (each
           mode's index in the network output), `trajectories` float64 [K, 2, T, 6] (per mode
           and agent, T points 0.1 s apart from 0.1 s after now: x, y, heading, speed,
@@ -170,7 +181,25 @@ class Session:
     @property
     def now(self) -> Optional[Tuple[float, int]]:
         """(time, grid step) of the latest frame, None before the first."""
+    @property
+    def map_warnings(self) -> List[str]:
+        """What the reader of the map file warned about (a Lanelet2 relation or a SUMO lane
+        left out, ...), one line per warning naming the item; empty for a map given as a
+        `Scenario` or `Network`."""
     def __repr__(self) -> str: ...
+
+def read_tracks(paths: Union[PathLike, Sequence[PathLike]]) -> List[Dict[str, Any]]:
+    """Reads INTERACTION-dataset track files (`vehicle_tracks_*.csv`,
+    `pedestrian_tracks_*.csv`; one path or a list) into frames as `Session.observe` takes
+    them: one dict `{"time", "objects", "signals"}` per timestamp, every file merged, in time
+    order (`session.observe(**frame)`). Time is `timestamp_ms / 1000` s; track ids as they
+    are, a pedestrian file's `P<n>` -> -n; `car`, `truck`, `bus` -> vehicle (1), `bicycle` ->
+    cyclist (3), `pedestrian` and `pedestrian/bicycle` -> pedestrian (2), others -> other (4);
+    the heading from the velocity where the file has none; default boxes where it has none;
+    heights 1.5 m (vehicles) or 1.75 m; z = 0; `signals` empty. The INTERACTION maps go with
+    `Session(..., origin=(0, 0))`. Raises `jam.FileError`, `jam.FormatError` (a missing
+    column, a row that does not parse), `jam.LimitError` (a file over the size or row
+    limits)."""
 
 class PredictionDisplay:
     """What a `jam.Prediction` draws itself from (its `_display`): each batch row's scene and
