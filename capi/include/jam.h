@@ -430,6 +430,13 @@ typedef struct JamSession JamSession;
 typedef struct JamSessionResult JamSessionResult;
 
 /**
+ * Recorded tracks (opaque): the frames of one or more INTERACTION track files, merged and in
+ * time order, read once by `jam_tracks_read`. Read-only after that: any number of threads may
+ * read one at once. Free it with `jam_tracks_free`.
+ */
+typedef struct JamTracks JamTracks;
+
+/**
  * A predictor's configuration, read from its weights.
  */
 typedef struct JamModelConfig {
@@ -1111,6 +1118,20 @@ typedef struct JamSessionPair {
   const struct JamPoint *fallback_agents[2];
 } JamSessionPair;
 
+/**
+ * What one frame of a `JamTracks` holds.
+ */
+typedef struct JamTracksFrameInfo {
+  /**
+   * The frame's time (s): the files' `timestamp_ms` / 1000.
+   */
+  double time;
+  /**
+   * Objects in the frame (the length of the array `jam_tracks_frame_objects` fills).
+   */
+  size_t objects_len;
+} JamTracksFrameInfo;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -1554,13 +1575,22 @@ JamStatus jam_session_new(const struct JamPredictor *predictor,
                           struct JamSession **out);
 
 /**
- * Creates a session on the map in the file `path`: a `.json` file holding a
- * `jam::ScenarioInput` (what `jam map` writes; only its map is read) or a `jam::HdMap`, or a
- * WOMD Scenario `.tfrecord` file (the map of its first scenario). Otherwise as
- * `jam_session_new`.
+ * Creates a session on the map in the file `path`, in the format its name says:
+ * - `*.json`: a `jam::ScenarioInput` (what `jam map` writes; only its map is read) or a
+ *   `jam::HdMap`;
+ * - `*.tfrecord` (also sharded names, `*.tfrecord-NNNNN-of-NNNNN`): WOMD Scenario records
+ *   (the map of the first scenario);
+ * - `*.osm`: a Lanelet2 map whose nodes carry local coordinates (`local_x`/`local_y` tags);
+ *   one in latitude/longitude needs its origin: `jam_session_new_from_map_file_origin`;
+ * - `*.net.xml`: a SUMO network (lanes, crossings, traffic lights).
  *
- * Errors: `JAM_ERROR_NULL_ARGUMENT` (`predictor`, `path`, `out`); `JAM_ERROR_INVALID_INPUT`:
- * a missing, unreadable or invalid file, another extension, and as `jam_session_new`.
+ * What the map's reader warned about (items it left out, ...) stays with the session:
+ * `jam_session_map_warnings`. Otherwise as `jam_session_new`.
+ *
+ * Errors: `JAM_ERROR_NULL_ARGUMENT` (`predictor`, `path`, `out`); `JAM_ERROR_IO`: a missing
+ * or unreadable file; `JAM_ERROR_FORMAT`: a file that does not parse; `JAM_ERROR_LIMIT`: a
+ * file over the documented limits; `JAM_ERROR_INVALID_INPUT`: another name, a Lanelet2 node
+ * that needs an origin, a file without a map, and as `jam_session_new`.
  *
  * # Safety
  * `predictor` is NULL or a live predictor; `path` is NULL or a NUL-terminated string;
@@ -1571,6 +1601,41 @@ JamStatus jam_session_new_from_map_file(const struct JamPredictor *predictor,
                                         const char *path,
                                         const struct JamSessionOptions *options,
                                         struct JamSession **out);
+
+/**
+ * Creates a session on the Lanelet2 map (`*.osm`) in the file `path`, projecting the nodes
+ * without local coordinates from the origin (`lat`, `lon`) in degrees (WGS84), as Lanelet2's
+ * `UtmProjector(Origin(lat, lon))`: UTM in the origin's zone, minus the origin's UTM
+ * coordinates. The INTERACTION dataset's maps take origin (0, 0). Otherwise as
+ * `jam_session_new_from_map_file`.
+ *
+ * Errors: as `jam_session_new_from_map_file`; `JAM_ERROR_INVALID_INPUT` also for a file
+ * that is not a Lanelet2 map (an origin is never ignored) and an origin outside the
+ * projection's range (not finite, or a latitude outside UTM's -80..=84).
+ *
+ * # Safety
+ * As `jam_session_new_from_map_file`.
+ */
+JamStatus jam_session_new_from_map_file_origin(const struct JamPredictor *predictor,
+                                               const char *path,
+                                               double lat,
+                                               double lon,
+                                               const struct JamSessionOptions *options,
+                                               struct JamSession **out);
+
+/**
+ * What the reader of the session's map file warned about, one line per warning naming the
+ * item (a Lanelet2 relation left out, a SUMO lane without a shape, ...), joined by `\n`; ""
+ * when there were none, and always for a session made by `jam_session_new`.
+ *
+ * On success `*out` receives a new NUL-terminated string owned by the caller: free it with
+ * `jam_string_free`. Errors: `JAM_ERROR_NULL_ARGUMENT` (`session` or `out`).
+ *
+ * # Safety
+ * `session` is NULL or a live session no other thread uses during the call; `out` is NULL or
+ * points to writable memory for a pointer.
+ */
+JamStatus jam_session_map_warnings(const struct JamSession *session, char **out);
 
 /**
  * Frees a session and sets `*session` to NULL. `session` NULL or `*session` NULL is a no-op
@@ -1704,6 +1769,82 @@ JamStatus jam_session_result_pair(const struct JamSessionResult *result,
  * and has not been freed; no other call is using the result.
  */
 JamStatus jam_session_result_free(struct JamSessionResult **result);
+
+/**
+ * Reads the INTERACTION track files `paths[0..paths_len]` (`vehicle_tracks_*.csv`,
+ * `pedestrian_tracks_*.csv`; columns found by name) into frames: one frame per timestamp,
+ * every file merged, in time order. The mapping is the Rust library's
+ * (`jam::sources::interaction`): time `timestamp_ms / 1000` s; track ids as they are, a
+ * pedestrian file's `P<n>` → -n; `car`, `truck`, `bus` → `JAM_OBJECT_VEHICLE`, `bicycle` →
+ * `JAM_OBJECT_CYCLIST`, `pedestrian` and `pedestrian/bicycle` → `JAM_OBJECT_PEDESTRIAN`,
+ * others `JAM_OBJECT_OTHER`; a heading from the velocity where the file has none; boxes and
+ * heights where the file has none (vehicles 1.5 m high, others 1.75 m); z = 0. The frames'
+ * objects are in the map's frame for the INTERACTION maps read with origin (0, 0)
+ * (`jam_session_new_from_map_file_origin`).
+ *
+ * On success `*out` receives the tracks, owned by the caller (free them with
+ * `jam_tracks_free`). Errors: `JAM_ERROR_NULL_ARGUMENT` (`paths` with a nonzero length, a
+ * path, `out`); `JAM_ERROR_INVALID_INPUT`: no path; `JAM_ERROR_IO`: a missing or unreadable
+ * file; `JAM_ERROR_FORMAT`: a file without the needed columns or with a row that does not
+ * parse; `JAM_ERROR_LIMIT`: a file over the size or row limits.
+ *
+ * # Safety
+ * `paths` is NULL or points to `paths_len` readable pointers, each NULL or a NUL-terminated
+ * string; `out` is NULL or points to writable memory for a pointer.
+ */
+JamStatus jam_tracks_read(const char *const *paths, size_t paths_len, struct JamTracks **out);
+
+/**
+ * Frees tracks and sets `*tracks` to NULL. `tracks` NULL or `*tracks` NULL is a no-op
+ * (`JAM_OK`).
+ *
+ * # Safety
+ * `tracks` is NULL or points to a pointer that is NULL or came from `jam_tracks_read` and
+ * has not been freed; no other call is using the tracks.
+ */
+JamStatus jam_tracks_free(struct JamTracks **tracks);
+
+/**
+ * The number of frames in `tracks`, into `*out`.
+ *
+ * Errors: `JAM_ERROR_NULL_ARGUMENT` (`tracks` or `out`).
+ *
+ * # Safety
+ * `tracks` is NULL or live tracks; `out` is NULL or points to a writable `size_t`.
+ */
+JamStatus jam_tracks_frame_count(const struct JamTracks *tracks, size_t *out);
+
+/**
+ * The time and the number of objects of frame `k` (0-based, time order), into `*out`.
+ *
+ * Errors: `JAM_ERROR_NULL_ARGUMENT` (`tracks` or `out`); `JAM_ERROR_INVALID_INPUT`: `k` not
+ * below `jam_tracks_frame_count`.
+ *
+ * # Safety
+ * `tracks` is NULL or live tracks; `out` is NULL or points to a writable
+ * `JamTracksFrameInfo`.
+ */
+JamStatus jam_tracks_frame_info(const struct JamTracks *tracks,
+                                size_t k,
+                                struct JamTracksFrameInfo *out);
+
+/**
+ * Copies the objects of frame `k` into `objects[0..objects_len]`, in the layout
+ * `jam_session_observe` takes; `objects_len` must be the frame's `objects_len`
+ * (`jam_tracks_frame_info`). A frame without objects may pass NULL and 0.
+ *
+ * Errors: `JAM_ERROR_NULL_ARGUMENT` (`tracks`, or `objects` with a nonzero length);
+ * `JAM_ERROR_INVALID_INPUT`: `k` not below `jam_tracks_frame_count`, `objects_len` other
+ * than the frame's object count (nothing is written then).
+ *
+ * # Safety
+ * `tracks` is NULL or live tracks; `objects` is NULL or points to `objects_len` writable
+ * `JamObject`s.
+ */
+JamStatus jam_tracks_frame_objects(const struct JamTracks *tracks,
+                                   size_t k,
+                                   struct JamObject *objects,
+                                   size_t objects_len);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -488,12 +488,33 @@ public:
         handle_ = Handle(raw);
     }
 
-    /** A session on a map file: ScenarioInput / HdMap JSON, or a WOMD .tfrecord. */
+    /** A session on a map file, in the format its name says: ScenarioInput / HdMap .json, a
+     * WOMD .tfrecord, a Lanelet2 .osm with local coordinates, a SUMO .net.xml. */
     static Session from_map_file(const Predictor &predictor, const std::string &path,
                                  const JamSessionOptions &options = jam_session_options_default()) {
         JamSession *raw = nullptr;
         detail::check(jam_session_new_from_map_file(predictor.get(), path.c_str(), &options, &raw));
         return Session(Handle(raw));
+    }
+
+    /** A session on a Lanelet2 .osm map file whose nodes are projected from the origin
+     * (`lat`, `lon`) in degrees (the INTERACTION maps: 0, 0). */
+    static Session from_map_file(const Predictor &predictor, const std::string &path, double lat,
+                                 double lon,
+                                 const JamSessionOptions &options = jam_session_options_default()) {
+        JamSession *raw = nullptr;
+        detail::check(jam_session_new_from_map_file_origin(predictor.get(), path.c_str(), lat, lon,
+                                                           &options, &raw));
+        return Session(Handle(raw));
+    }
+
+    /** What the map file's reader warned about, one warning per line ("" for none). */
+    std::string map_warnings() const {
+        char *raw = nullptr;
+        detail::check(jam_session_map_warnings(handle_.get(), &raw));
+        std::string text(raw);
+        jam_string_free(&raw);
+        return text;
     }
 
     /** Takes one frame (objects seen at `time` s, signal states); a refused frame throws
@@ -554,6 +575,52 @@ public:
 private:
     using Handle = detail::Handle<JamSession, jam_session_free>;
     explicit Session(Handle handle) noexcept : handle_(std::move(handle)) {}
+    Handle handle_;
+};
+
+/** Recorded tracks: the frames of INTERACTION track files, in time order, to feed a Session.
+ */
+class Tracks {
+public:
+    /** Reads the track files `paths` (merged). */
+    explicit Tracks(const std::vector<std::string> &paths) {
+        std::vector<const char *> raw_paths;
+        raw_paths.reserve(paths.size());
+        for (const std::string &p : paths) {
+            raw_paths.push_back(p.c_str());
+        }
+        JamTracks *raw = nullptr;
+        detail::check(jam_tracks_read(raw_paths.data(), raw_paths.size(), &raw));
+        handle_ = Handle(raw);
+    }
+
+    /** The number of frames. */
+    std::size_t size() const {
+        std::size_t n = 0;
+        detail::check(jam_tracks_frame_count(handle_.get(), &n));
+        return n;
+    }
+
+    /** Frame `k`'s time (s). */
+    double time(std::size_t k) const { return info(k).time; }
+
+    /** Frame `k`'s objects, as Session::observe takes them. */
+    std::vector<JamObject> objects(std::size_t k) const {
+        std::vector<JamObject> out(info(k).objects_len);
+        detail::check(jam_tracks_frame_objects(handle_.get(), k, out.data(), out.size()));
+        return out;
+    }
+
+    /** The C handle, still owned by this object. */
+    const JamTracks *get() const noexcept { return handle_.get(); }
+
+private:
+    JamTracksFrameInfo info(std::size_t k) const {
+        JamTracksFrameInfo info;
+        detail::check(jam_tracks_frame_info(handle_.get(), k, &info));
+        return info;
+    }
+    using Handle = detail::Handle<JamTracks, jam_tracks_free>;
     Handle handle_;
 };
 

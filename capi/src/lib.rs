@@ -29,6 +29,9 @@ pub mod result;
 /// The 10 Hz loop: a tracker session.
 pub mod session;
 
+/// Recorded tracks (INTERACTION) for a session.
+pub mod tracks;
+
 /// Pointer checks.
 pub mod ffi;
 
@@ -50,6 +53,7 @@ const _: () = {
     shared_across_threads::<scenario::JamScenario>();
     shared_across_threads::<result::JamResult>();
     shared_across_threads::<session::JamSessionResult>();
+    shared_across_threads::<tracks::JamTracks>();
     // A session is driven by one thread at a time, and may move between threads.
     const fn movable_across_threads<T: Send>() {}
     movable_across_threads::<session::JamSession>();

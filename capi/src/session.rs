@@ -12,6 +12,7 @@ use jam_core::session::{
     AroundPolicy, FallbackReason, Frame, FramePrediction, Object, PairOutcome, Session,
     SessionOptions,
 };
+use jam_core::sources::lanelet2::GeoOrigin;
 use jam_core::sources::map::{MapFile, MapOptions};
 use std::ffi::{CString, c_char};
 use std::time::Duration;
@@ -25,6 +26,8 @@ use std::time::Duration;
 /// be freed before it. Free it with `jam_session_free`.
 pub struct JamSession {
     inner: Session,
+    /// What the map's reader warned about (`jam_session_map_warnings`).
+    map_warnings: Vec<String>,
 }
 
 /// How a session runs. `jam_session_options_default()` gives the defaults; a NULL options
@@ -337,7 +340,27 @@ fn new_session(
 ) -> Result<JamSession> {
     let options = self::options(options)?;
     let inner = Session::new(predictor.inner.clone(), map, options).map_err(Failure::predict)?;
-    Ok(JamSession { inner })
+    Ok(JamSession {
+        inner,
+        map_warnings: Vec::new(),
+    })
+}
+
+/// Reads the map file `path` (with `origin` for a Lanelet2 map) and makes the session, keeping
+/// the reader's warnings.
+fn session_from_map_file(
+    predictor: &JamPredictor,
+    path: &std::path::Path,
+    origin: Option<GeoOrigin>,
+    options: Option<&JamSessionOptions>,
+) -> Result<JamSession> {
+    let file = MapFile::read(path, &MapOptions { origin }).map_err(Failure::predict)?;
+    let map_warnings = file.warnings().to_vec();
+    let session = new_session(predictor, file.hd_map(), options)?;
+    Ok(JamSession {
+        map_warnings,
+        ..session
+    })
 }
 
 /// Creates a session on the map of `map_source`: its lanes, road lines, road edges,
@@ -379,13 +402,22 @@ pub unsafe extern "C" fn jam_session_new(
     })
 }
 
-/// Creates a session on the map in the file `path`: a `.json` file holding a
-/// `jam::ScenarioInput` (what `jam map` writes; only its map is read) or a `jam::HdMap`, or a
-/// WOMD Scenario `.tfrecord` file (the map of its first scenario). Otherwise as
-/// `jam_session_new`.
+/// Creates a session on the map in the file `path`, in the format its name says:
+/// - `*.json`: a `jam::ScenarioInput` (what `jam map` writes; only its map is read) or a
+///   `jam::HdMap`;
+/// - `*.tfrecord` (also sharded names, `*.tfrecord-NNNNN-of-NNNNN`): WOMD Scenario records
+///   (the map of the first scenario);
+/// - `*.osm`: a Lanelet2 map whose nodes carry local coordinates (`local_x`/`local_y` tags);
+///   one in latitude/longitude needs its origin: `jam_session_new_from_map_file_origin`;
+/// - `*.net.xml`: a SUMO network (lanes, crossings, traffic lights).
 ///
-/// Errors: `JAM_ERROR_NULL_ARGUMENT` (`predictor`, `path`, `out`); `JAM_ERROR_INVALID_INPUT`:
-/// a missing, unreadable or invalid file, another extension, and as `jam_session_new`.
+/// What the map's reader warned about (items it left out, ...) stays with the session:
+/// `jam_session_map_warnings`. Otherwise as `jam_session_new`.
+///
+/// Errors: `JAM_ERROR_NULL_ARGUMENT` (`predictor`, `path`, `out`); `JAM_ERROR_IO`: a missing
+/// or unreadable file; `JAM_ERROR_FORMAT`: a file that does not parse; `JAM_ERROR_LIMIT`: a
+/// file over the documented limits; `JAM_ERROR_INVALID_INPUT`: another name, a Lanelet2 node
+/// that needs an origin, a file without a map, and as `jam_session_new`.
 ///
 /// # Safety
 /// `predictor` is NULL or a live predictor; `path` is NULL or a NUL-terminated string;
@@ -406,12 +438,74 @@ pub unsafe extern "C" fn jam_session_new_from_map_file(
         // SAFETY: the caller's contract for `options` (see the function's docs).
         let options = unsafe { opt_arg(options, "options") }?;
         let out = Out::new(out, "out")?;
-        let map = MapFile::read(&path, &MapOptions::default())
-            .map(MapFile::into_hd_map)
-            .map_err(Failure::predict)?;
-        let session = new_session(predictor, &map, options)?;
+        let session = session_from_map_file(predictor, &path, None, options)?;
         // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
         unsafe { out.write(into_handle(session)) };
+        Ok(())
+    })
+}
+
+/// Creates a session on the Lanelet2 map (`*.osm`) in the file `path`, projecting the nodes
+/// without local coordinates from the origin (`lat`, `lon`) in degrees (WGS84), as Lanelet2's
+/// `UtmProjector(Origin(lat, lon))`: UTM in the origin's zone, minus the origin's UTM
+/// coordinates. The INTERACTION dataset's maps take origin (0, 0). Otherwise as
+/// `jam_session_new_from_map_file`.
+///
+/// Errors: as `jam_session_new_from_map_file`; `JAM_ERROR_INVALID_INPUT` also for a file
+/// that is not a Lanelet2 map (an origin is never ignored) and an origin outside the
+/// projection's range (not finite, or a latitude outside UTM's -80..=84).
+///
+/// # Safety
+/// As `jam_session_new_from_map_file`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn jam_session_new_from_map_file_origin(
+    predictor: *const JamPredictor,
+    path: *const c_char,
+    lat: f64,
+    lon: f64,
+    options: *const JamSessionOptions,
+    out: *mut *mut JamSession,
+) -> JamStatus {
+    boundary(|| {
+        // SAFETY: the caller's contract for `predictor` (see the function's docs).
+        let predictor = unsafe { arg(predictor, "predictor") }?;
+        // SAFETY: the caller's contract for `path` (see the function's docs).
+        let path = unsafe { self::path(path, "path") }?;
+        // SAFETY: the caller's contract for `options` (see the function's docs).
+        let options = unsafe { opt_arg(options, "options") }?;
+        let out = Out::new(out, "out")?;
+        let origin = GeoOrigin { lat, lon };
+        let session = session_from_map_file(predictor, &path, Some(origin), options)?;
+        // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
+        unsafe { out.write(into_handle(session)) };
+        Ok(())
+    })
+}
+
+/// What the reader of the session's map file warned about, one line per warning naming the
+/// item (a Lanelet2 relation left out, a SUMO lane without a shape, ...), joined by `\n`; ""
+/// when there were none, and always for a session made by `jam_session_new`.
+///
+/// On success `*out` receives a new NUL-terminated string owned by the caller: free it with
+/// `jam_string_free`. Errors: `JAM_ERROR_NULL_ARGUMENT` (`session` or `out`).
+///
+/// # Safety
+/// `session` is NULL or a live session no other thread uses during the call; `out` is NULL or
+/// points to writable memory for a pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn jam_session_map_warnings(
+    session: *const JamSession,
+    out: *mut *mut c_char,
+) -> JamStatus {
+    boundary(|| {
+        // SAFETY: the caller's contract for `session` (see the function's docs).
+        let session = unsafe { arg(session, "session") }?;
+        let out = Out::new(out, "out")?;
+        let text = session.map_warnings.join("\n").replace('\0', "\\0");
+        let text =
+            CString::new(text).map_err(|_| Failure::internal("a warning with a NUL byte"))?;
+        // SAFETY: `out` was checked by `Out::new`; writable (the caller's contract).
+        unsafe { out.write(text.into_raw()) };
         Ok(())
     })
 }

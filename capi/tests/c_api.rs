@@ -442,7 +442,12 @@ fn cxx_wrapper() {
     let exe = build_cxx("wrapper", "wrapper.cpp", Link::Static, dir.path());
     run(
         &exe,
-        &[os(&shipped_weights()), os(&shipped_scene())],
+        &[
+            os(&shipped_weights()),
+            os(&shipped_scene()),
+            os(&interaction_data("interaction_test_map.osm")),
+            os(&interaction_data("interaction_test_vehicle_tracks_000.csv")),
+        ],
         &[],
         &[],
     );
@@ -516,22 +521,11 @@ fn write_expected(
     }
 }
 
-/// The shared WOMD scenario as a tracker would report it (`jam::session::scenario_frames`:
-/// the objects valid at each step in track order, at 0.1·step s), steps 0..=10, and what the
-/// Rust `Session` (shipped weights, default options, the scenario's map) predicts at step 10:
-/// the scenario's buildable training pairs (at most 8: one batch), the pairs around the
-/// first agent to predict, and the pairs under a zero deadline. Returns the file's text.
-fn session_text(input: &ScenarioInput) -> String {
-    use jam_core::scene::{AgentPair, HdMap, PairMode, SceneBuilder};
-    use jam_core::session::{AroundPolicy, Session, SessionOptions, scenario_frames};
-    let predictor = std::sync::Arc::new(
-        jam_core::Predictor::load(shipped_weights(), &Device::Cpu).expect("shipped weights"),
-    );
-    let frames = scenario_frames(input);
-    let mut text = String::new();
-    // Every value in its shortest round-trip form as a double: the float32 ones convert back
-    // exactly.
-    for f in &frames[..=10] {
+/// Appends `frames` as `session.c`'s reader expects them (`tests/c/support.c`): per frame its
+/// time and counts, then one line per object and per signal. Every value in its shortest
+/// round-trip form as a double: the float32 ones convert back exactly.
+fn write_frames(text: &mut String, frames: &[jam_core::scene::Frame]) {
+    for f in frames {
         writeln!(
             text,
             "frame {} {} {}",
@@ -563,6 +557,22 @@ fn session_text(input: &ScenarioInput) -> String {
             writeln!(text, "{} {} {} {} {}", s.lane, s.state, p.x, p.y, p.z).unwrap();
         }
     }
+}
+
+/// The shared WOMD scenario as a tracker would report it (`jam::session::scenario_frames`:
+/// the objects valid at each step in track order, at 0.1·step s), steps 0..=10, and what the
+/// Rust `Session` (shipped weights, default options, the scenario's map) predicts at step 10:
+/// the scenario's buildable training pairs (at most 8: one batch), the pairs around the
+/// first agent to predict, and the pairs under a zero deadline. Returns the file's text.
+fn session_text(input: &ScenarioInput) -> String {
+    use jam_core::scene::{AgentPair, HdMap, PairMode, SceneBuilder};
+    use jam_core::session::{AroundPolicy, Session, SessionOptions, scenario_frames};
+    let predictor = std::sync::Arc::new(
+        jam_core::Predictor::load(shipped_weights(), &Device::Cpu).expect("shipped weights"),
+    );
+    let frames = scenario_frames(input);
+    let mut text = String::new();
+    write_frames(&mut text, &frames[..=10]);
     let builder = SceneBuilder::new(input).unwrap();
     let mut pairs: Vec<(i64, i64)> = builder
         .pairs(PairMode::Training)
@@ -714,6 +724,144 @@ fn cxx_session_womd_replay() {
     run(
         &exe,
         &[os(&shipped_weights()), os(&tf), os(&file)],
+        &[],
+        &[],
+    );
+}
+
+// ---- INTERACTION tracks on a Lanelet2 map (`tests/c/session.c interaction`).
+
+/// The INTERACTION test data of the repository.
+fn interaction_data(file: &str) -> std::path::PathBuf {
+    shipped(&format!("tests/data/lanelet2/{file}"))
+}
+
+/// The frames of an INTERACTION vehicle track file as its columns define them, parsed here
+/// without the library: one frame per `timestamp_ms` (time = ms / 1000), its rows in file
+/// order, every `agent_type` in the test file a car (`JAM_OBJECT_VEHICLE`), the heading
+/// `psi_rad`, the box `length` × `width` with the library's documented vehicle height 1.5 m,
+/// z = 0.
+fn csv_frames(text: &str) -> Vec<jam_core::scene::Frame> {
+    use jam_core::scene::{Frame, Object};
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(
+        header,
+        [
+            "track_id",
+            "frame_id",
+            "timestamp_ms",
+            "agent_type",
+            "x",
+            "y",
+            "vx",
+            "vy",
+            "psi_rad",
+            "length",
+            "width"
+        ]
+    );
+    let mut frames: std::collections::BTreeMap<i64, Vec<Object>> = Default::default();
+    for line in lines {
+        let c: Vec<&str> = line.split(',').collect();
+        assert_eq!(c[3], "car", "{line}");
+        let f = |i: usize| c[i].parse::<f64>().unwrap();
+        frames
+            .entry(c[2].parse().unwrap())
+            .or_default()
+            .push(Object {
+                id: c[0].parse().unwrap(),
+                object_type: 1,
+                x: f(4),
+                y: f(5),
+                z: 0.0,
+                heading: f(8) as f32,
+                vx: f(6) as f32,
+                vy: f(7) as f32,
+                length: f(9) as f32,
+                width: f(10) as f32,
+                height: 1.5,
+            });
+    }
+    frames
+        .into_iter()
+        .map(|(ms, objects)| Frame {
+            time: ms as f64 / 1000.0,
+            objects,
+            signals: Vec::new(),
+        })
+        .collect()
+}
+
+/// The session file of the INTERACTION test recording: its frames 0..=40 (car 2 appears at
+/// frame 30), the pair (1, 2) and ego 1, and what the Rust `Session` on the test map (origin
+/// (0, 0)) predicts at frame 40 from the frames `read_tracks` gives. Returns (text, number of
+/// frames in the file).
+fn interaction_session_text() -> (String, usize) {
+    use jam_core::session::{AroundPolicy, Session, SessionOptions};
+    use jam_core::sources::lanelet2::GeoOrigin;
+    use jam_core::sources::map::{MapFile, MapOptions};
+    let csv = interaction_data("interaction_test_vehicle_tracks_000.csv");
+    let by_hand = csv_frames(&std::fs::read_to_string(&csv).unwrap());
+    let frames = jam_core::sources::interaction::read_tracks(&[&csv]).unwrap();
+    assert_eq!(frames, by_hand, "read_tracks against the CSV's columns");
+    let last = 40;
+    assert_eq!(frames[30].objects.len(), 2, "car 2 appears at frame 30");
+    let mut text = String::new();
+    write_frames(&mut text, &frames[..=last]);
+    writeln!(text, "pairs 1 1 2\nego 1").unwrap();
+
+    let options = MapOptions {
+        origin: Some(GeoOrigin { lat: 0.0, lon: 0.0 }),
+    };
+    let map = MapFile::read(interaction_data("interaction_test_map.osm"), &options).unwrap();
+    let predictor = std::sync::Arc::new(
+        jam_core::Predictor::load(shipped_weights(), &Device::Cpu).expect("shipped weights"),
+    );
+    let mut session = Session::new(predictor, map.hd_map(), SessionOptions::default()).unwrap();
+    for f in &frames[..=last] {
+        session.observe(f).unwrap();
+    }
+    let out = session.predict(&[(1, 2)]).unwrap();
+    assert!(
+        out.pairs.iter().all(|p| p.fallback().is_none()),
+        "the Rust session fell back"
+    );
+    write_expected(&mut text, "expect_pairs", &out);
+    let around = session.predict_around(1, &AroundPolicy::default()).unwrap();
+    assert_eq!(around.pairs.len(), 1, "car 2 is the only partner");
+    write_expected(&mut text, "expect_around", &around);
+    session.set_deadline(Some(std::time::Duration::ZERO));
+    write_expected(
+        &mut text,
+        "expect_deadline",
+        &session.predict(&[(1, 2)]).unwrap(),
+    );
+    text.push_str("end\n");
+    (text, frames.len())
+}
+
+/// A session on the INTERACTION test map (a Lanelet2 map in lat/lon: origin (0, 0)) fed the
+/// INTERACTION test tracks through `jam_tracks_*`, against the Rust `Session` bit for bit;
+/// the frames against the CSV's rows; the map's warnings; misuse of the tracks functions.
+#[test]
+fn c_session_interaction_tracks_on_a_lanelet2_map() {
+    let dir = tempfile::tempdir().unwrap();
+    let (text, frame_count) = interaction_session_text();
+    let file = dir.path().join("session.txt");
+    std::fs::write(&file, text).unwrap();
+    let exe = build_c("session", &["session.c"], Link::Static, &[], dir.path());
+    run(
+        &exe,
+        &[
+            OsStr::new("interaction"),
+            os(&shipped_weights()),
+            os(&interaction_data("interaction_test_map.osm")),
+            os(&interaction_data("interaction_test_vehicle_tracks_000.csv")),
+            os(&file),
+            OsStr::new(&frame_count.to_string()),
+            os(&shipped_scene()),
+        ],
         &[],
         &[],
     );

@@ -5,6 +5,12 @@
  *     session on the scenario's map (from the .tfrecord, then from the ScenarioInput JSON) and
  *     compares every prediction with the Rust Session's, bit for bit: the pairs, the pairs
  *     around the ego, a zero deadline (only fallbacks), and the pairs again without it.
+ *   session interaction WEIGHTS MAP.osm TRACKS.csv SESSION.txt FRAMES OTHER.json
+ *     the INTERACTION test recording: a session on the Lanelet2 map (needing origin (0, 0)),
+ *     fed the frames jam_tracks_read gives (which must equal SESSION.txt's, written by
+ *     c_api.rs from the CSV's columns; FRAMES of them in all), predicts what the Rust Session
+ *     predicts, bit for bit; the map's warnings; an origin refused for another format; misuse
+ *     of the jam_tracks_* functions.
  *   session demo WEIGHTS
  *     the demo scenario of support.c: a session on its JamScenario's map, fed its tracks frame
  *     by frame, predicts what jam_predict predicts from the scenario, bit for bit; fallback
@@ -104,6 +110,129 @@ static int womd(const char *weights, const char *tfrecord, const char *json, con
     return 0;
 }
 
+/* 1 when two objects hold the same numbers bit for bit. */
+static int same_object(const JamObject *a, const JamObject *b) {
+    return a->id == b->id && a->object_type == b->object_type &&
+           memcmp(&a->x, &b->x, sizeof(double)) == 0 && memcmp(&a->y, &b->y, sizeof(double)) == 0 &&
+           memcmp(&a->z, &b->z, sizeof(double)) == 0 &&
+           memcmp(&a->heading, &b->heading, sizeof(double)) == 0 &&
+           memcmp(&a->vx, &b->vx, sizeof(double)) == 0 &&
+           memcmp(&a->vy, &b->vy, sizeof(double)) == 0 &&
+           memcmp(&a->length, &b->length, sizeof(double)) == 0 &&
+           memcmp(&a->width, &b->width, sizeof(double)) == 0 &&
+           memcmp(&a->height, &b->height, sizeof(double)) == 0;
+}
+
+static int interaction(const char *weights, const char *osm, const char *csv, const char *path,
+                       size_t want_frames, const char *other_json) {
+    JamPredictor *predictor = NULL;
+    JamSession *session = NULL;
+    JamSessionResult *result = NULL;
+    JamTracks *tracks = NULL;
+    JamTracksFrameInfo info;
+    JamObject objects[8];
+    char *warnings = NULL;
+    const char *paths[2];
+    const char *missing = "no-such-dir/vehicle_tracks_000.csv";
+    size_t count = 0, k, i;
+    SessionFile file;
+    if (read_session_file(path, &file) != 0) {
+        fprintf(stderr, "cannot read %s\n", path);
+        return 2;
+    }
+    CHECK(file.num_frames == 41 && file.num_pairs == 1 && file.expect_pairs.len == 1,
+          "the session file: %zu frames, %zu pairs", file.num_frames, file.num_pairs);
+    MUST(jam_predictor_load(weights, &predictor));
+
+    /* The map is in lat/lon: without its origin it is refused, with one it loads. */
+    EXPECT_ERROR(jam_session_new_from_map_file(predictor, osm, NULL, &session),
+                 JAM_ERROR_INVALID_INPUT, "origin");
+    CHECK(session == NULL, "a refused map wrote the session");
+    EXPECT_ERROR(jam_session_new_from_map_file_origin(predictor, other_json, 0.0, 0.0, NULL,
+                                                      &session),
+                 JAM_ERROR_INVALID_INPUT, "Lanelet2");
+    EXPECT_ERROR(jam_session_new_from_map_file_origin(predictor, osm, NAN, 0.0, NULL, &session),
+                 JAM_ERROR_INVALID_INPUT, "origin");
+    EXPECT_ERROR(jam_session_new_from_map_file_origin(NULL, osm, 0.0, 0.0, NULL, &session),
+                 JAM_ERROR_NULL_ARGUMENT, "predictor");
+    CHECK(session == NULL, "a refused map wrote the session");
+    MUST(jam_session_new_from_map_file_origin(predictor, osm, 0.0, 0.0, NULL, &session));
+    MUST(jam_predictor_free(&predictor));
+    MUST(jam_session_map_warnings(session, &warnings));
+    CHECK(warnings != NULL, "no warnings string");
+    MUST(jam_string_free(&warnings));
+    CHECK(warnings == NULL, "jam_string_free left the pointer");
+    EXPECT_ERROR(jam_session_map_warnings(session, NULL), JAM_ERROR_NULL_ARGUMENT, "out");
+    EXPECT_ERROR(jam_session_map_warnings(NULL, &warnings), JAM_ERROR_NULL_ARGUMENT, "session");
+
+    /* The tracks, against the file's frames (the CSV's rows). */
+    paths[0] = csv;
+    MUST(jam_tracks_read(paths, 1, &tracks));
+    MUST(jam_tracks_frame_count(tracks, &count));
+    CHECK(count == want_frames, "%zu frames, expected %zu", count, want_frames);
+    for (k = 0; k < file.num_frames && k < count; k++) {
+        const SessionFrame *f = &file.frames[k];
+        JamObserveReport report;
+        MUST(jam_tracks_frame_info(tracks, k, &info));
+        CHECK(memcmp(&info.time, &f->time, sizeof(double)) == 0, "frame %zu: time %.17g, expected %.17g",
+              k, info.time, f->time);
+        CHECK(info.objects_len == f->num_objects && info.objects_len <= 8,
+              "frame %zu: %zu objects, expected %zu", k, info.objects_len, f->num_objects);
+        if (info.objects_len != f->num_objects || info.objects_len > 8) {
+            continue;
+        }
+        MUST(jam_tracks_frame_objects(tracks, k, objects, info.objects_len));
+        for (i = 0; i < info.objects_len; i++) {
+            CHECK(same_object(&objects[i], &f->objects[i]), "frame %zu object %zu (id %lld)", k, i,
+                  (long long)objects[i].id);
+        }
+        MUST(jam_session_observe(session, info.time, objects, info.objects_len, NULL, 0, &report));
+        CHECK(report.step == (int64_t)k, "frame %zu filled step %lld", k, (long long)report.step);
+    }
+    result = predict_pairs(session, &file);
+    compare_session_result(result, &file.expect_pairs, "pair (1, 2) at frame 40");
+    MUST(jam_session_result_free(&result));
+    MUST(jam_session_predict_around(session, file.ego, NULL, &result));
+    compare_session_result(result, &file.expect_around, "around car 1");
+    MUST(jam_session_result_free(&result));
+    MUST(jam_session_set_deadline_ms(session, 0.0));
+    result = predict_pairs(session, &file);
+    compare_session_result(result, &file.expect_deadline, "zero deadline");
+    MUST(jam_session_result_free(&result));
+    MUST(jam_session_free(&session));
+
+    /* Misuse of the tracks functions: the status, the message, nothing written. */
+    MUST(jam_tracks_frame_info(tracks, 0, &info));
+    EXPECT_ERROR(jam_tracks_frame_info(tracks, count, &info), JAM_ERROR_INVALID_INPUT, "frames");
+    EXPECT_ERROR(jam_tracks_frame_info(NULL, 0, &info), JAM_ERROR_NULL_ARGUMENT, "tracks");
+    EXPECT_ERROR(jam_tracks_frame_info(tracks, 0, NULL), JAM_ERROR_NULL_ARGUMENT, "out");
+    EXPECT_ERROR(jam_tracks_frame_count(tracks, NULL), JAM_ERROR_NULL_ARGUMENT, "out");
+    objects[0].id = -77;
+    EXPECT_ERROR(jam_tracks_frame_objects(tracks, 0, objects, info.objects_len + 1),
+                 JAM_ERROR_INVALID_INPUT, "objects_len");
+    CHECK(objects[0].id == -77, "a refused copy wrote the objects");
+    EXPECT_ERROR(jam_tracks_frame_objects(tracks, 0, NULL, info.objects_len),
+                 JAM_ERROR_NULL_ARGUMENT, "objects");
+    EXPECT_ERROR(jam_tracks_frame_objects(tracks, count, objects, 0), JAM_ERROR_INVALID_INPUT,
+                 "frames");
+    MUST(jam_tracks_free(&tracks));
+    CHECK(tracks == NULL, "jam_tracks_free left the pointer");
+    MUST(jam_tracks_free(&tracks));
+    MUST(jam_tracks_free(NULL));
+    EXPECT_ERROR(jam_tracks_read(NULL, 1, &tracks), JAM_ERROR_NULL_ARGUMENT, "paths");
+    EXPECT_ERROR(jam_tracks_read(paths, 0, &tracks), JAM_ERROR_INVALID_INPUT, "no track file");
+    EXPECT_ERROR(jam_tracks_read(paths, 1, NULL), JAM_ERROR_NULL_ARGUMENT, "out");
+    paths[1] = NULL;
+    EXPECT_ERROR(jam_tracks_read(paths, 2, &tracks), JAM_ERROR_NULL_ARGUMENT, "paths[1]");
+    paths[1] = missing;
+    EXPECT_ERROR(jam_tracks_read(paths, 2, &tracks), JAM_ERROR_IO, "no-such-dir");
+    paths[0] = osm;
+    EXPECT_ERROR(jam_tracks_read(paths, 1, &tracks), JAM_ERROR_FORMAT, "track_id");
+    CHECK(tracks == NULL, "a refused read wrote the tracks");
+    free_session_file(&file);
+    return 0;
+}
+
 /* Feeds the demo's frames 0..last (the signals with the last one). */
 static void feed_demo(JamSession *session, int last) {
     int t;
@@ -175,7 +304,7 @@ static int demo(const char *weights) {
                  JAM_ERROR_NULL_ARGUMENT, "path");
     EXPECT_ERROR(jam_session_new_from_map_file(predictor, "/nonexistent/map.json", NULL, &session),
                  JAM_ERROR_IO, "/nonexistent/map.json");
-    EXPECT_ERROR(jam_session_new_from_map_file(predictor, "map.osm", NULL, &session),
+    EXPECT_ERROR(jam_session_new_from_map_file(predictor, "map.txt", NULL, &session),
                  JAM_ERROR_INVALID_INPUT, "a map file is");
     CHECK(session == (JamSession *)&test_failures, "out written on failure");
     session = NULL;
@@ -434,11 +563,14 @@ int main(int argc, char **argv) {
     int status;
     if (argc == 6 && strcmp(argv[1], "womd") == 0) {
         status = womd(argv[2], argv[3], argv[4], argv[5]);
+    } else if (argc == 8 && strcmp(argv[1], "interaction") == 0) {
+        status = interaction(argv[2], argv[3], argv[4], argv[5], (size_t)atol(argv[6]), argv[7]);
     } else if (argc == 3 && strcmp(argv[1], "demo") == 0) {
         status = demo(argv[2]);
     } else {
         fprintf(stderr,
-                "usage: session womd WEIGHTS MAP.tfrecord MAP.json SESSION.txt | demo WEIGHTS\n");
+                "usage: session womd WEIGHTS MAP.tfrecord MAP.json SESSION.txt | interaction "
+                "WEIGHTS MAP.osm TRACKS.csv SESSION.txt FRAMES OTHER.json | demo WEIGHTS\n");
         return 2;
     }
     if (status != 0) {

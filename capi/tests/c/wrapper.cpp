@@ -1,7 +1,8 @@
 // The C++17 wrapper jam.hpp: RAII handles, exceptions carrying the status and the message,
 // move semantics, and the same numbers as the C API.
 //
-// usage: wrapper WEIGHTS SCENE.json
+// usage: wrapper WEIGHTS SCENE.json MAP.osm TRACKS.csv
+//   (MAP.osm and TRACKS.csv: the INTERACTION test map, origin 0, 0, and its track file)
 #include "jam.hpp"
 #include "support.h"
 
@@ -32,8 +33,8 @@ void expect_error(F f, JamStatus status, const char *needle, int line) {
 }  // namespace
 
 int main(int argc, char **argv) {
-    if (argc != 3) {
-        std::fprintf(stderr, "usage: %s WEIGHTS SCENE.json\n", argv[0]);
+    if (argc != 5) {
+        std::fprintf(stderr, "usage: %s WEIGHTS SCENE.json MAP.osm TRACKS.csv\n", argv[0]);
         return 2;
     }
     try {
@@ -106,6 +107,28 @@ int main(int argc, char **argv) {
             CHECK(false, "agent 2 did not throw");
         } catch (const std::out_of_range &) {
         }
+
+        // INTERACTION tracks on the Lanelet2 map: jam::Tracks into jam::Session, which
+        // predicts the two cars once both have two steps (car 2 appears in frame 30).
+        expect_error([&] { jam::Session::from_map_file(predictor, argv[3]); },
+                     JAM_ERROR_INVALID_INPUT, "origin", __LINE__);
+        jam::Session session = jam::Session::from_map_file(predictor, argv[3], 0.0, 0.0);
+        (void)session.map_warnings();
+        const jam::Tracks tracks({argv[4]});
+        CHECK(tracks.size() == 100, "%zu frames", tracks.size());
+        const std::vector<JamObject> first = tracks.objects(0);
+        CHECK(tracks.time(0) == 0.1 && first.size() == 1 && first[0].id == 1 && first[0].x == 1.0 &&
+                  first[0].y == 2.5 && first[0].vx == 10.0 && first[0].object_type == JAM_OBJECT_VEHICLE,
+              "frame 0: the CSV's first row");
+        for (std::size_t k = 0; k <= 31; ++k) {
+            session.observe(tracks.time(k), tracks.objects(k));
+        }
+        jam::SessionResult out = session.predict({{1, 2}});
+        CHECK(out.pairs().size() == 1 && out.pairs()[0].predicted(), "the cars predicted");
+        expect_error([&] { (void)tracks.objects(100); }, JAM_ERROR_INVALID_INPUT, "frame 100",
+                     __LINE__);
+        expect_error([&] { jam::Tracks({"/nonexistent/vehicle_tracks_000.csv"}); }, JAM_ERROR_IO,
+                     "/nonexistent", __LINE__);
     } catch (const std::exception &e) {
         std::fprintf(stderr, "unexpected exception: %s\n", e.what());
         return 1;
