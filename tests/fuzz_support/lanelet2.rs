@@ -1,6 +1,6 @@
 //! What the `lanelet2` and `interaction` fuzz targets do with their input, shared by the
 //! `cargo fuzz` targets (`fuzz/fuzz_targets/lanelet2.rs`, `fuzz/fuzz_targets/interaction.rs`)
-//! and the stable replays (`tests/render/lanelet2.rs`, `tests/library/hostile_lanelet2.rs`).
+//! and the stable replays (`tests/library/lanelet2.rs`, `tests/library/hostile_lanelet2.rs`).
 //! Any bytes are accepted; `Ok` or `Err` is fine, a panic is the bug.
 #![allow(dead_code)]
 

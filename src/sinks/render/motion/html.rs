@@ -1,5 +1,5 @@
 //! [`render_html`]: a [`Timeline`] as one self-contained HTML file: the viewer's script and
-//! style (`src/render/viewer/`, embedded at build time) and the timeline as inline JSON;
+//! style (`src/sinks/render/viewer/`, embedded at build time) and the timeline as inline JSON;
 //! nothing is fetched when it is viewed.
 
 use super::{
