@@ -997,8 +997,12 @@ fn map_files_are_read_by_extension() {
     // Lanelet2 and SUMO: what their own readers give, warnings included.
     let data = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
     let osm = data.join("lanelet2/mapping_example.osm");
-    let file = read(&osm).unwrap();
-    let l2 = Lanelet2Map::read(&osm, None).unwrap();
+    let origin = Some(GeoOrigin {
+        lat: 49.0,
+        lon: 8.4,
+    });
+    let file = MapFile::read(&osm, &MapOptions { origin }).unwrap();
+    let l2 = Lanelet2Map::read(&osm, origin).unwrap();
     assert_eq!(file.format(), MapFormat::Lanelet2);
     assert_eq!(file.warnings(), l2.warnings.as_slice());
     assert_eq!(file.hd_map(), &l2.map);
