@@ -2,8 +2,8 @@
 //! marked with the reason.
 
 use crate::modes::TrajectoryPoint;
-use crate::scene::STEP_SECONDS;
 use crate::scene::input::TrackState;
+use crate::scene::{HISTORY, STEP_SECONDS};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
@@ -50,7 +50,7 @@ impl fmt::Display for FallbackReason {
             } => write!(
                 f,
                 "short history: agent {track_id} was observed at {observed_steps} of the last \
-                 11 steps"
+                 {HISTORY} steps"
             ),
             FallbackReason::NoCurrentState { track_id } => {
                 write!(f, "no current state: agent {track_id} is not observed now")

@@ -2,8 +2,8 @@
 //! it became. Also the helpers the other commands use to read a Lanelet2 map and INTERACTION
 //! tracks, or a SUMO network with its floating-car data.
 
-use jam::scene::HdMap;
 use jam::scene::input::{lane_type, road_line_type};
+use jam::scene::{HISTORY, HdMap};
 use jam::sources::lanelet2::{GeoOrigin, Lanelet2Map};
 use jam::sources::map::{MapFile, MapFormat, MapOptions};
 use jam::sources::sumo::SumoMap;
@@ -109,7 +109,7 @@ pub fn sumo_scenario_at(
     let pairs = interaction::full_history_pairs(&scenario);
     if pairs.is_empty() {
         return Err(jam::Error::Invalid(format!(
-            "at {at_ms} ms no two agents have 11 steps of history (100 ms apart) in the FCD"
+            "at {at_ms} ms no two agents have {HISTORY} steps of history (100 ms apart) in the FCD"
         )));
     }
     Ok((scenario, pairs))
@@ -154,7 +154,7 @@ pub fn lanelet2_scenario_at(
     let pairs = interaction::full_history_pairs(&scenario);
     if pairs.is_empty() {
         return Err(jam::Error::Invalid(format!(
-            "at {at_ms} ms no two agents have 11 steps of history (100 ms apart) in the tracks"
+            "at {at_ms} ms no two agents have {HISTORY} steps of history (100 ms apart) in the tracks"
         )));
     }
     Ok((scenario, pairs))
