@@ -72,12 +72,7 @@ fn saved_inputs_are_the_scene_rows_cycled() {
     for (name, shape) in INPUTS.iter().zip(shapes) {
         let t = &saved[*name];
         assert_eq!(t.dims(), shape, "{name}");
-        let want: Vec<f32> = flatten(&scene[*name]);
-        assert_eq!(
-            want.len(),
-            shape[1..].iter().product::<usize>(),
-            "{name} in the file"
-        );
+        let want: Vec<f32> = padded(&scene[*name], &shape[1..]);
         for i in 0..2 {
             assert_eq!(row(t, i), want, "{name} row {i}");
         }
@@ -90,12 +85,21 @@ fn saved_inputs_are_the_scene_rows_cycled() {
 }
 
 /// The numbers of a nested JSON array, in order.
-fn flatten(v: &serde_json::Value) -> Vec<f32> {
-    match v {
-        serde_json::Value::Array(items) => items.iter().flat_map(flatten).collect(),
-        serde_json::Value::Number(n) => vec![n.as_f64().unwrap() as f32],
-        other => panic!("not a number: {other}"),
+/// `v` as a flat array of `shape`, by the scene JSON's definition: a list shorter than its
+/// slots is followed by padding (zeros), at every level; a row has its full width.
+fn padded(v: &serde_json::Value, shape: &[usize]) -> Vec<f32> {
+    let Some((&n, inner)) = shape.split_first() else {
+        return vec![v.as_f64().unwrap() as f32];
+    };
+    let items = v.as_array().unwrap();
+    assert!(items.len() <= n, "{} items for {n} slots", items.len());
+    let size: usize = inner.iter().product();
+    let mut out = Vec::with_capacity(n * size);
+    for item in items {
+        out.extend(padded(item, inner));
     }
+    out.resize(n * size, 0.0);
+    out
 }
 
 #[test]
