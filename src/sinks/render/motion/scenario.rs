@@ -118,13 +118,7 @@ impl Timeline {
                     })
                     .filter(|s| near(s.position))
                     .collect(),
-                predictions: (t >= current)
-                    .then(|| ShownPrediction {
-                        prediction: 0,
-                        elapsed: t - current,
-                    })
-                    .into_iter()
-                    .collect(),
+                predictions: shown_from(current, t),
             })
             .collect();
         let mut map = still.map;
@@ -214,13 +208,11 @@ impl Timeline {
             .map(|t| TimelineFrame {
                 time: t as f64 * STEP_SECONDS,
                 signals: still.map.signals.clone(),
-                predictions: (has_pair && t >= current)
-                    .then(|| ShownPrediction {
-                        prediction: 0,
-                        elapsed: t - current,
-                    })
-                    .into_iter()
-                    .collect(),
+                predictions: if has_pair {
+                    shown_from(current, t)
+                } else {
+                    Vec::new()
+                },
             })
             .collect();
         let mut map = still.map;
@@ -246,4 +238,16 @@ fn role_order(role: AgentRole) -> usize {
         AgentRole::Target1 => 1,
         AgentRole::Other => 2,
     }
+}
+
+/// The one prediction (index 0) a frame at step `t` shows: from the current step on, with the
+/// steps elapsed since it; none before.
+fn shown_from(current: usize, t: usize) -> Vec<ShownPrediction> {
+    (t >= current)
+        .then(|| ShownPrediction {
+            prediction: 0,
+            elapsed: t - current,
+        })
+        .into_iter()
+        .collect()
 }
