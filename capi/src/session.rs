@@ -346,6 +346,32 @@ fn new_session(
     })
 }
 
+/// The two map-file constructors: their arguments checked, the session made and handed out.
+///
+/// # Safety
+/// As `jam_session_new_from_map_file`.
+unsafe fn new_from_map_file(
+    predictor: *const JamPredictor,
+    path: *const c_char,
+    origin: Option<GeoOrigin>,
+    options: *const JamSessionOptions,
+    out: *mut *mut JamSession,
+) -> JamStatus {
+    boundary(|| {
+        // SAFETY: the caller's contract for `predictor` (see the function's docs).
+        let predictor = unsafe { arg(predictor, "predictor") }?;
+        // SAFETY: the caller's contract for `path` (see the function's docs).
+        let path = unsafe { self::path(path, "path") }?;
+        // SAFETY: the caller's contract for `options` (see the function's docs).
+        let options = unsafe { opt_arg(options, "options") }?;
+        let out = Out::new(out, "out")?;
+        let session = session_from_map_file(predictor, &path, origin, options)?;
+        // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
+        unsafe { out.write(into_handle(session)) };
+        Ok(())
+    })
+}
+
 /// Reads the map file `path` (with `origin` for a Lanelet2 map) and makes the session, keeping
 /// the reader's warnings.
 fn session_from_map_file(
@@ -430,19 +456,8 @@ pub unsafe extern "C" fn jam_session_new_from_map_file(
     options: *const JamSessionOptions,
     out: *mut *mut JamSession,
 ) -> JamStatus {
-    boundary(|| {
-        // SAFETY: the caller's contract for `predictor` (see the function's docs).
-        let predictor = unsafe { arg(predictor, "predictor") }?;
-        // SAFETY: the caller's contract for `path` (see the function's docs).
-        let path = unsafe { self::path(path, "path") }?;
-        // SAFETY: the caller's contract for `options` (see the function's docs).
-        let options = unsafe { opt_arg(options, "options") }?;
-        let out = Out::new(out, "out")?;
-        let session = session_from_map_file(predictor, &path, None, options)?;
-        // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
-        unsafe { out.write(into_handle(session)) };
-        Ok(())
-    })
+    // SAFETY: the caller's contract, which `new_from_map_file` takes as its own.
+    unsafe { new_from_map_file(predictor, path, None, options, out) }
 }
 
 /// Creates a session on the Lanelet2 map (`*.osm`) in the file `path`, projecting the nodes
@@ -466,20 +481,8 @@ pub unsafe extern "C" fn jam_session_new_from_map_file_origin(
     options: *const JamSessionOptions,
     out: *mut *mut JamSession,
 ) -> JamStatus {
-    boundary(|| {
-        // SAFETY: the caller's contract for `predictor` (see the function's docs).
-        let predictor = unsafe { arg(predictor, "predictor") }?;
-        // SAFETY: the caller's contract for `path` (see the function's docs).
-        let path = unsafe { self::path(path, "path") }?;
-        // SAFETY: the caller's contract for `options` (see the function's docs).
-        let options = unsafe { opt_arg(options, "options") }?;
-        let out = Out::new(out, "out")?;
-        let origin = GeoOrigin { lat, lon };
-        let session = session_from_map_file(predictor, &path, Some(origin), options)?;
-        // SAFETY: `out` points to writable memory for a pointer (the caller's contract).
-        unsafe { out.write(into_handle(session)) };
-        Ok(())
-    })
+    // SAFETY: the caller's contract, which `new_from_map_file` takes as its own.
+    unsafe { new_from_map_file(predictor, path, Some(GeoOrigin { lat, lon }), options, out) }
 }
 
 /// What the reader of the session's map file warned about, one line per warning naming the
